@@ -1,0 +1,13 @@
+# One interface target carries the project's warning flags; every sccmix
+# target links it privately. No global flags.
+add_library(sccmix_warnings INTERFACE)
+add_library(sccmix::warnings ALIAS sccmix_warnings)
+target_compile_options(sccmix_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion-null
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference>)
+
+# Optimisation flags that every numeric target may opt into.
+add_library(sccmix_optimise INTERFACE)
+add_library(sccmix::optimise ALIAS sccmix_optimise)
+target_compile_options(sccmix_optimise INTERFACE
+  $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<CONFIG:Release>>:-O3 -march=x86-64-v2>)
