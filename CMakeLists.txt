@@ -10,7 +10,8 @@ option(SCCMIX_BUILD_TESTS "Build the test suite" ON)
 option(SCCMIX_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(NLopt REQUIRED)
+# nlopt.hpp (libnlopt-cxx-dev) is a header-only C++ wrapper over NLopt::nlopt
+find_package(NLopt REQUIRED CONFIG)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(SQLite3 REQUIRED)

@@ -1,0 +1,14 @@
+add_library(sccmix_core
+  Errors.cpp
+  Materials.cpp
+  Recipe.cpp
+  Viscosity_GhanbariKarihaloo2009.cpp
+  PasteViscosity.cpp
+  Viscosity.cpp
+)
+add_library(sccmix::core ALIAS sccmix_core)
+target_include_directories(sccmix_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_features(sccmix_core PUBLIC cxx_std_17)
+target_link_libraries(sccmix_core
+  PUBLIC Eigen3::Eigen NLopt::nlopt
+  PRIVATE sccmix::warnings sccmix::optimise)
