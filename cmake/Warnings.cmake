@@ -4,7 +4,7 @@ add_library(sccmix_warnings INTERFACE)
 add_library(sccmix::warnings ALIAS sccmix_warnings)
 target_compile_options(sccmix_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion-null
-    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference>)
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual>)
 
 # Optimisation flags that every numeric target may opt into.
 add_library(sccmix_optimise INTERFACE)

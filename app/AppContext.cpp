@@ -1,0 +1,125 @@
+#include "AppContext.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "JsonFile.h"
+#include "core/Errors.h"
+
+#ifndef SCCMIX_SOURCE_DATA_DIR
+#define SCCMIX_SOURCE_DATA_DIR "data"
+#endif
+#ifndef SCCMIX_INSTALL_DATA_DIR
+#define SCCMIX_INSTALL_DATA_DIR "/usr/local/share/sccmix/data"
+#endif
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+const std::string& AppContext::dataDir() const {
+  if (!data_dir_.empty()) return data_dir_;
+  std::string dir = options_.data_dir;
+  if (dir.empty())
+    if (const char* env = std::getenv("SCCMIX_DATA_DIR")) dir = env;
+  if (dir.empty()) {
+    dir = fs::exists(fs::path(SCCMIX_INSTALL_DATA_DIR) / "materials.json")
+              ? SCCMIX_INSTALL_DATA_DIR
+              : SCCMIX_SOURCE_DATA_DIR;
+  }
+  if (!fs::exists(fs::path(dir) / "materials.json"))
+    throw FileError("cannot find data directory " + dir + " (no materials.json there); give --data-dir");
+  data_dir_ = dir;
+  return data_dir_;
+}
+
+std::string AppContext::dbPath() const {
+  if (!options_.db_path.empty()) return options_.db_path;
+  if (const char* env = std::getenv("SCCMIX_DB")) return env;
+  return "sccmix.db";
+}
+
+namespace {
+
+double numberField(const nlohmann::json& obj, const std::string& key, const std::string& field,
+                   double fallback, bool required) {
+  if (!obj.contains(key)) {
+    if (required) throw core::InputError(field, "missing", "required number");
+    return fallback;
+  }
+  const auto& v = obj.at(key);
+  if (!v.is_number()) throw core::InputError(field, v.dump(), "must be a number");
+  return v.get<double>();
+}
+
+}  // namespace
+
+const core::MaterialLibrary& AppContext::materials() const {
+  if (materials_) return *materials_;
+  const std::string path = (fs::path(dataDir()) / "materials.json").string();
+  const nlohmann::json j = readJsonFile(path, "material library");
+  if (!j.contains("materials") || !j.at("materials").is_object())
+    throw core::InputError(path + ": materials", "missing", "an object of materials");
+  auto lib = std::make_unique<core::MaterialLibrary>();
+  for (const auto& [name, m] : j.at("materials").items()) {
+    const std::string field = path + ": materials." + name;
+    core::Material mat;
+    mat.name = name;
+    const std::string kind = m.value("kind", "");
+    const auto k = core::materialKindFromString(kind);
+    if (!k) throw core::InputError(field + ".kind", "\"" + kind + "\"", "unknown material kind");
+    mat.kind = *k;
+    mat.phase = m.value("phase", core::isSolidPhaseKind(mat.kind) ? name : "");
+    mat.phase_order = static_cast<int>(numberField(m, "phase_order", field + ".phase_order", 0, false));
+    mat.density_kg_m3 = numberField(m, "density_kg_m3", field + ".density_kg_m3", 0, true);
+    if (!(mat.density_kg_m3 > 0))
+      throw core::InputError(field + ".density_kg_m3", core::formatNumber(mat.density_kg_m3), "must be > 0");
+    mat.price_eur_per_kg = numberField(m, "price_eur_per_kg", field + ".price_eur_per_kg", 0, false);
+    mat.co2_kg_per_kg = numberField(m, "co2_kg_per_kg", field + ".co2_kg_per_kg", 0, false);
+    mat.fractions = m.value("fractions", false);
+    lib->add(mat);
+  }
+  materials_ = std::move(lib);
+  return *materials_;
+}
+
+const core::PasteViscosityModel* AppContext::pasteModel() const {
+  if (paste_model_loaded_) return paste_model_.get();
+  core::PasteModelParameters p;
+  std::string name = "krieger_dougherty_sp";
+  const fs::path path = fs::path(dataDir()) / "paste_model.json";
+  if (fs::exists(path)) {
+    const nlohmann::json j = readJsonFile(path.string(), "paste model");
+    name = j.value("model", name);
+    const std::string f = path.string() + ": ";
+    p.reference_viscosity_pa_s = numberField(j, "reference_viscosity_pa_s", f + "reference_viscosity_pa_s", p.reference_viscosity_pa_s, false);
+    p.reference_cement_fraction = numberField(j, "reference_cement_fraction", f + "reference_cement_fraction", p.reference_cement_fraction, false);
+    p.reference_sp_to_water = numberField(j, "reference_sp_to_water", f + "reference_sp_to_water", p.reference_sp_to_water, false);
+    p.intrinsic_viscosity = numberField(j, "intrinsic_viscosity", f + "intrinsic_viscosity", p.intrinsic_viscosity, false);
+    p.max_packing = numberField(j, "max_packing", f + "max_packing", p.max_packing, false);
+    p.sp_coefficient = numberField(j, "sp_coefficient", f + "sp_coefficient", p.sp_coefficient, false);
+    p.min_cement_fraction = numberField(j, "min_cement_fraction", f + "min_cement_fraction", p.min_cement_fraction, false);
+    p.max_cement_fraction = numberField(j, "max_cement_fraction", f + "max_cement_fraction", p.max_cement_fraction, false);
+    p.max_sp_to_water = numberField(j, "max_sp_to_water", f + "max_sp_to_water", p.max_sp_to_water, false);
+  }
+  paste_model_ = core::makePasteViscosityModel(name, p);
+  paste_model_loaded_ = true;
+  return paste_model_.get();
+}
+
+namespace {
+const GlobalOptions* g_options = nullptr;
+std::unique_ptr<AppContext> g_context;
+}  // namespace
+
+void setGlobalOptions(const GlobalOptions* options) {
+  g_options = options;
+  g_context.reset();
+}
+
+AppContext& context() {
+  if (!g_context) g_context = std::make_unique<AppContext>(g_options ? *g_options : GlobalOptions{});
+  return *g_context;
+}
+
+}  // namespace app

@@ -1,0 +1,12 @@
+#pragma once
+// The registry of subcommands: each is one file pair (XCommand.h/.cpp) with
+// an options struct, setupX (declares flags, validators) and runX (calls one
+// library function). main() calls every setup function listed here.
+#include <CLI/CLI.hpp>
+
+namespace app {
+
+void setupRecipeCommand(CLI::App& parent);     // recipe show
+void setupViscosityCommand(CLI::App& parent);  // viscosity
+
+}  // namespace app

@@ -1,0 +1,71 @@
+#include "RecipeCommand.h"
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "AppContext.h"
+#include "RecipeFile.h"
+#include "TextTable.h"
+#include "Warnings.h"
+
+namespace app {
+
+void setupRecipeCommand(CLI::App& parent) {
+  auto* recipe = parent.add_subcommand("recipe", "Inspect recipes (kg per m3 of concrete)");
+  recipe->require_subcommand(1);
+  auto opt = std::make_shared<RecipeShowOptions>();
+  auto* show = recipe->add_subcommand("show", "Volumes, binder, ratios, paste/solids and fresh density");
+  show->add_option("RECIPE", opt->recipe, "Reference mix id (mix1 ... mix8) or recipe file")->required();
+  show->add_flag("--json", opt->json, "JSON output");
+  show->callback([opt] { runRecipeShow(*opt); });
+}
+
+void runRecipeShow(const RecipeShowOptions& o) {
+  const LoadedRecipe loaded = loadRecipeFile(o.recipe, context());
+  const core::RecipeSummary s = core::computeRecipeSummary(loaded.recipe);
+  printWarnings(loaded.warnings);
+
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["recipe"] = loaded.recipe.id;
+    j["source"] = loaded.source;
+    nlohmann::ordered_json vols = nlohmann::ordered_json::array();
+    for (const auto& v : s.volumes)
+      vols.push_back({{"constituent", v.name}, {"kg_per_m3", v.mass_kg_m3}, {"volume_m3", v.volume_m3}});
+    j["constituents"] = vols;
+    j["total_volume_m3"] = s.total_volume_m3;
+    j["total_mass_kg_per_m3"] = s.total_mass_kg;
+    j["binder_kg_m3"] = s.binder_kg_m3;
+    j["cement_kg_m3"] = s.cement_kg_m3;
+    j["water_kg_m3"] = s.water_kg_m3;
+    j["superplasticiser_kg_m3"] = s.superplasticiser_kg_m3;
+    j["water_to_binder"] = s.water_to_binder;
+    j["water_to_cement"] = s.water_to_cement;
+    j["superplasticiser_to_water"] = s.superplasticiser_to_water;
+    j["paste_volume_m3"] = s.paste_volume_m3;
+    j["solids_volume_m3"] = s.solids_volume_m3;
+    j["paste_to_solids"] = s.paste_to_solids;
+    j["fresh_density_kg_m3"] = s.fresh_density_kg_m3;
+    j["warnings"] = s.warnings;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << loaded.recipe.name << "  (" << loaded.source << ")\n\n";
+  TextTable t({"constituent", "kg/m3", "volume m3"});
+  for (const auto& v : s.volumes) t.addRow({v.name, fixed(v.mass_kg_m3, 2), fixed(v.volume_m3, 4)});
+  t.addRow({"total", fixed(s.total_mass_kg, 2), fixed(s.total_volume_m3, 4)});
+  std::cout << t.str() << "\n";
+  TextTable r({"figure", "value"});
+  r.addRow({"binder (kg/m3)", fixed(s.binder_kg_m3, 1)});
+  r.addRow({"water/binder", fixed(s.water_to_binder, 3)});
+  r.addRow({"water/cement", fixed(s.water_to_cement, 3)});
+  r.addRow({"SP/water", fixed(s.superplasticiser_to_water, 3)});
+  r.addRow({"paste volume (m3)", fixed(s.paste_volume_m3, 4)});
+  r.addRow({"solids volume (m3)", fixed(s.solids_volume_m3, 4)});
+  r.addRow({"paste/solids", fixed(s.paste_to_solids, 3)});
+  r.addRow({"fresh density (kg/m3)", fixed(s.fresh_density_kg_m3, 1)});
+  std::cout << r.str();
+}
+
+}  // namespace app

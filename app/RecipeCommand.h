@@ -1,0 +1,16 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace app {
+
+struct RecipeShowOptions {
+  std::string recipe;  ///< id (mix1..mix8) or path
+  bool json = false;
+};
+
+/// `sccmix recipe show RECIPE [--json]`: volumes and ratios (core::computeRecipeSummary).
+void setupRecipeCommand(CLI::App& parent);
+void runRecipeShow(const RecipeShowOptions& options);
+
+}  // namespace app

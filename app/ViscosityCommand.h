@@ -1,0 +1,23 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct ViscosityCommandOptions {
+  std::string recipe;
+  std::optional<double> paste_viscosity_pa_s;
+  std::vector<std::string> order;
+  double phi_max = 0.63;
+  double intrinsic_viscosity = 2.5;
+  bool json = false;
+};
+
+/// `sccmix viscosity RECIPE`: the stepwise micromechanical model of SPEC §2
+/// (core::estimateViscosity), a row per step.
+void setupViscosityCommand(CLI::App& parent);
+void runViscosity(const ViscosityCommandOptions& options);
+
+}  // namespace app

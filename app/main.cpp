@@ -1,0 +1,57 @@
+// sccmix: proportioning and flow simulation of self-compacting concrete.
+// main() parses once, runs the chosen subcommand, and maps every error to an
+// exit code with one clear message:
+//   0 ok, 1 input error (a field breaks a limit), 2 usage or syntax error,
+//   3 file error, 4 infeasible or not converged, 130 interrupted, 70 internal.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "AppContext.h"
+#include "Commands.h"
+#include "ExitCodes.h"
+#include "core/Errors.h"
+
+#ifndef SCCMIX_VERSION
+#define SCCMIX_VERSION "0.0.0"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App cli{"sccmix " SCCMIX_VERSION
+               " - proportion self-compacting concrete by computation: plastic viscosity, "
+               "mix design, and 3D SPH simulation of the slump-flow, L-box and J-ring tests"};
+  cli.set_version_flag("--version", std::string("sccmix ") + SCCMIX_VERSION);
+  cli.require_subcommand(1);
+  app::GlobalOptions global;
+  cli.add_option("--data-dir", global.data_dir,
+                 "Directory with materials.json, mixes/, grades.json ... (default: "
+                 "$SCCMIX_DATA_DIR, else the installed data)");
+  cli.add_option("--db", global.db_path, "Project database (default: $SCCMIX_DB, else ./sccmix.db)");
+  cli.add_flag("-q,--quiet", global.quiet, "No warnings or progress on stderr");
+  // Subcommands run from CLI11 callbacks after parsing, when `global` is filled.
+  app::setGlobalOptions(&global);
+
+  app::setupRecipeCommand(cli);
+  app::setupViscosityCommand(cli);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  } catch (const core::InputError& e) {
+    std::cerr << "sccmix: error: " << e.what() << "\n";
+    return app::kExitInput;
+  } catch (const app::UsageError& e) {
+    std::cerr << "sccmix: error: " << e.what() << "\n";
+    return app::kExitUsage;
+  } catch (const app::FileError& e) {
+    std::cerr << "sccmix: error: " << e.what() << "\n";
+    return app::kExitFile;
+  } catch (const app::CommandFailed& e) {
+    std::cerr << "sccmix: " << e.what() << "\n";
+    return e.code();
+  } catch (const std::exception& e) {
+    std::cerr << "sccmix: internal error: " << e.what() << "\n";
+    return app::kExitInternal;
+  }
+  return 0;
+}
