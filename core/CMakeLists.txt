@@ -5,6 +5,7 @@ add_library(sccmix_core
   Viscosity_GhanbariKarihaloo2009.cpp
   PasteViscosity.cpp
   Viscosity.cpp
+  Proportioning_DeebKarihaloo2013.cpp
 )
 add_library(sccmix::core ALIAS sccmix_core)
 target_include_directories(sccmix_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
