@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    // --help and --version exit 0; every other parse error is a usage error.
+    return cli.exit(e) == 0 ? app::kExitOk : app::kExitUsage;
   } catch (const core::InputError& e) {
     std::cerr << "sccmix: error: " << e.what() << "\n";
     return app::kExitInput;

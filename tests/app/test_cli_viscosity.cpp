@@ -182,9 +182,9 @@ TEST(CliBadInput, NoPasteViscosityAndNoModelThatApplies) {
 
 TEST(CliBadInput, BadFlagValues) {
   CliResult r = runSccmix({"viscosity", "mix4", "--paste-viscosity", "-1"});
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
   r = runSccmix({"viscosity", "mix4", "--phi-max", "2"});
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("phi-max"), std::string::npos) << r.err;
   r = runSccmix({"viscosity", "mix4", "--order", "sand,micro_silica"});
   EXPECT_EQ(r.exit_code, 1);
