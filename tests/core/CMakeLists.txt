@@ -3,6 +3,10 @@ add_executable(core_tests
   test_recipe.cpp
   test_paste_viscosity.cpp
   test_proportioning.cpp
+  test_correlation.cpp
+  test_classes.cpp
 )
-target_link_libraries(core_tests PRIVATE sccmix::core sccmix::warnings GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE sccmix::core sccmix::warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(core_tests PRIVATE SCCMIX_DATA_DIR="${SCCMIX_SOURCE_DATA_DIR}")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,72 @@
+#pragma once
+// Correlation tables: flow-test times against plastic viscosity for one family
+// of mixes (one density and yield stress), as the thesis built them with its
+// SPH model (Tables 7.1/7.2; SPEC §6) and as sccmix's engine will. Step 10 of
+// the proportioning (SPEC §3) and the design search read predicted t500, t200,
+// t400 and level-off times from such a table.
+//
+// Interpolation is monotone: "pchip" (Fritsch-Carlson piecewise cubic
+// Hermite, the default: monotone data give monotone curves, no overshoot) or
+// "linear". Outside the table's viscosity range the value is extrapolated
+// linearly from the end interval (Extrapolation::Linear, the default) or held
+// at the end value (Extrapolation::Clamp); either way the prediction is
+// flagged `extrapolated` with the range, so the caller can warn. A
+// prediction always names the table it came from.
+//
+// JSON (data/tables/*.json, read by the app):
+//   { "name": "thesis_mix4", "source": "...", "density_kg_m3": 2454,
+//     "yield_stress_pa": 200,
+//     "plastic_viscosity_pa_s": [6, 8, ...], "t500_s": [...],
+//     "lbox_t200_s": [...], "lbox_t400_s": [...], "lbox_level_off_s": [...] }
+// A column may be missing (then its prediction is absent).
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace core {
+
+struct CorrelationTable {
+  std::string name;    ///< e.g. "thesis_mix4"
+  std::string source;  ///< provenance, e.g. "thesis Tables 7.1/7.2, Mix 4 rows"
+  double density_kg_m3 = 0;
+  double yield_stress_pa = 0;
+  std::vector<double> plastic_viscosity_pa_s;  ///< strictly increasing
+  std::vector<double> t500_s;                  ///< slump flow
+  std::vector<double> t200_s;                  ///< L-box
+  std::vector<double> t400_s;                  ///< L-box
+  std::vector<double> level_off_s;             ///< L-box
+};
+
+enum class Interpolation { Pchip, Linear };
+enum class Extrapolation { Linear, Clamp };
+
+struct FlowTimePrediction {
+  std::string table;  ///< name of the table used
+  double plastic_viscosity_pa_s = 0;
+  std::optional<double> t500_s, t200_s, t400_s, level_off_s;
+  bool extrapolated = false;  ///< viscosity outside [min, max] of the table
+  double table_min_viscosity_pa_s = 0;
+  double table_max_viscosity_pa_s = 0;
+};
+
+/// Checks a table: >= 2 rows, increasing viscosities, columns of matching
+/// length (or empty), finite values. Throws InputError naming the column.
+void validateCorrelationTable(const CorrelationTable& table);
+
+/// Interpolates one column y(x) at xq; monotone for monotone data.
+double interpolateMonotone(const std::vector<double>& x, const std::vector<double>& y, double xq,
+                           Interpolation method = Interpolation::Pchip,
+                           Extrapolation extrapolation = Extrapolation::Linear);
+
+/// Flow times at one plastic viscosity (with fibres if the mix has any: the
+/// table is indexed by the concrete's plastic viscosity).
+FlowTimePrediction predictFlowTimes(const CorrelationTable& table, double plastic_viscosity_pa_s,
+                                    Interpolation method = Interpolation::Pchip,
+                                    Extrapolation extrapolation = Extrapolation::Linear);
+
+/// The thesis's Mix 4 table (mixes.json -> thesis_correlation_mix4), built in,
+/// for tests and as the documented default until the engine builds its own;
+/// the same numbers are in data/tables/thesis_mix4.json.
+CorrelationTable thesisMix4Table();
+
+}  // namespace core
