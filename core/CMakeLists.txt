@@ -8,6 +8,7 @@ add_library(sccmix_core
   Proportioning_DeebKarihaloo2013.cpp
   Correlation.cpp
   Classes_EN206.cpp
+  Grades.cpp
 )
 add_library(sccmix::core ALIAS sccmix_core)
 target_include_directories(sccmix_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
