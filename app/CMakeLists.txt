@@ -8,6 +8,7 @@ add_library(sccmix_app_lib STATIC
   Warnings.cpp
   RecipeCommand.cpp
   ViscosityCommand.cpp
+  Database.cpp
 )
 target_include_directories(sccmix_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sccmix_app_lib PUBLIC
