@@ -1,5 +1,6 @@
 add_library(sccmix_core
   Errors.cpp
+  BatchTicket.cpp
   Materials.cpp
   Recipe.cpp
   Viscosity_GhanbariKarihaloo2009.cpp
@@ -9,6 +10,7 @@ add_library(sccmix_core
   Correlation.cpp
   Classes_EN206.cpp
   Grades.cpp
+  DesignSearch.cpp
 )
 add_library(sccmix::core ALIAS sccmix_core)
 target_include_directories(sccmix_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

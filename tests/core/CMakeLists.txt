@@ -6,6 +6,7 @@ add_executable(core_tests
   test_correlation.cpp
   test_classes.cpp
   test_grades.cpp
+  test_design.cpp
 )
 target_link_libraries(core_tests PRIVATE sccmix::core sccmix::warnings GTest::gtest_main
   nlohmann_json::nlohmann_json)
