@@ -528,7 +528,8 @@ std::vector<double> solveLocal(LocalSolve& s, std::vector<double> x0, int max_ev
   if (m > 0) opt.add_inequality_mconstraint(inequalityCb, &s, std::vector<double>(m, 1e-10));
   if (s.volume_constraint) opt.add_equality_constraint(volumeCb, &s, 1e-10);
   opt.set_xtol_rel(1e-10);
-  opt.set_ftol_abs(1e-14);
+  // No ftol: NLopt's SLSQP stops on a stalled objective even while still infeasible.
+  opt.set_ftol_abs(0.0);
   opt.set_maxeval(max_eval);
   double f = 0;
   try {
@@ -683,15 +684,30 @@ class Designer {
     const bool two = rq_.hit_target;
     for (int pass = 0; pass < (two ? 2 : 1) && !best; ++pass) {
       const bool narrow = two && pass == 0;
-      for (const auto& br : branchSets(start)) {
+      // In the narrow pass a mix must hit the aim band itself (with a little
+      // slack for the re-check), else it is not a success of that pass.
+      const double accept = narrow ? 2.0 * std::min(rq_.target_band, rq_.tolerance)
+                                   : rq_.tolerance;
+      const auto sets = branchSets(start);
+      std::vector<std::vector<double>> ends;
+      for (const auto& br : sets) {  // SLSQP on every branch set
         LocalSolve s = makeSolve(br, lb, ub, Aim::Objective, narrow);
         ++solves_;
-        auto x = solveLocal(s, start, rq_.max_evaluations, nlopt::LD_SLSQP);
-        auto c = verify(x, others, &lb, &ub);
-        if (!c && !narrow) {  // COBYLA as the fallback on the full band
-          ++solves_;
+        ends.push_back(solveLocal(s, start, rq_.max_evaluations, nlopt::LD_SLSQP));
+        auto c = verify(ends.back(), others, &lb, &ub, accept);
+        if (c && (!best || c->objective < best->objective)) best = c;
+      }
+      if (best) break;
+      for (size_t k = 0; k < sets.size(); ++k) {
+        // SLSQP may stop (xtol) outside the band: warm restart, then COBYLA.
+        LocalSolve s = makeSolve(sets[k], lb, ub, Aim::Objective, narrow);
+        ++solves_;
+        auto x = solveLocal(s, ends[k], rq_.max_evaluations, nlopt::LD_SLSQP);
+        auto c = verify(x, others, &lb, &ub, accept);
+        if (!c && others.empty()) {  // COBYLA only for mix 1: later mixes have
+          ++solves_;                    // 2n directions to choose from anyway
           x = solveLocal(s, x, rq_.max_evaluations, nlopt::LN_COBYLA);
-          c = verify(x, others, &lb, &ub);
+          c = verify(x, others, &lb, &ub, accept);
         }
         if (c && (!best || c->objective < best->objective)) best = c;
       }
@@ -758,7 +774,9 @@ class Designer {
   std::optional<Candidate> verify(const std::vector<double>& x,
                                   const std::vector<Candidate>& others,
                                   const std::vector<double>* lb = nullptr,
-                                  const std::vector<double>* ub = nullptr) const {
+                                  const std::vector<double>* ub = nullptr,
+                                  double accept_tolerance = -1) const {
+    if (accept_tolerance < 0) accept_tolerance = rq_.tolerance;
     const auto& v = p_.vars();
     for (size_t j = 0; j < x.size(); ++j) {
       if (!std::isfinite(x[j])) return std::nullopt;
@@ -791,7 +809,7 @@ class Designer {
     }
     const double target = p_.target();
     m.error_pct = (vr.plastic_viscosity_without_fibres_pa_s - target) / target * 100.0;
-    if (std::abs(m.error_pct) > rq_.tolerance * 100.0) return std::nullopt;
+    if (std::abs(m.error_pct) > accept_tolerance * 100.0) return std::nullopt;
     if (std::abs(sum.total_volume_m3 - 1.0) > rq_.volume_tolerance_m3) return std::nullopt;
     for (const auto& o : others)
       if (mixDistance(m.recipe, o.mix.recipe, var_names_) < rq_.min_distance * (1 - 1e-6))

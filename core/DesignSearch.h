@@ -27,8 +27,11 @@
 // Solver. NLopt LD_SLSQP on masses scaled by their upper bounds. Volume,
 // paste/solids and the phase conditions below are linear in the masses and
 // get exact gradients; ln(eta_NF) gets forward-difference gradients (step
-// `fd_step`, scaled units); objectives have exact gradients. COBYLA is the
-// fallback when SLSQP ends without a feasible point. Every solution is
+// `fd_step`, scaled units); objectives have exact gradients. NLopt's SLSQP
+// can stop (xtol) outside the constraints, so a failed solve is restarted
+// from where it stopped, and for mix 1 COBYLA is the last fallback. With
+// hit_target, each solve first aims at the target itself and only then at
+// the whole tolerance band. Every solution is
 // re-checked with the library's own estimateViscosity/computeRecipeSummary:
 // only mixes that pass all constraints are returned.
 //
