@@ -9,6 +9,9 @@ add_library(sccmix_app_lib STATIC
   RecipeCommand.cpp
   ViscosityCommand.cpp
   Database.cpp
+  DataFiles.cpp
+  DbCommand.cpp
+  ExportCommand.cpp
 )
 target_include_directories(sccmix_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sccmix_app_lib PUBLIC

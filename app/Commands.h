@@ -8,5 +8,7 @@ namespace app {
 
 void setupRecipeCommand(CLI::App& parent);     // recipe show
 void setupViscosityCommand(CLI::App& parent);  // viscosity
+void setupDbCommand(CLI::App& parent);         // db list|show|export|import
+void setupExportCommand(CLI::App& parent);     // export
 
 }  // namespace app

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
 
   app::setupRecipeCommand(cli);
   app::setupViscosityCommand(cli);
+  app::setupDbCommand(cli);
+  app::setupExportCommand(cli);
 
   try {
     cli.parse(argc, argv);

@@ -1,0 +1,39 @@
+#include "BatchTicket.h"
+
+#include <cmath>
+
+#include "Errors.h"
+
+namespace core {
+
+BatchTicket makeBatchTicket(const Recipe& recipe, const BatchOptions& o) {
+  if (!std::isfinite(o.batch_volume_m3) || !(o.batch_volume_m3 > 0))
+    throw InputError("batch_volume_m3", formatNumber(o.batch_volume_m3), "must be > 0 m3");
+  if (o.batch_volume_m3 > o.max_batch_volume_m3)
+    throw InputError("batch_volume_m3", formatNumber(o.batch_volume_m3),
+                     "must be <= " + formatNumber(o.max_batch_volume_m3) + " m3");
+  BatchTicket t;
+  t.recipe_id = recipe.id;
+  t.batch_volume_m3 = o.batch_volume_m3;
+  double volume = 0;
+  for (const auto& c : recipe.constituents) volume += c.volumeM3();
+  if (recipe.fibres) volume += recipe.fibres->volume_fraction;
+  volume += recipe.air_content;
+  if (!(volume > 0)) throw InputError("recipe " + recipe.id + " volume_m3", formatNumber(volume), "must be > 0");
+  t.recipe_volume_m3 = volume;
+  t.yield_corrected = o.yield_correction;
+  t.scale = o.yield_correction ? o.batch_volume_m3 / volume : o.batch_volume_m3;
+  t.yield_m3 = volume * t.scale;
+  for (const auto& c : recipe.constituents) {
+    t.lines.push_back({c.name, "kg", c.mass_kg_m3 * t.scale, c.mass_kg_m3});
+    t.total_mass_kg += c.mass_kg_m3 * t.scale;
+  }
+  if (recipe.fibres && recipe.fibres->volume_fraction > 0) {
+    const double kg = recipe.fibres->massKgPerM3();
+    t.lines.push_back({"steel_fibre", "kg", kg * t.scale, kg});
+    t.total_mass_kg += kg * t.scale;
+  }
+  return t;
+}
+
+}  // namespace core
