@@ -9,10 +9,6 @@
 
 namespace core {
 
-Fibres thesisFibres(double volume_fraction) {
-  return Fibres{volume_fraction, 0.030, 0.00055, 7800};
-}
-
 void phasesFromT(double target, double eta_p, const std::vector<PhaseShare>& t,
                  const SuspensionParameters& model, double product_tolerance, double& u,
                  double& x, std::vector<PhasePhi>& phi) {
@@ -68,16 +64,16 @@ Proportioning_DeebKarihaloo2013::Proportioning_DeebKarihaloo2013(ProportioningIn
   if (!(in_.min_cement_kg_m3 < in_.max_cement_kg_m3))
     throw InputError("min_cement_kg_m3", formatNumber(in_.min_cement_kg_m3),
                      "must be below max_cement_kg_m3 = " + formatNumber(in_.max_cement_kg_m3));
-  if (in_.fibres) {
-    const Fibres& f = *in_.fibres;
-    if (!(f.volume_fraction >= 0 && f.volume_fraction < 0.2))
-      throw InputError("fibres.volume_fraction", formatNumber(f.volume_fraction),
-                       "must be in [0, 0.2)");
-    if (!(f.length_m > 0 && f.diameter_m > 0 && f.aspectRatio() > 1))
-      throw InputError("fibres.length_mm / fibres.diameter_mm",
-                       formatNumber(f.length_m * 1e3) + " / " + formatNumber(f.diameter_m * 1e3),
-                       "need length > diameter > 0");
-  }
+  if (!(in_.fibres_volume_fraction >= 0 && in_.fibres_volume_fraction < 0.2))
+    throw InputError("fibres_volume_fraction", formatNumber(in_.fibres_volume_fraction),
+                     "must be in [0, 0.2)");
+  if (in_.fibres_volume_fraction > 0 &&
+      !(in_.fibre_diameter_m > 0 && in_.fibre_length_m > in_.fibre_diameter_m))
+    throw InputError("fibre_length_mm / fibre_diameter_mm",
+                     formatNumber(in_.fibre_length_m * 1e3) + " / " +
+                         formatNumber(in_.fibre_diameter_m * 1e3),
+                     "need length > diameter > 0");
+  if (in_.correlation) validateCorrelationTable(*in_.correlation);
   lib_.get(in_.cement, "cement");
   lib_.get(in_.water, "water");
   lib_.get(in_.superplasticiser, "superplasticiser");
@@ -179,7 +175,9 @@ ProportioningTrial Proportioning_DeebKarihaloo2013::trial(double cement, int num
     const Material& m = lib_.get(name, "kg_per_m3." + name);
     r.constituents.push_back({name, m.name, m.kind, m.phase, m.phase_order, mass, m.density_kg_m3});
   }
-  if (in_.fibres && in_.fibres->volume_fraction > 0) r.fibres = in_.fibres;
+  if (in_.fibres_volume_fraction > 0)
+    r.fibres = Fibres{in_.fibres_volume_fraction, in_.fibre_length_m, in_.fibre_diameter_m,
+                      in_.fibre_density_kg_m3};
   for (const auto& c : r.constituents) tr.volume_m3 += c.volumeM3();
   if (r.fibres) tr.volume_m3 += r.fibres->volume_fraction;
 
@@ -266,6 +264,9 @@ ProportioningResult Proportioning_DeebKarihaloo2013::run() const {
     res.info = "not converged after " + std::to_string(in_.max_trials) + " trials (eta_NF " +
                formatNumber(res.trials.back().error_pct) + " % from the target)";
   res.recipe = res.trials.back().recipe;
+  // Step 10.
+  res.predicted = predictFlowTimes(in_.correlation ? *in_.correlation : thesisMix4Table(),
+                                   res.trials.back().plastic_viscosity_pa_s);
   return res;
 }
 

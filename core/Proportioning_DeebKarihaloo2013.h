@@ -27,8 +27,8 @@
 //      the fibre factor [4.5];
 //   9. if |eta_NF - target| > tolerance x target, the cement content is
 //      changed and steps 3-8 are repeated (rule below);
-//  10. flow times: not here — core::predictFlowTimes (Correlation.h) on the
-//      final viscosity.
+//  10. flow times of the last trial from a correlation table (Correlation.h;
+//      default the thesis's Mix 4 table), at its viscosity with fibres.
 //
 // Step 9's rule (the thesis changes cement by hand, 500 -> 495 kg): trial 2
 // moves cement by `first_cement_step_kg` against the sign of the error (too
@@ -65,6 +65,7 @@
 #include <string>
 #include <vector>
 
+#include "Correlation.h"
 #include "Materials.h"
 #include "PasteViscosity.h"
 #include "Recipe.h"
@@ -93,7 +94,12 @@ struct ProportioningInput {
   std::vector<std::string> order;  ///< steps 3-4, finest first; empty: the order of t
   double water_to_binder = 0.24;   ///< step 5 (binder = cement + CRMs)
   double superplasticiser_to_water = 0.14;  ///< step 6, by mass
-  std::optional<Fibres> fibres;    ///< [4.5]; thesis: 30 mm long, 0.55 mm diameter
+  double fibres_volume_fraction = 0;  ///< [4.5]; 0: no fibres
+  double fibre_length_m = 0.030;      ///< thesis: 30 mm
+  double fibre_diameter_m = 0.00055;  ///< thesis: 0.55 mm
+  double fibre_density_kg_m3 = 7800;
+  /// Step 10: the correlation table for the flow times; empty: thesisMix4Table().
+  std::optional<CorrelationTable> correlation;
   double tolerance = 0.05;         ///< step 9, relative to the target
   int max_trials = 20;
   double first_cement_step_kg = 5;  ///< step 9, trial 2 (the thesis: 500 -> 495)
@@ -108,8 +114,6 @@ struct ProportioningInput {
   std::string superplasticiser = "superplasticiser";
 };
 
-/// Fibres of the thesis (30 mm x 0.55 mm steel) at a volume fraction.
-Fibres thesisFibres(double volume_fraction);
 
 struct PhasePhi {
   std::string phase;
@@ -144,6 +148,7 @@ struct ProportioningResult {
   int iterations = 0;  ///< trials run
   std::string info;    ///< why it stopped
   Recipe recipe;       ///< the last trial's recipe (the final one when converged)
+  FlowTimePrediction predicted;  ///< step 10, for the last trial
 };
 
 /// Steps 2 alone: u, x and phi_i from [7.3]-[7.5]. Throws InputError for

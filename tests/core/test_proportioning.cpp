@@ -95,7 +95,7 @@ TEST(Proportioning, WorkedExampleSecondTrialAtCement495) {
 TEST(Proportioning, FibresTenPointFourFourToFortyFive) {
   // The fibre step of the example, 10.44 -> 45.04 Pa s ([4.5], 0.5 %, 30/0.55 mm).
   auto in = workedExample();
-  in.fibres = core::thesisFibres(0.005);
+  in.fibres_volume_fraction = 0.005;  // 30/0.55 mm by default
   const auto lib = testmix::thesisLibrary();
   const auto t = core::Proportioning_DeebKarihaloo2013(in, lib).trial(495, 2);
   EXPECT_REL(10.44 * t.fibre_factor, 45.04);
@@ -109,7 +109,7 @@ TEST(Proportioning, SecondTrialViscosityTenPointFourFour) {
   // the printed 10.44 Pa s of the cement-495 trial reproduces, and with
   // 0.5 % fibres 45.04 Pa s.
   auto in = workedExample();
-  in.fibres = core::thesisFibres(0.005);
+  in.fibres_volume_fraction = 0.005;  // 30/0.55 mm by default
   const auto lib = testmix::thesisLibrary();
   const auto t = core::Proportioning_DeebKarihaloo2013(in, lib).trial(495, 2);
   EXPECT_REL(t.plastic_viscosity_without_fibres_pa_s, 10.44);
@@ -132,6 +132,12 @@ TEST(Proportioning, AtFivePercentTheFirstTrialIsAccepted) {
   EXPECT_EQ(r.converged, r.trials.back().within_tolerance);
   EXPECT_TRUE(r.converged) << r.info;
   EXPECT_LE(std::abs(r.trials.back().error_pct), 5.0);
+  // Step 10: flow times from the thesis's Mix 4 table, at about 10.3 Pa s.
+  EXPECT_EQ(r.predicted.table, "thesis_mix4");
+  ASSERT_TRUE(r.predicted.t500_s);
+  EXPECT_GT(*r.predicted.t500_s, 2.2);
+  EXPECT_LT(*r.predicted.t500_s, 2.3);
+  EXPECT_FALSE(r.predicted.extrapolated);
 }
 
 TEST(Proportioning, StepNineConvergesAtTightToleranceWithPasteModel) {
