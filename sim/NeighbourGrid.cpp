@@ -1,0 +1,172 @@
+#include "sim/NeighbourGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace sccmix::sim {
+
+void NeighbourGrid::cellCoords(const Vec3& x, int c[3]) const {
+  for (int k = 0; k < 3; ++k) {
+    int ci = static_cast<int>(std::floor((x[k] - origin_[k]) / cell_[k]));
+    if (domain_.periodic[k]) {
+      ci %= dims_[k];
+      if (ci < 0) ci += dims_[k];
+    } else {
+      ci = std::clamp(ci, 0, dims_[k] - 1);
+    }
+    c[k] = ci;
+  }
+}
+
+long NeighbourGrid::cellKey(const Vec3& x) const {
+  int c[3];
+  cellCoords(x, c);
+  return (static_cast<long>(c[2]) * dims_[1] + c[1]) * dims_[0] + c[0];
+}
+
+void NeighbourGrid::build(const std::vector<Vec3>& x, double cell_m, const Domain& domain) {
+  domain_ = domain;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::max());
+  for (const Vec3& p : x) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (x.empty()) lo = hi = Vec3::Zero();
+  for (int k = 0; k < 3; ++k) {
+    if (domain.periodic[k]) {
+      const double len = domain.hi[k] - domain.lo[k];
+      dims_[k] = static_cast<int>(std::floor(len / cell_m));
+      if (dims_[k] < 3) throw std::invalid_argument("periodic axis shorter than 3 kernel supports");
+      cell_[k] = len / dims_[k];
+      origin_[k] = domain.lo[k];
+    } else {
+      cell_[k] = cell_m;
+      origin_[k] = lo[k] - 1e-9;
+      dims_[k] = std::max(1, static_cast<int>(std::floor((hi[k] - origin_[k]) / cell_m)) + 1);
+    }
+  }
+  const long ncell = static_cast<long>(dims_[0]) * dims_[1] * dims_[2];
+  if (ncell > 200'000'000L) throw std::runtime_error("neighbour grid too large");
+  cellStart_.assign(static_cast<std::size_t>(ncell) + 1, 0);
+  std::vector<int> key(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    key[i] = static_cast<int>(cellKey(x[i]));
+    ++cellStart_[static_cast<std::size_t>(key[i]) + 1];
+  }
+  for (long c = 0; c < ncell; ++c) cellStart_[static_cast<std::size_t>(c + 1)] += cellStart_[static_cast<std::size_t>(c)];
+  sorted_.resize(x.size());
+  std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t i = 0; i < x.size(); ++i) sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(key[i])]++)] = static_cast<int>(i);
+  sortedX_.resize(x.size());
+  for (std::size_t s = 0; s < x.size(); ++s) sortedX_[s] = x[static_cast<std::size_t>(sorted_[s])];
+  anyPeriodic_ = domain.periodic[0] || domain.periodic[1] || domain.periodic[2];
+}
+
+void NeighbourGrid::findNeighbours(const std::vector<Vec3>& x, int nQuery, int nFluid,
+                                   const Kernel_CubicSpline& kernel, NeighbourLists& out) const {
+  const double support = kernel.support();
+  const double support2 = support * support;
+  const double eta2 = 0.01 * kernel.h() * kernel.h();
+  if (out.stride == 0) out.stride = 96;
+  out.count.assign(static_cast<std::size_t>(nQuery), 0);
+  out.countFluid.assign(static_cast<std::size_t>(nQuery), 0);
+  bool any = false;
+  for (;;) {
+    out.pairs.resize(static_cast<std::size_t>(nQuery) * static_cast<std::size_t>(out.stride));
+    int overflow = 0;
+#pragma omp parallel reduction(max : overflow)
+    {
+      std::vector<Pair> wallBuf;
+      wallBuf.reserve(64);
+#pragma omp for schedule(static)
+      for (int a = 0; a < nQuery; ++a) {
+        Pair* dst = out.pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(out.stride);
+        int nf = 0;
+        wallBuf.clear();
+        const Vec3 xa = x[static_cast<std::size_t>(a)];
+        int c[3];
+        cellCoords(xa, c);
+        int lo[3], hi[3];
+        for (int k = 0; k < 3; ++k) {
+          if (domain_.periodic[k]) {
+            lo[k] = c[k] - 1;
+            hi[k] = c[k] + 1;
+          } else {
+            lo[k] = std::max(0, c[k] - 1);
+            hi[k] = std::min(dims_[k] - 1, c[k] + 1);
+          }
+        }
+        for (int kz = lo[2]; kz <= hi[2]; ++kz) {
+          const int cz = (kz + dims_[2]) % dims_[2];
+          for (int ky = lo[1]; ky <= hi[1]; ++ky) {
+            const int cy = (ky + dims_[1]) % dims_[1];
+            for (int kx = lo[0]; kx <= hi[0]; ++kx) {
+              const int cx = (kx + dims_[0]) % dims_[0];
+              const std::size_t cell = (static_cast<std::size_t>(cz) * static_cast<std::size_t>(dims_[1]) + static_cast<std::size_t>(cy)) * static_cast<std::size_t>(dims_[0]) + static_cast<std::size_t>(cx);
+              for (int s = cellStart_[cell]; s < cellStart_[cell + 1]; ++s) {
+                Vec3 d = sortedX_[static_cast<std::size_t>(s)] - xa;
+                if (anyPeriodic_) d = domain_.minimumImage(d);
+                const double r2 = d.squaredNorm();
+                if (r2 >= support2) continue;
+                const int b = sorted_[static_cast<std::size_t>(s)];
+                if (b == a) continue;
+                const double r = std::sqrt(r2);
+                const double dw = kernel.dWdr(r);
+                Pair p;
+                p.j = b;
+                p.W = static_cast<float>(kernel.W(r));
+                // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
+                const double g = r > 0 ? -dw / r : 0.0;
+                p.gx = static_cast<float>(g * d[0]);
+                p.gy = static_cast<float>(g * d[1]);
+                p.gz = static_cast<float>(g * d[2]);
+                p.rx = static_cast<float>(d[0]);
+                p.ry = static_cast<float>(d[1]);
+                p.rz = static_cast<float>(d[2]);
+                // r_ab . grad_a W_ab = r dW/dr
+                p.F = static_cast<float>(r * dw / (r2 + eta2));
+                if (b < nFluid) {
+                  if (nf < out.stride) dst[nf] = p;
+                  ++nf;
+                } else {
+                  wallBuf.push_back(p);
+                }
+              }
+            }
+          }
+        }
+        const int total = nf + static_cast<int>(wallBuf.size());
+        if (total > out.stride) {
+          overflow = std::max(overflow, total);
+        } else {
+          for (std::size_t k = 0; k < wallBuf.size(); ++k) dst[nf + static_cast<int>(k)] = wallBuf[k];
+        }
+        out.count[static_cast<std::size_t>(a)] = total;
+        out.countFluid[static_cast<std::size_t>(a)] = nf;
+      }
+    }
+    if (overflow == 0) break;
+    out.stride = overflow + 16;
+    any = true;
+  }
+  (void)any;
+}
+
+std::vector<std::vector<int>> bruteForceNeighbours(const std::vector<Vec3>& x, int nQuery,
+                                                   double radius_m, const Domain& domain) {
+  std::vector<std::vector<int>> out(static_cast<std::size_t>(nQuery));
+  const double r2max = radius_m * radius_m;
+  for (int a = 0; a < nQuery; ++a) {
+    for (std::size_t b = 0; b < x.size(); ++b) {
+      if (static_cast<int>(b) == a) continue;
+      const Vec3 d = domain.minimumImage(x[b] - x[static_cast<std::size_t>(a)]);
+      if (d.squaredNorm() < r2max) out[static_cast<std::size_t>(a)].push_back(static_cast<int>(b));
+    }
+  }
+  return out;
+}
+
+}  // namespace sccmix::sim

@@ -1,0 +1,76 @@
+#include "sim/ParticleGenerator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace sccmix::sim {
+
+GeneratedParticles generateRandom(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi,
+                                  double regionVolume_m3, int count, std::uint64_t seed,
+                                  double min_distance_fraction, double margin_fraction) {
+  if (count <= 0) throw std::invalid_argument("particle count must be positive");
+  GeneratedParticles g;
+  g.volume_m3 = regionVolume_m3 / count;
+  g.spacing_m = std::cbrt(g.volume_m3);
+  const double dmin = min_distance_fraction * g.spacing_m;
+  const double margin = margin_fraction * g.spacing_m;
+  const Vec3 ext = hi - lo;
+  int dims[3];
+  for (int k = 0; k < 3; ++k) dims[k] = std::max(1, static_cast<int>(ext[k] / dmin) + 1);
+  std::vector<std::vector<int>> cells(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]));
+  auto cellOf = [&](const Vec3& p, int c[3]) {
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>((p[k] - lo[k]) / dmin), 0, dims[k] - 1);
+  };
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const double d2 = dmin * dmin;
+  long attempts = 0;
+  const long maxAttempts = 2000L * count;
+  g.x.reserve(static_cast<std::size_t>(count));
+  while (static_cast<int>(g.x.size()) < count) {
+    if (++attempts > maxAttempts) throw std::runtime_error("random particle generation did not converge");
+    const Vec3 p(lo[0] + U(rng) * ext[0], lo[1] + U(rng) * ext[1], lo[2] + U(rng) * ext[2]);
+    if (sdf(p) < margin) continue;
+    int c[3];
+    cellOf(p, c);
+    bool ok = true;
+    for (int dz = -1; dz <= 1 && ok; ++dz)
+      for (int dy = -1; dy <= 1 && ok; ++dy)
+        for (int dx = -1; dx <= 1 && ok; ++dx) {
+          const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= dims[0] || cy >= dims[1] || cz >= dims[2]) continue;
+          for (int q : cells[(static_cast<std::size_t>(cz) * static_cast<std::size_t>(dims[1]) + static_cast<std::size_t>(cy)) * static_cast<std::size_t>(dims[0]) + static_cast<std::size_t>(cx)])
+            if ((g.x[static_cast<std::size_t>(q)] - p).squaredNorm() < d2) {
+              ok = false;
+              break;
+            }
+        }
+    if (!ok) continue;
+    cells[(static_cast<std::size_t>(c[2]) * static_cast<std::size_t>(dims[1]) + static_cast<std::size_t>(c[1])) * static_cast<std::size_t>(dims[0]) + static_cast<std::size_t>(c[0])].push_back(static_cast<int>(g.x.size()));
+    g.x.push_back(p);
+  }
+  return g;
+}
+
+GeneratedParticles generateLattice(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi,
+                                   double regionVolume_m3, double spacing_m) {
+  GeneratedParticles g;
+  const Vec3 ext = hi - lo;
+  const long n0 = static_cast<long>(ext[0] / spacing_m + 1e-9);
+  const long n1 = static_cast<long>(ext[1] / spacing_m + 1e-9);
+  const long n2 = static_cast<long>(ext[2] / spacing_m + 1e-9);
+  for (long k = 0; k < n2; ++k)
+    for (long j = 0; j < n1; ++j)
+      for (long i = 0; i < n0; ++i) {
+        const Vec3 p = lo + spacing_m * Vec3(static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5, static_cast<double>(k) + 0.5);
+        if (sdf(p) > 0) g.x.push_back(p);
+      }
+  if (g.x.empty()) throw std::invalid_argument("lattice spacing too coarse for the region");
+  g.volume_m3 = regionVolume_m3 / static_cast<double>(g.x.size());
+  g.spacing_m = std::cbrt(g.volume_m3);
+  return g;
+}
+
+}  // namespace sccmix::sim

@@ -1,0 +1,57 @@
+// Fluid particle storage: a structure of arrays (one contiguous array per quantity).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/Types.h"
+
+namespace sccmix::sim {
+
+/// Fluid particles, structure of arrays. All particles carry the same volume
+/// (volume_m3); mass = density * volume. Every array has size(). The solver
+/// reorders the arrays by grid cell from time to time; `id` keeps the original
+/// index so that a particle can be followed.
+struct Particles {
+  std::vector<Vec3> x;            ///< position, m
+  std::vector<Vec3> v;            ///< velocity, m/s
+  std::vector<double> p;          ///< pressure, Pa
+  std::vector<double> eta;        ///< effective viscosity of the last step, Pa s
+  std::vector<std::uint8_t> surface;  ///< 1 when flagged free surface (P = 0) in the last step
+  std::vector<std::int32_t> tag;  ///< user tag (0 = continuum; e.g. aggregate classes)
+  std::vector<std::int32_t> id;   ///< original index
+  double volume_m3 = 0.0;         ///< volume of one particle
+
+  std::size_t size() const { return x.size(); }
+
+  void resize(std::size_t n) {
+    x.resize(n, Vec3::Zero());
+    v.resize(n, Vec3::Zero());
+    p.resize(n, 0.0);
+    eta.resize(n, 0.0);
+    surface.resize(n, 0);
+    tag.resize(n, 0);
+    id.resize(n, 0);
+  }
+
+  /// Applies a permutation: new[i] = old[order[i]].
+  void permute(const std::vector<int>& order) {
+    permuteOne(x, order);
+    permuteOne(v, order);
+    permuteOne(p, order);
+    permuteOne(eta, order);
+    permuteOne(surface, order);
+    permuteOne(tag, order);
+    permuteOne(id, order);
+  }
+
+ private:
+  template <class T>
+  static void permuteOne(std::vector<T>& a, const std::vector<int>& order) {
+    std::vector<T> b(a.size());
+    for (std::size_t i = 0; i < order.size(); ++i) b[i] = a[static_cast<std::size_t>(order[i])];
+    a.swap(b);
+  }
+};
+
+}  // namespace sccmix::sim

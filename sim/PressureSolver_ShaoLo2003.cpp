@@ -1,0 +1,115 @@
+#include "sim/PressureSolver_ShaoLo2003.h"
+
+#include <algorithm>
+
+namespace sccmix::sim {
+
+void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>& vStar,
+                                      std::vector<double>& p) {
+  const int n = d.nF;
+  const double V = d.volume_m3;
+  const double rho = d.density_kg_m3;
+  const double dt = d.dt_s;
+  diag_.resize(static_cast<std::size_t>(n));
+  rhs_.resize(static_cast<std::size_t>(n));
+  div_.resize(static_cast<std::size_t>(n));
+  dirichlet_.assign(d.surface.begin(), d.surface.end());
+  x_.resize(static_cast<std::size_t>(n));
+  bool anyDirichlet = false;
+  for (int a = 0; a < n; ++a) anyDirichlet = anyDirichlet || dirichlet_[static_cast<std::size_t>(a)];
+  if (!anyDirichlet && n > 0) dirichlet_[0] = 1;  // pure Neumann problem: pin one pressure
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    const Pair* pr = d.nl.begin(a);
+    const int nf = d.nl.countFluid[ia];
+    const int nall = d.nl.count[ia];
+    // divergence of v*: fluid neighbours, Bonet-Lok corrected (one-sided at walls)
+    Mat3 B = Mat3::Zero();
+    Vec3 c0 = Vec3::Zero();
+    const Vec3 va = vStar[ia];
+    for (int k = 0; k < nf; ++k) {
+      const Vec3 dv = vStar[static_cast<std::size_t>(pr[k].j)] - va;
+      const Vec3 g(pr[k].gx, pr[k].gy, pr[k].gz);
+      B += V * dv * g.transpose();
+      c0 += V * static_cast<double>(pr[k].W) * dv;
+    }
+    const Mat3 grad = Correction_BonetLok1999::gradient(d.corrFluid, a, B, c0);
+    div_[ia] = grad.trace();
+    double sum = 0;
+    for (int k = 0; k < nf; ++k) sum += -2.0 * V * static_cast<double>(pr[k].F);
+    // wall dummies: P_w = P_a + dP_aw (Neumann condition of the projection), a known
+    // term of the Laplacian: sum_w w_aw (P_w - P_a) = sum_w w_aw dP_aw
+    double wallTerm = 0;
+    for (int k = nf; k < nall; ++k) {
+      const double w = -2.0 * V * static_cast<double>(pr[k].F);
+      wallTerm += w * wallPressureJump(d, vStar[ia], pr[k]);
+    }
+    diag_[ia] = sum;
+    // density deviation: two-sided where the kernel support is complete (no free-surface
+    // neighbour), compression only near the surface, where S is deficient by nature
+    bool nearSurface = false;
+    for (int k = 0; k < nf && !nearSurface; ++k) nearSurface = d.surface[static_cast<std::size_t>(pr[k].j)] != 0;
+    double compression = d.corrAll.S[ia] / d.kernelSumRef - 1.0;
+    if (nearSurface) compression = std::max(compression, 0.0);
+    rhs_[ia] = -rho / dt * div_[ia] + wallTerm + settings.density_relaxation * rho * compression / (dt * dt);
+    if (dirichlet_[ia] || sum <= 0) {
+      dirichlet_[ia] = 1;
+      rhs_[ia] = 0;
+      x_[ia] = 0;
+    } else {
+      x_[ia] = p[ia];
+    }
+  }
+  // compact CSR of the off-diagonal entries between unknowns (Dirichlet columns dropped)
+  rowStart_.resize(static_cast<std::size_t>(n) + 1);
+  rowStart_[0] = 0;
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    int c = 0;
+    if (!dirichlet_[ia]) {
+      const Pair* pr = d.nl.begin(a);
+      for (int k = 0; k < d.nl.countFluid[ia]; ++k) c += dirichlet_[static_cast<std::size_t>(pr[k].j)] ? 0 : 1;
+    }
+    rowStart_[ia + 1] = rowStart_[ia] + c;
+  }
+  col_.resize(static_cast<std::size_t>(rowStart_[static_cast<std::size_t>(n)]));
+  w_.resize(col_.size());
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    if (dirichlet_[ia]) continue;
+    const Pair* pr = d.nl.begin(a);
+    std::size_t e = static_cast<std::size_t>(rowStart_[ia]);
+    for (int k = 0; k < d.nl.countFluid[ia]; ++k) {
+      if (dirichlet_[static_cast<std::size_t>(pr[k].j)]) continue;
+      col_[e] = pr[k].j;
+      w_[e] = static_cast<float>(-2.0 * V * static_cast<double>(pr[k].F));
+      ++e;
+    }
+  }
+  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      const std::size_t ia = static_cast<std::size_t>(a);
+      double s = diag_[ia] * x[ia];
+      const int e1 = rowStart_[ia + 1];
+      for (int e = rowStart_[ia]; e < e1; ++e)
+        s -= static_cast<double>(w_[static_cast<std::size_t>(e)]) * x[static_cast<std::size_t>(col_[static_cast<std::size_t>(e)])];
+      y[ia] = s;
+    }
+  };
+  auto precond = [&](const std::vector<double>& r, std::vector<double>& z) {
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      const std::size_t ia = static_cast<std::size_t>(a);
+      z[ia] = dirichlet_[ia] ? 0.0 : r[ia] / diag_[ia];
+    }
+  };
+  cg_.setTolerance(settings.tolerance);
+  cg_.setMaxIterations(settings.max_iterations);
+  cg_.solve(apply, precond, rhs_, x_);
+  p.assign(x_.begin(), x_.end());
+}
+
+}  // namespace sccmix::sim

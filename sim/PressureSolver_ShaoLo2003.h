@@ -1,0 +1,70 @@
+// Projection step of incompressible SPH: pressure Poisson equation [5.29] solved by
+// Jacobi-preconditioned conjugate gradients, warm-started from the last pressure.
+//
+// References:
+//   Cummins S.J., Rudman M. (1999) An SPH projection method. J. Comput. Phys. 152, 584-607.
+//   Shao S., Lo E.Y.M. (2003) Incompressible SPH method for simulating Newtonian and
+//   non-Newtonian flows with a free surface. Adv. Water Resour. 26, 787-800.
+//   Asai M., Aly A.M., Sonoda Y., Sakai Y. (2012) A stabilized incompressible SPH method by
+//   relaxing the density invariance condition. J. Appl. Math. 2012, 139583.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "sim/ConjugateGradient.h"
+#include "sim/StepData.h"
+
+namespace sccmix::sim {
+
+struct PressureSettings {
+  double tolerance = 1e-4;
+  int max_iterations = 500;
+  /// Relaxed density-invariance term (Asai et al. 2012): two-sided in the bulk,
+  /// compression only next to the free surface.
+  double density_relaxation = 0.02;
+};
+
+/// Solves
+///   lap P_a = rho/dt div v*_a - alpha rho (S_a/S_ref - 1) / dt^2                    [5.29]
+/// (the density term, Asai et al. 2012, only for compression next to the free surface)
+/// with the Laplacian of Cummins & Rudman / Shao & Lo over fluid neighbours,
+///   lap P_a = sum_b 2 V_b (P_a - P_b) (r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2),
+/// (symmetric, so CG applies), div v* from the Bonet-Lok corrected gradient over fluid
+/// neighbours, P = 0 on the free surface (Dirichlet), and at walls the Neumann condition
+/// dP/dn = (rho/dt)(v* - v_wall) . n through the wall dummies' pressures
+/// P_w = P_a + dP_aw (wallPressureJump), which enter the right-hand side only. The
+/// corrector [5.26] is done by the Solver with the same wall pressures and the
+/// Bonet-Lok gradient over fluid and wall neighbours.
+/// Pressure jump to a wall dummy w seen from fluid particle a (dynamic Neumann condition
+/// of the projection, cf. Adami, Hu & Adams 2012 for the hydrostatic part):
+///   P_w = P_a + dP_aw,  dP_aw = -(rho/dt) ((v*_a - v_w) . n_w) ((x_a - x_w) . n_w),
+/// so that dP/dn = (rho/dt)(v* - v_w) . n and the corrected velocity has no normal
+/// component relative to the wall. For a resting column dP_aw = rho g depth_w.
+inline double wallPressureJump(const StepData& d, const Vec3& vStarA, const Pair& pr) {
+  const std::size_t w = static_cast<std::size_t>(pr.j - d.nF);
+  const Vec3& n = d.dummies.n[w];
+  const double dn = -(static_cast<double>(pr.rx) * n[0] + static_cast<double>(pr.ry) * n[1] + static_cast<double>(pr.rz) * n[2]);
+  return -(d.density_kg_m3 / d.dt_s) * (vStarA - d.dummies.v[w]).dot(n) * dn;
+}
+
+class PressureSolver_ShaoLo2003 {
+ public:
+  /// p: in = warm start, out = solution.
+  void solve(const StepData& d, const std::vector<Vec3>& vStar, std::vector<double>& p);
+  Eigen::ComputationInfo info() const { return cg_.info(); }
+  int iterations() const { return cg_.iterations(); }
+  double error() const { return cg_.error(); }
+  /// Velocity divergence of the last solve, 1/s.
+  const std::vector<double>& divergence() const { return div_; }
+  PressureSettings settings;
+
+ private:
+  ConjugateGradient cg_;
+  std::vector<float> w_;
+  std::vector<int> col_, rowStart_;
+  std::vector<double> diag_, rhs_, div_, x_;
+  std::vector<std::uint8_t> dirichlet_;
+};
+
+}  // namespace sccmix::sim

@@ -1,0 +1,34 @@
+#include "sim/Shifting_Lind2012.h"
+
+#include <algorithm>
+
+namespace sccmix::sim {
+
+void Shifting_Lind2012::compute(const StepData& d, double h_m, const std::vector<Vec3>& v,
+                                std::vector<Vec3>& dr) const {
+  const int n = d.nF;
+  dr.resize(static_cast<std::size_t>(n));
+  const double V = d.volume_m3;
+  const double maxShift = maxFrac_ * d.spacing_m;
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    const Pair* p = d.nl.begin(a);
+    Vec3 gC = Vec3::Zero();
+    for (int k = 0; k < d.nl.count[ia]; ++k) gC += V * Vec3(p[k].gx, p[k].gy, p[k].gz);
+    const double D = A_ * h_m * v[ia].norm() * d.dt_s;
+    Vec3 s = -D * gC;
+    if (d.surface[ia]) {
+      const double gn = gC.norm();
+      if (gn > 0) {
+        const Vec3 nrm = -gC / gn;
+        s -= s.dot(nrm) * nrm;
+      }
+    }
+    const double sn = s.norm();
+    if (sn > maxShift) s *= maxShift / sn;
+    dr[ia] = s;
+  }
+}
+
+}  // namespace sccmix::sim

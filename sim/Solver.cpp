@@ -1,0 +1,268 @@
+#include "sim/Solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "sim/Correction_BonetLok1999.h"
+#include "sim/FreeSurface_LeeEtAl2008.h"
+#include "sim/Methods.h"
+#include "sim/Shifting_Lind2012.h"
+
+namespace sccmix::sim {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+}  // namespace
+
+double latticeKernelSum(const Kernel_CubicSpline& kernel, double spacing_m) {
+  const int R = static_cast<int>(std::ceil(kernel.support() / spacing_m)) + 1;
+  const double V = spacing_m * spacing_m * spacing_m;
+  double S = 0;
+  for (int i = -R; i <= R; ++i)
+    for (int j = -R; j <= R; ++j)
+      for (int k = -R; k <= R; ++k) S += V * kernel.W(spacing_m * std::sqrt(static_cast<double>(i * i + j * j + k * k)));
+  return S;
+}
+
+Solver::Solver(const SolverParams& params, Particles fluid, std::vector<std::unique_ptr<Wall>> walls,
+               double startTime_s)
+    : params_(params),
+      P_(std::move(fluid)),
+      walls_(std::move(walls)),
+      kernel_(params.h_over_spacing * params.spacing_m),
+      rheology_(params.plastic_viscosity_pa_s, params.yield_stress_pa, params.papanastasiou_m_s,
+                params.eta_max_pa_s),
+      viscosity_(makeViscositySolver(params.viscosity)),
+      time_(startTime_s) {
+  if (params.shifting != "lind2012" && params.shifting != "none")
+    throw std::invalid_argument("unknown shifting method '" + params.shifting + "'");
+  if (P_.volume_m3 <= 0) throw std::invalid_argument("particle volume must be positive");
+  for (auto& w : walls_) wallPtrs_.push_back(w.get());
+  viscosity_->settings = params.viscous;
+  pressure_.settings = params.pressure;
+  d_.volume_m3 = P_.volume_m3;
+  d_.density_kg_m3 = params.density_kg_m3;
+  d_.spacing_m = params.spacing_m;
+  d_.gravity = params.gravity_m_s2;
+  d_.walls = &wallPtrs_;
+  d_.kernelSumRef = latticeKernelSum(kernel_, std::cbrt(P_.volume_m3));
+  for (std::size_t i = 0; i < P_.size(); ++i) P_.eta[i] = params.plastic_viscosity_pa_s;
+  for (auto& w : walls_) w->advance(time_);
+  dt_ = computeDt();
+}
+
+Solver::~Solver() = default;
+
+double Solver::maxSpeed_m_s() const {
+  double vmax = 0;
+  for (const Vec3& v : P_.v) vmax = std::max(vmax, v.squaredNorm());
+  return std::sqrt(vmax);
+}
+
+double Solver::computeDt() const {
+  double vmax = maxSpeed_m_s();
+  for (const auto& w : walls_) vmax = std::max(vmax, w->velocity().norm());
+  const double r0 = params_.spacing_m;
+  double dt = params_.dt_max_s;
+  if (vmax > 0) dt = std::min(dt, params_.a1 * r0 / vmax);
+  if (params_.a2 > 0)
+    dt = std::min(dt, params_.a2 * r0 * r0 * params_.density_kg_m3 / params_.plastic_viscosity_pa_s);
+  const double g = params_.gravity_m_s2.norm();
+  if (g > 0 && params_.a3 > 0) dt = std::min(dt, params_.a3 * std::sqrt(kernel_.h() / g));
+  return dt;
+}
+
+void Solver::reorder() {
+  const std::size_t n = P_.size();
+  if (n == 0) return;
+  Vec3 lo = P_.x[0], hi = P_.x[0];
+  for (const Vec3& x : P_.x) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const double c = kernel_.support();
+  const long nx = static_cast<long>((hi.x() - lo.x()) / c) + 1;
+  const long ny = static_cast<long>((hi.y() - lo.y()) / c) + 1;
+  std::vector<long> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 q = (P_.x[i] - lo) / c;
+    key[i] = (static_cast<long>(q.z()) * ny + static_cast<long>(q.y())) * nx + static_cast<long>(q.x());
+  }
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)]; });
+  P_.permute(order);
+}
+
+void Solver::step() {
+  const auto t0 = Clock::now();
+  if (params_.reorder_every > 0 && stats_.steps % params_.reorder_every == 0) reorder();
+  const int n = static_cast<int>(P_.size());
+  const double V = P_.volume_m3;
+  const double rho = params_.density_kg_m3;
+  const double dt = dt_;
+  const double r0 = params_.spacing_m;
+  d_.dt_s = dt;
+  d_.nF = n;
+
+  // --- walls and neighbours
+  for (auto& w : walls_) w->advance(time_);
+  d_.dummies.clear();
+  for (std::size_t i = 0; i < walls_.size(); ++i)
+    walls_[i]->appendDummies(P_.x, kernel_.support(), static_cast<int>(i), d_.dummies);
+  d_.xAll.resize(static_cast<std::size_t>(n) + d_.dummies.x.size());
+  std::copy(P_.x.begin(), P_.x.end(), d_.xAll.begin());
+  std::copy(d_.dummies.x.begin(), d_.dummies.x.end(), d_.xAll.begin() + n);
+  d_.nAll = static_cast<int>(d_.xAll.size());
+  grid_.build(d_.xAll, kernel_.support(), params_.domain);
+  grid_.findNeighbours(d_.xAll, n, n, kernel_, d_.nl);
+  const auto t1 = Clock::now();
+
+  // --- corrections, free surface, wall contact
+  const double w0 = kernel_.W(0.0);
+  Correction_BonetLok1999::compute(d_.nl, n, V, w0, false, d_.corrAll);
+  Correction_BonetLok1999::compute(d_.nl, n, V, w0, true, d_.corrFluid);
+  FreeSurface_LeeEtAl2008(params_.surface_threshold).detect(d_);
+  d_.contact.assign(static_cast<std::size_t>(n), StepData::ContactInfo{});
+  const double contactDist = params_.contact_fraction * r0;
+  std::vector<double>& eta = P_.eta;
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    StepData::ContactInfo& c = d_.contact[ia];
+    int q = 0;
+    for (std::size_t w = 0; w < walls_.size() && q < 2; ++w) {
+      const double sd = walls_[w]->signedDistance(P_.x[ia]);
+      if (sd < contactDist) {
+        c.wall[q] = static_cast<int>(w);
+        c.n[q] = walls_[w]->normal(P_.x[ia]);
+        ++q;
+      }
+    }
+    // velocity gradient (fluid neighbours, corrected) -> shear rate -> eta_eff [5.12-5.15]
+    const Pair* p = d_.nl.begin(a);
+    Mat3 B = Mat3::Zero();
+    Vec3 c0 = Vec3::Zero();
+    for (int k = 0; k < d_.nl.countFluid[ia]; ++k) {
+      const Vec3 dv = P_.v[static_cast<std::size_t>(p[k].j)] - P_.v[ia];
+      B += V * dv * Vec3(p[k].gx, p[k].gy, p[k].gz).transpose();
+      c0 += V * static_cast<double>(p[k].W) * dv;
+    }
+    const Mat3 G = Correction_BonetLok1999::gradient(d_.corrFluid, a, B, c0);
+    const Mat3 D = 0.5 * (G + G.transpose());
+    const double gdot = std::sqrt(2.0 * D.squaredNorm());
+    eta[ia] = rheology_.effectiveViscosity(gdot);
+  }
+  std::size_t nsurf = 0;
+  double sSum = 0;
+  std::size_t sCount = 0;
+  for (int a = 0; a < n; ++a) {
+    P_.surface[static_cast<std::size_t>(a)] = d_.surface[static_cast<std::size_t>(a)];
+    if (d_.surface[static_cast<std::size_t>(a)]) {
+      ++nsurf;
+    } else {
+      sSum += d_.corrAll.S[static_cast<std::size_t>(a)];
+      ++sCount;
+    }
+  }
+  meanInteriorS_ = sCount ? sSum / static_cast<double>(sCount) : 0.0;
+  const auto t2 = Clock::now();
+
+  // --- predictor [5.23] (implicit viscosity)
+  viscosity_->predict(d_, eta, P_.v, vStar_);
+  const auto t3 = Clock::now();
+
+  // --- pressure Poisson equation [5.29]
+  pressure_.solve(d_, vStar_, P_.p);
+  const auto t4 = Clock::now();
+
+  // --- corrector [5.26]: v = v* - dt grad P / rho (corrected gradient, walls with P_w = P_a + dP_aw)
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    const Pair* p = d_.nl.begin(a);
+    Vec3 A1 = Vec3::Zero();
+    double A0 = 0;
+    const double pa = P_.p[ia];
+    const int nf = d_.nl.countFluid[ia];
+    for (int k = 0; k < d_.nl.count[ia]; ++k) {
+      const double dp = k < nf ? P_.p[static_cast<std::size_t>(p[k].j)] - pa
+                               : wallPressureJump(d_, vStar_[ia], p[k]);
+      A1 += V * dp * Vec3(p[k].gx, p[k].gy, p[k].gz);
+      A0 += V * dp * static_cast<double>(p[k].W);
+    }
+    const Vec3 gradP = Correction_BonetLok1999::gradient(d_.corrAll, a, A1, A0);
+    Vec3 v = vStar_[ia] - dt / rho * gradP;
+    // free-surface particles touching a wall get no PPE support: no inward normal velocity
+    if (d_.surface[ia]) {
+      const StepData::ContactInfo& c = d_.contact[ia];
+      for (int q = 0; q < 2; ++q) {
+        if (c.wall[q] < 0) continue;
+        const Vec3 vw = walls_[static_cast<std::size_t>(c.wall[q])]->velocity();
+        const double vn = (v - vw).dot(c.n[q]);
+        if (vn < 0) v -= vn * c.n[q];
+      }
+    }
+    P_.v[ia] = v;
+  }
+
+  // --- shifting and position update [5.30]
+  if (params_.shifting == "lind2012") {
+    Shifting_Lind2012(params_.shifting_coefficient, params_.shifting_max_fraction)
+        .compute(d_, kernel_.h(), P_.v, dr_);
+  } else {
+    dr_.assign(static_cast<std::size_t>(n), Vec3::Zero());
+  }
+  const double clampDist = params_.clamp_fraction * r0;
+  long clamps = 0;
+  const double tNext = time_ + dt;
+  for (auto& w : walls_) w->advance(tNext);
+#pragma omp parallel for schedule(static) reduction(+ : clamps)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    Vec3 x = P_.x[ia] + dt * P_.v[ia] + dr_[ia];
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      const double sd = walls_[w]->signedDistance(x);
+      if (sd < clampDist) {
+        const Vec3 nw = walls_[w]->normal(x);
+        x += (clampDist - sd) * nw;
+        const double vn = (P_.v[ia] - walls_[w]->velocity()).dot(nw);
+        if (vn < 0) P_.v[ia] -= vn * nw;
+        ++clamps;
+      }
+    }
+    params_.domain.wrap(x);
+    P_.x[ia] = x;
+  }
+  time_ = tNext;
+  ++stats_.steps;
+  dt_ = computeDt();
+  const auto t5 = Clock::now();
+
+  stats_.neighbour_s += seconds(t0, t1);
+  stats_.correction_s += seconds(t1, t2);
+  stats_.viscosity_s += seconds(t2, t3);
+  stats_.pressure_s += seconds(t3, t4);
+  stats_.rest_s += seconds(t4, t5);
+  stats_.total_s += seconds(t0, t5);
+  stats_.pressure_iterations += pressure_.iterations();
+  stats_.viscosity_iterations += viscosity_->iterations();
+  stats_.last_pressure_iterations = pressure_.iterations();
+  stats_.last_viscosity_iterations = viscosity_->iterations();
+  stats_.last_pressure_error = pressure_.error();
+  stats_.last_viscosity_error = viscosity_->error();
+  if (pressure_.info() != Eigen::Success) ++stats_.pressure_nonconverged;
+  if (viscosity_->info() != Eigen::Success) ++stats_.viscosity_nonconverged;
+  stats_.clamps += clamps;
+  stats_.wall_dummies = d_.dummies.x.size();
+  stats_.mean_neighbours = n ? static_cast<double>(d_.nl.totalPairs()) / n : 0.0;
+  stats_.surface_particles = nsurf;
+}
+
+}  // namespace sccmix::sim

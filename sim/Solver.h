@@ -1,0 +1,115 @@
+// The projection ISPH time stepper (thesis Ch. 5): predictor with implicit Bingham
+// viscosity [5.23-5.24], pressure Poisson equation [5.29], corrector [5.26, 5.30],
+// adaptive time step [5.31], free surface, walls, shifting.
+//
+// References:
+//   Chorin A.J. (1968) Numerical solution of the Navier-Stokes equations. Math. Comp. 22, 745-762.
+//   Cummins S.J., Rudman M. (1999) J. Comput. Phys. 152, 584-607.
+//   Shao S., Lo E.Y.M. (2003) Adv. Water Resour. 26, 787-800.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/Kernel_CubicSpline.h"
+#include "sim/NeighbourGrid.h"
+#include "sim/Particles.h"
+#include "sim/PressureSolver_ShaoLo2003.h"
+#include "sim/Rheology_Papanastasiou1987.h"
+#include "sim/StepData.h"
+#include "sim/ViscositySolver.h"
+#include "sim/Walls.h"
+
+namespace sccmix::sim {
+
+struct SolverParams {
+  double density_kg_m3 = 2454.0;
+  double plastic_viscosity_pa_s = 9.69;
+  double yield_stress_pa = 0.0;
+  double papanastasiou_m_s = 1e5;      ///< m of [5.1]
+  double eta_max_pa_s = 1e4;           ///< cap of eta_eff (implicit solve conditioning)
+  double spacing_m = 0.006;            ///< r0 (particle spacing, cube root of the volume)
+  double h_over_spacing = 1.3;         ///< h / r0; support 2h
+  Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);
+  // Time step [5.31]: dt = min(a1 r0 / v_max, a2 r0^2 rho / eta, a3 sqrt(h/|g|), dt_max)
+  double a1 = 0.2;
+  double a2 = 0.0;                     ///< 0: no viscous limit (the viscous solve is implicit)
+  double a3 = 0.25;                    ///< body-force limit (Monaghan 1992), not in the thesis
+  double dt_max_s = 5e-3;
+  std::string viscosity = "implicit";  ///< see Methods.h
+  std::string shifting = "lind2012";   ///< "lind2012" or "none"
+  double shifting_coefficient = 2.0;
+  double shifting_max_fraction = 0.1;  ///< |dr| <= fraction * r0 per step
+  double surface_threshold = 0.8;      ///< S_a < threshold * S_ref -> free surface
+  double contact_fraction = 1.0;       ///< wall contact (friction) within this * r0
+  double clamp_fraction = 0.25;        ///< safeguard: no particle closer than this * r0 to a wall
+  int reorder_every = 20;              ///< steps between reorderings of the particles by cell
+  PressureSettings pressure;
+  ViscositySettings viscous;
+  Domain domain;
+};
+
+/// Accumulated cost and solver behaviour, for benchmarks and reports.
+struct SolverStats {
+  long steps = 0;
+  double neighbour_s = 0, correction_s = 0, viscosity_s = 0, pressure_s = 0, rest_s = 0, total_s = 0;
+  long pressure_iterations = 0, viscosity_iterations = 0;
+  long pressure_nonconverged = 0, viscosity_nonconverged = 0;
+  int last_pressure_iterations = 0, last_viscosity_iterations = 0;
+  double last_pressure_error = 0, last_viscosity_error = 0;
+  long clamps = 0;                ///< wall safeguard activations (particle-steps)
+  std::size_t wall_dummies = 0;   ///< dummy particles of the last step
+  double mean_neighbours = 0;     ///< of the last step
+  std::size_t surface_particles = 0;
+};
+
+class Solver {
+ public:
+  Solver(const SolverParams& params, Particles fluid, std::vector<std::unique_ptr<Wall>> walls,
+         double startTime_s = 0.0);
+  ~Solver();
+
+  /// Advances one time step.
+  void step();
+
+  double time_s() const { return time_; }
+  double dt_s() const { return dt_; }
+  const Particles& particles() const { return P_; }
+  Particles& particles() { return P_; }
+  const SolverStats& stats() const { return stats_; }
+  const SolverParams& params() const { return params_; }
+  const StepData& stepData() const { return d_; }
+  const Kernel_CubicSpline& kernel() const { return kernel_; }
+  Wall& wall(std::size_t i) { return *walls_[i]; }
+  std::size_t wallCount() const { return walls_.size(); }
+  double maxSpeed_m_s() const;
+  /// Mean kernel sum over the fluid particles not on the free surface, last step.
+  double meanInteriorKernelSum() const { return meanInteriorS_; }
+  /// Reference kernel sum S_ref of a full lattice neighbourhood.
+  double kernelSumRef() const { return d_.kernelSumRef; }
+
+ private:
+  void reorder();
+  double computeDt() const;
+
+  SolverParams params_;
+  Particles P_;
+  std::vector<std::unique_ptr<Wall>> walls_;
+  std::vector<const Wall*> wallPtrs_;
+  Kernel_CubicSpline kernel_;
+  Rheology_Papanastasiou1987 rheology_;
+  std::unique_ptr<ViscositySolver> viscosity_;
+  PressureSolver_ShaoLo2003 pressure_;
+  NeighbourGrid grid_;
+  StepData d_;
+  SolverStats stats_;
+  double time_ = 0.0, dt_ = 0.0;
+  double meanInteriorS_ = 0.0;
+  std::vector<Vec3> vStar_, dr_;
+};
+
+/// Kernel sum of a full simple-cubic lattice neighbourhood (self included).
+double latticeKernelSum(const Kernel_CubicSpline& kernel, double spacing_m);
+
+}  // namespace sccmix::sim

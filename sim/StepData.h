@@ -1,0 +1,39 @@
+// Per-step data shared by the operators of one time step: neighbour lists, corrections,
+// wall dummies. Built once per step by the Solver and reused by every operator.
+#pragma once
+
+#include <vector>
+
+#include "sim/Correction_BonetLok1999.h"
+#include "sim/NeighbourGrid.h"
+#include "sim/Types.h"
+#include "sim/Walls.h"
+
+namespace sccmix::sim {
+
+struct StepData {
+  int nF = 0;                 ///< number of fluid particles (indices [0, nF) of xAll)
+  int nAll = 0;               ///< fluid + wall dummies
+  double volume_m3 = 0;       ///< particle volume (fluid and dummies)
+  double density_kg_m3 = 0;
+  double dt_s = 0;
+  double spacing_m = 0;
+  double kernelSumRef = 1.0;  ///< S of a full lattice neighbourhood (reference kernel sum)
+  Vec3 gravity = Vec3(0, 0, -9.81);
+  std::vector<Vec3> xAll;     ///< positions: fluid, then dummies
+  std::vector<Vec3> vAll;     ///< velocities: fluid (current), then dummies (wall velocity)
+  WallDummies dummies;
+  const std::vector<const Wall*>* walls = nullptr;
+  NeighbourLists nl;
+  CorrectionSet corrAll;      ///< Bonet-Lok over fluid and wall neighbours
+  CorrectionSet corrFluid;    ///< Bonet-Lok over fluid neighbours only (pressure gradient)
+  std::vector<std::uint8_t> surface;  ///< free-surface flag (Dirichlet P = 0)
+  /// Contact of fluid particle a with a wall: up to two walls per particle.
+  struct ContactInfo {
+    int wall[2] = {-1, -1};
+    Vec3 n[2];
+  };
+  std::vector<ContactInfo> contact;
+};
+
+}  // namespace sccmix::sim

@@ -1,0 +1,45 @@
+// Shared wall and friction terms of the Morris (1997) viscous operator (internal).
+#pragma once
+
+#include <cmath>
+
+#include "sim/StepData.h"
+
+namespace sccmix::sim::detail {
+
+/// Diagonal block and right-hand side contributions of walls and friction for particle a:
+/// D += sum_w k_aw M_w + sum_c cf P_t;  rhs += sum_w k_aw M_w v_w + sum_c cf P_t v_wall.
+inline void wallTerms(const StepData& d, int a, double etaA, double frictionScale, Mat3& D,
+                      Vec3& rhs) {
+  const Pair* p = d.nl.begin(a);
+  const int nf = d.nl.countFluid[static_cast<std::size_t>(a)];
+  const int n = d.nl.count[static_cast<std::size_t>(a)];
+  const double V = d.volume_m3;
+  const auto& walls = *d.walls;
+  for (int k = nf; k < n; ++k) {
+    const std::size_t w = static_cast<std::size_t>(p[k].j - d.nF);
+    const double kaw = V * 2.0 * etaA * (-static_cast<double>(p[k].F));
+    const double beta = walls[static_cast<std::size_t>(d.dummies.wall[w])]->contact().no_slip_fraction;
+    const Vec3& nw = d.dummies.n[w];
+    const Mat3 M = beta * Mat3::Identity() + (1.0 - beta) * nw * nw.transpose();
+    D += kaw * M;
+    rhs += kaw * (M * d.dummies.v[w]);
+  }
+  const StepData::ContactInfo& c = d.contact[static_cast<std::size_t>(a)];
+  for (int q = 0; q < 2; ++q) {
+    if (c.wall[q] < 0) continue;
+    const Wall* wall = walls[static_cast<std::size_t>(c.wall[q])];
+    const double cf = wall->contact().friction_n_s_m * frictionScale / V;
+    if (cf <= 0) continue;
+    const Mat3 Pt = Mat3::Identity() - c.n[q] * c.n[q].transpose();
+    D += cf * Pt;
+    rhs += cf * (Pt * wall->velocity());
+  }
+}
+
+inline double frictionScale(const StepData& d, double refSpacing) {
+  const double s = d.spacing_m / refSpacing;
+  return s * s;
+}
+
+}  // namespace sccmix::sim::detail

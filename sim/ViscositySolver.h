@@ -1,0 +1,36 @@
+// Interface of the viscous (predictor) step [5.23]: v* = v_n + (g + div tau / rho) dt.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sim/StepData.h"
+
+namespace sccmix::sim {
+
+struct ViscositySettings {
+  double tolerance = 1e-4;
+  int max_iterations = 300;
+  double friction_reference_spacing_m = 0.006152;  ///< r0 at which friction_n_s_m applies
+};
+
+class ViscositySolver {
+ public:
+  virtual ~ViscositySolver() = default;
+  virtual std::string name() const = 0;
+  /// eta: effective viscosity per fluid particle. vIn = v_n, vOut = v*.
+  virtual void predict(const StepData& d, const std::vector<double>& eta,
+                       const std::vector<Vec3>& vIn, std::vector<Vec3>& vOut) = 0;
+  Eigen::ComputationInfo info() const { return info_; }
+  int iterations() const { return iterations_; }
+  double error() const { return error_; }
+  ViscositySettings settings;
+
+ protected:
+  Eigen::ComputationInfo info_ = Eigen::Success;
+  int iterations_ = 0;
+  double error_ = 0;
+};
+
+}  // namespace sccmix::sim

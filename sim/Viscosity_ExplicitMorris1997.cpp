@@ -1,0 +1,62 @@
+#include "sim/Viscosity_ExplicitMorris1997.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/ViscosityCommon.h"
+
+namespace sccmix::sim {
+
+void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<double>& eta,
+                                           const std::vector<Vec3>& vIn, std::vector<Vec3>& vOut) {
+  const int n = d.nF;
+  const double V = d.volume_m3;
+  const double rho = d.density_kg_m3;
+  const double fs = detail::frictionScale(d, settings.friction_reference_spacing_m);
+  // Gershgorin bound of the operator -> sub-step count
+  double maxDiag = 0;
+#pragma omp parallel for schedule(static) reduction(max : maxDiag)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    const Pair* p = d.nl.begin(a);
+    double s = 0;
+    for (int k = 0; k < d.nl.count[ia]; ++k) {
+      const double eb = k < d.nl.countFluid[ia] ? eta[static_cast<std::size_t>(p[k].j)] : eta[ia];
+      s += V * (eta[ia] + eb) * (-static_cast<double>(p[k].F));
+    }
+    Mat3 D = Mat3::Zero();
+    Vec3 r = Vec3::Zero();
+    detail::wallTerms(d, a, 0.0, fs, D, r);  // friction only (eta 0 removes wall viscosity)
+    s = 2 * s + D.norm();
+    maxDiag = std::max(maxDiag, s);
+  }
+  const double dtStable = maxDiag > 0 ? 0.5 * rho / maxDiag : d.dt_s;
+  const int nsub = std::max(1, static_cast<int>(std::ceil(d.dt_s / dtStable)));
+  const double h = d.dt_s / nsub;
+  v_ = vIn;
+  acc_.resize(static_cast<std::size_t>(n));
+  for (int s = 0; s < nsub; ++s) {
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      const std::size_t ia = static_cast<std::size_t>(a);
+      const Pair* p = d.nl.begin(a);
+      Vec3 f = Vec3::Zero();
+      for (int k = 0; k < d.nl.countFluid[ia]; ++k) {
+        const std::size_t b = static_cast<std::size_t>(p[k].j);
+        f += V * (eta[ia] + eta[b]) * (-static_cast<double>(p[k].F)) * (v_[b] - v_[ia]);
+      }
+      Mat3 D = Mat3::Zero();
+      Vec3 r = Vec3::Zero();
+      detail::wallTerms(d, a, eta[ia], fs, D, r);
+      f += r - D * v_[ia];
+      acc_[ia] = f / rho + d.gravity;
+    }
+    for (int a = 0; a < n; ++a) v_[static_cast<std::size_t>(a)] += h * acc_[static_cast<std::size_t>(a)];
+  }
+  vOut = v_;
+  iterations_ = nsub;
+  info_ = Eigen::Success;
+  error_ = 0;
+}
+
+}  // namespace sccmix::sim

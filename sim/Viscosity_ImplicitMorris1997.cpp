@@ -1,0 +1,97 @@
+#include "sim/Viscosity_ImplicitMorris1997.h"
+
+#include <Eigen/LU>
+
+#include "sim/ViscosityCommon.h"
+
+namespace sccmix::sim {
+
+void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<double>& eta,
+                                           const std::vector<Vec3>& vIn, std::vector<Vec3>& vOut) {
+  const int n = d.nF;
+  const double V = d.volume_m3;
+  const double rhoDt = d.density_kg_m3 / d.dt_s;
+  const double fs = detail::frictionScale(d, settings.friction_reference_spacing_m);
+  rowStart_.resize(static_cast<std::size_t>(n) + 1);
+  rowStart_[0] = 0;
+  for (int a = 0; a < n; ++a)
+    rowStart_[static_cast<std::size_t>(a) + 1] = rowStart_[static_cast<std::size_t>(a)] + d.nl.countFluid[static_cast<std::size_t>(a)];
+  k_.resize(static_cast<std::size_t>(rowStart_[static_cast<std::size_t>(n)]));
+  col_.resize(k_.size());
+  D_.resize(static_cast<std::size_t>(n));
+  Dinv_.resize(static_cast<std::size_t>(n));
+  rhs_.resize(3 * static_cast<std::size_t>(n));
+  x_.resize(3 * static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    const Pair* p = d.nl.begin(a);
+    float* ka = k_.data() + rowStart_[ia];
+    int* ca = col_.data() + rowStart_[ia];
+    const int nf = d.nl.countFluid[ia];
+    Mat3 D = rhoDt * Mat3::Identity();
+    Vec3 rhs = rhoDt * vIn[ia] + d.density_kg_m3 * d.gravity;
+    double sum = 0;
+    for (int k = 0; k < nf; ++k) {
+      const double kab = V * (eta[ia] + eta[static_cast<std::size_t>(p[k].j)]) * (-static_cast<double>(p[k].F));
+      ka[k] = static_cast<float>(kab);
+      ca[k] = p[k].j;
+      sum += kab;
+    }
+    D.diagonal().array() += sum;
+    detail::wallTerms(d, a, eta[ia], fs, D, rhs);
+    D_[ia] = D;
+    Dinv_[ia] = D.inverse();
+    for (int c = 0; c < 3; ++c) {
+      rhs_[3 * ia + static_cast<std::size_t>(c)] = rhs[c];
+      // warm start: v_n + g dt
+      x_[3 * ia + static_cast<std::size_t>(c)] = vIn[ia][c] + d.gravity[c] * d.dt_s;
+    }
+  }
+  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      const std::size_t ia = static_cast<std::size_t>(a);
+      const float* ka = k_.data() + rowStart_[ia];
+      const int* ca = col_.data() + rowStart_[ia];
+      const int nf = rowStart_[ia + 1] - rowStart_[ia];
+      const Vec3 xa(x[3 * ia], x[3 * ia + 1], x[3 * ia + 2]);
+      Vec3 s = D_[ia] * xa;
+      double s0 = 0, s1 = 0, s2 = 0;
+      for (int k = 0; k < nf; ++k) {
+        const std::size_t jb = 3 * static_cast<std::size_t>(ca[k]);
+        const double kab = ka[k];
+        s0 += kab * x[jb];
+        s1 += kab * x[jb + 1];
+        s2 += kab * x[jb + 2];
+      }
+      y[3 * ia] = s[0] - s0;
+      y[3 * ia + 1] = s[1] - s1;
+      y[3 * ia + 2] = s[2] - s2;
+    }
+  };
+  auto precond = [&](const std::vector<double>& r, std::vector<double>& z) {
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      const std::size_t ia = static_cast<std::size_t>(a);
+      const Vec3 ra(r[3 * ia], r[3 * ia + 1], r[3 * ia + 2]);
+      const Vec3 za = Dinv_[ia] * ra;
+      z[3 * ia] = za[0];
+      z[3 * ia + 1] = za[1];
+      z[3 * ia + 2] = za[2];
+    }
+  };
+  cg_.setTolerance(settings.tolerance);
+  cg_.setMaxIterations(settings.max_iterations);
+  cg_.solve(apply, precond, rhs_, x_);
+  info_ = cg_.info();
+  iterations_ = cg_.iterations();
+  error_ = cg_.error();
+  vOut.resize(static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    vOut[ia] = Vec3(x_[3 * ia], x_[3 * ia + 1], x_[3 * ia + 2]);
+  }
+}
+
+}  // namespace sccmix::sim

@@ -1,0 +1,47 @@
+// Implicit viscous predictor with a per-particle (effective) viscosity, solved by
+// block-Jacobi preconditioned CG on the velocity, in the spirit of Weiler et al. (2018)
+// but with the Morris et al. (1997) Laplacian.
+//
+// References:
+//   Morris J.P., Fox P.J., Zhu Y. (1997) Modeling low Reynolds number incompressible flows
+//   using SPH. J. Comput. Phys. 136, 214-226.
+//   Weiler M., Koschier D., Brand M., Bender J. (2018) A physically consistent implicit
+//   viscosity solver for SPH fluids. Computer Graphics Forum 37(2), 145-155.
+//   Shao S., Lo E.Y.M. (2003) Adv. Water Resour. 26, 787-800 (Bingham ISPH).
+#pragma once
+
+#include <vector>
+
+#include "sim/ConjugateGradient.h"
+#include "sim/ViscositySolver.h"
+
+namespace sccmix::sim {
+
+/// Backward-Euler predictor [5.23] with the viscous term of the Bingham fluid [5.3]:
+///
+///   rho/dt (v*_a - v_a) = sum_b k_ab (v*_b - v*_a) + walls + friction + rho g,
+///   k_ab = V_b (eta_a + eta_b) (-(r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2))     (Morris 1997)
+///
+/// eta = eta_eff of [5.12] from v_n (lagged, i.e. semi-implicit in the rheology).
+/// Wall dummies carry the wall velocity; their coupling is k_aw [beta I + (1 - beta) n n^T]
+/// (beta = no-slip fraction: 1 no slip, 0 free slip, the normal part always). Slip with
+/// friction adds, for fluid particles within r0 of a wall, the force
+/// F = -c (r0 / r0_ref)^2 (I - n n^T)(v - v_wall) implicitly (c in N s/m, the thesis's
+/// dynamic friction coefficient defined at the thesis's particle size r0_ref).
+/// The 3n x 3n system is symmetric positive definite; unconditionally stable for any
+/// eta_eff, so the Papanastasiou limit eta + m tau_y is admissible.
+class Viscosity_ImplicitMorris1997 : public ViscositySolver {
+ public:
+  std::string name() const override { return "implicit"; }
+  void predict(const StepData& d, const std::vector<double>& eta, const std::vector<Vec3>& vIn,
+               std::vector<Vec3>& vOut) override;
+
+ private:
+  ConjugateGradient cg_;
+  std::vector<float> k_;
+  std::vector<int> col_, rowStart_;
+  std::vector<Mat3> D_, Dinv_;
+  std::vector<double> rhs_, x_;
+};
+
+}  // namespace sccmix::sim

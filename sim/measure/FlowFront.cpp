@@ -1,0 +1,82 @@
+#include "sim/measure/FlowFront.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace sccmix::sim {
+
+SpreadMeasure measureSpread(const Particles& P, const FrontSettings& s) {
+  std::vector<double> r[4];
+  const double tanHalf = std::tan(s.sector_half_angle_deg * M_PI / 180.0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Vec3& x = P.x[i];
+    if (x.z() > s.max_height_m) continue;
+    const double ax = std::abs(x.x()), ay = std::abs(x.y());
+    const double rr = std::hypot(x.x(), x.y());
+    if (ay <= tanHalf * ax) r[x.x() >= 0 ? 0 : 1].push_back(rr);
+    if (ax <= tanHalf * ay) r[x.y() >= 0 ? 2 : 3].push_back(rr);
+  }
+  double R[4];
+  for (int k = 0; k < 4; ++k) {
+    auto& v = r[k];
+    if (v.empty()) {
+      R[k] = 0;
+      continue;
+    }
+    const std::size_t rank = std::min(v.size(), static_cast<std::size_t>(std::max(1, s.rank)));
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(rank - 1), v.end(), std::greater<double>());
+    R[k] = v[rank - 1] + s.edge_m;
+  }
+  SpreadMeasure m;
+  m.diameter_x_m = R[0] + R[1];
+  m.diameter_y_m = R[2] + R[3];
+  m.spread_m = 0.5 * (m.diameter_x_m + m.diameter_y_m);
+  return m;
+}
+
+std::vector<HeightProfilePoint> heightProfile(const Particles& P, double bin_m, double edge_m) {
+  double rmax = 0;
+  for (const Vec3& x : P.x) rmax = std::max(rmax, std::hypot(x.x(), x.y()));
+  const std::size_t nb = static_cast<std::size_t>(rmax / bin_m) + 1;
+  std::vector<std::vector<double>> z(nb);
+  for (const Vec3& x : P.x) z[static_cast<std::size_t>(std::hypot(x.x(), x.y()) / bin_m)].push_back(x.z());
+  std::vector<HeightProfilePoint> out;
+  for (std::size_t b = 0; b < nb; ++b) {
+    auto& v = z[b];
+    double h = 0;
+    if (!v.empty()) {
+      const std::size_t rank = std::min<std::size_t>(3, v.size());
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(rank - 1), v.end(), std::greater<double>());
+      h = v[rank - 1] + edge_m;
+    }
+    out.push_back({(static_cast<double>(b) + 0.5) * bin_m, h});
+  }
+  return out;
+}
+
+std::optional<double> firstCrossing(const std::vector<TimeValue>& s, double level) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i].value >= level) {
+      if (i == 0) return s[0].time_s;
+      const double f = (level - s[i - 1].value) / (s[i].value - s[i - 1].value);
+      return s[i - 1].time_s + f * (s[i].time_s - s[i - 1].time_s);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<double> stopTime(const std::vector<TimeValue>& s, double speed_m_s, double window_s,
+                               double after_s) {
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i].time_s < after_s + window_s) continue;
+    while (j < i && s[j + 1].time_s <= s[i].time_s - window_s) ++j;
+    if (s[i].time_s - s[j].time_s < window_s * 0.999) continue;
+    const double dr = 0.5 * (s[i].value - s[j].value);
+    if (dr < speed_m_s * (s[i].time_s - s[j].time_s)) return s[i].time_s;
+  }
+  return std::nullopt;
+}
+
+}  // namespace sccmix::sim

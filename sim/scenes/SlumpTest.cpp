@@ -1,0 +1,144 @@
+#include "sim/scenes/SlumpTest.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/ParticleGenerator.h"
+
+namespace sccmix::sim {
+
+std::optional<double> SlumpResult::spreadAt(double t) const {
+  for (std::size_t i = 1; i < history.size(); ++i) {
+    if (history[i].time_s >= t && history[i - 1].time_s <= t) {
+      const double dt = history[i].time_s - history[i - 1].time_s;
+      const double f = dt > 0 ? (t - history[i - 1].time_s) / dt : 0.0;
+      return history[i - 1].spread_m + f * (history[i].spread_m - history[i - 1].spread_m);
+    }
+  }
+  return std::nullopt;
+}
+
+SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& progress,
+                         const SnapshotCallback& snapshot) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double H = prm.cone_height_m;
+  double r1 = 0.5 * prm.cone_bottom_diameter_m, r2 = 0.5 * prm.cone_top_diameter_m;
+  if (prm.inverted) std::swap(r1, r2);
+  const double volume = M_PI * H / 3.0 * (r1 * r1 + r1 * r2 + r2 * r2);
+  const double Ls = std::hypot(r2 - r1, H);
+  const double nr = -H / Ls, nz = (r2 - r1) / Ls;
+  RegionSdf sdf = [=](const Vec3& x) {
+    const double r = std::hypot(x.x(), x.y());
+    return std::min({x.z(), H - x.z(), (r - r1) * nr + x.z() * nz});
+  };
+  const double rmax = std::max(r1, r2);
+  const Vec3 lo(-rmax, -rmax, 0), hi(rmax, rmax, H);
+  GeneratedParticles g;
+  if (prm.generation == "random") {
+    const int count = prm.spacing_m > 0 ? static_cast<int>(std::lround(volume / std::pow(prm.spacing_m, 3)))
+                                        : prm.particles;
+    g = generateRandom(sdf, lo, hi, volume, count, prm.seed);
+  } else if (prm.generation == "lattice") {
+    double s = prm.spacing_m > 0 ? prm.spacing_m : std::cbrt(volume / prm.particles);
+    g = generateLattice(sdf, lo, hi, volume, s);
+  } else {
+    throw std::invalid_argument("unknown generation method '" + prm.generation + "' (random, lattice)");
+  }
+  Particles P;
+  P.resize(g.x.size());
+  P.x = g.x;
+  P.volume_m3 = g.volume_m3;
+  for (std::size_t i = 0; i < P.size(); ++i) P.id[i] = static_cast<int>(i);
+
+  SolverParams sp = prm.solver;
+  sp.density_kg_m3 = prm.density_kg_m3;
+  sp.plastic_viscosity_pa_s = prm.plastic_viscosity_pa_s;
+  sp.yield_stress_pa = prm.yield_stress_pa;
+  sp.spacing_m = g.spacing_m;
+  const double r0 = g.spacing_m;
+  const int layers = static_cast<int>(std::ceil(2.0 * sp.h_over_spacing));
+  std::vector<std::unique_ptr<Wall>> walls;
+  auto plate = std::make_unique<Wall_Plate>(0.0, r0, layers);
+  plate->setContact({prm.plate_no_slip_fraction, prm.wall_friction_n_s_m});
+  auto cone = std::make_unique<Wall_Cone>(r1, r2, H, r0, layers, prm.lift_speed_m_s, 0.0);
+  cone->setContact({0.0, prm.wall_friction_n_s_m});
+  Wall_Cone* conePtr = cone.get();
+  walls.push_back(std::move(plate));
+  walls.push_back(std::move(cone));
+  Solver solver(sp, std::move(P), std::move(walls), -prm.settle_s);
+
+  SlumpResult res;
+  res.params = prm;
+  res.particles = static_cast<int>(solver.particles().size());
+  res.spacing_m = r0;
+  FrontSettings fs;
+  fs.edge_m = 0.5 * r0;
+  fs.max_height_m = 2.0 * r0;
+  const double endTime = prm.until_s > 0 ? prm.until_s : prm.max_time_s;
+  std::vector<TimeValue> spreadSeries;
+  double sRef = 0;
+  double nextSample = 0.0;
+  double coneClear = -1;  // time at which the cone rim cleared the fluid
+  bool interrupted = false;
+  while (solver.time_s() < endTime - 1e-12) {
+    solver.step();
+    if (snapshot) snapshot(solver, solver.stats().steps);
+    const double t = solver.time_s();
+    if (t < 0) continue;
+    if (sRef == 0) sRef = solver.meanInteriorKernelSum();
+    if (coneClear < 0) {
+      double zmax = 0;
+      for (const Vec3& x : solver.particles().x) zmax = std::max(zmax, x.z());
+      if (conePtr->bottomZ() > zmax) coneClear = t;
+    }
+    if (t + 1e-12 >= nextSample) {
+      nextSample += prm.sample_interval_s;
+      const SpreadMeasure m = measureSpread(solver.particles(), fs);
+      SpreadSample s;
+      s.time_s = t;
+      s.spread_m = m.spread_m;
+      s.diameter_x_m = m.diameter_x_m;
+      s.diameter_y_m = m.diameter_y_m;
+      s.max_speed_m_s = solver.maxSpeed_m_s();
+      const double S = solver.meanInteriorKernelSum();
+      s.volume_error = S > 0 ? sRef / S - 1.0 : 0.0;
+      res.max_volume_error_pct = std::max(res.max_volume_error_pct, 100.0 * std::abs(s.volume_error));
+      res.history.push_back(s);
+      spreadSeries.push_back({t, m.spread_m});
+      if (progress) {
+        SlumpProgress pg{t, endTime, solver.stats().steps,
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
+                         m.spread_m, s.max_speed_m_s, solver.dt_s()};
+        if (!progress(pg)) {
+          interrupted = true;
+          break;
+        }
+      }
+      if (coneClear >= 0 && !res.stopped) {
+        const auto ts = stopTime(spreadSeries, prm.stop_front_speed_m_s, prm.stop_window_s, coneClear);
+        if (ts) {
+          res.stopped = true;
+          res.stop_time_s = *ts;
+          res.final_spread_m = m.spread_m;
+          if (prm.until_s <= 0 && prm.stop_when_stopped) break;
+        }
+      }
+    }
+  }
+  res.interrupted = interrupted;
+  res.t500_s = firstCrossing(spreadSeries, 0.5);
+  const SpreadMeasure m = measureSpread(solver.particles(), fs);
+  res.spread_m = m.spread_m;
+  res.simulated_time_s = std::max(0.0, solver.time_s());
+  res.steps = solver.stats().steps;
+  res.max_speed_m_s = solver.maxSpeed_m_s();
+  if (!res.history.empty()) res.volume_error_pct = 100.0 * res.history.back().volume_error;
+  res.height_profile = heightProfile(solver.particles(), 2.0 * r0, 0.5 * r0);
+  res.stats = solver.stats();
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace sccmix::sim

@@ -1,0 +1,96 @@
+// The slump-flow test (EN 12350-8) as an ISPH scene: Abrams cone, upright or inverted,
+// on a plate, lifted at 0.15 m/s; measurements of spread, t500, stop, height profile.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/Solver.h"
+#include "sim/measure/FlowFront.h"
+
+namespace sccmix::sim {
+
+struct SlumpParams {
+  // material (plain parameters; the app gets them from core / the recipe)
+  double density_kg_m3 = 2454.0;
+  double plastic_viscosity_pa_s = 9.69;
+  double yield_stress_pa = 12.0;
+  // walls
+  double wall_friction_n_s_m = 0.55;      ///< slip with friction on plate and cone
+  double plate_no_slip_fraction = 0.0;    ///< 1 = no-slip plate (Roussel-Coussot check)
+  // resolution and generation
+  int particles = 23581;                  ///< used when spacing_m <= 0
+  double spacing_m = 0.0;                 ///< > 0: lattice/random spacing instead of a count
+  std::string generation = "random";      ///< "random" (as in the thesis) or "lattice"
+  std::uint64_t seed = 1;
+  // apparatus
+  bool inverted = false;
+  double cone_bottom_diameter_m = 0.200;  ///< upright: on the plate
+  double cone_top_diameter_m = 0.100;
+  double cone_height_m = 0.300;
+  double lift_speed_m_s = 0.15;
+  double settle_s = 0.05;                 ///< rest in the closed cone before lifting (not timed)
+  // run control (time 0 = start of lifting)
+  double until_s = 0.0;                   ///< > 0: run to this time; 0: until stopped / max_time_s
+  double max_time_s = 30.0;
+  double sample_interval_s = 0.01;
+  double stop_front_speed_m_s = 1e-3;     ///< stop criterion: front speed below this ...
+  double stop_window_s = 0.5;             ///< ... averaged over this window
+  bool stop_when_stopped = true;          ///< end the run once the flow has stopped (until_s == 0)
+  SolverParams solver;                    ///< numerics; material and spacing are overwritten
+};
+
+struct SpreadSample {
+  double time_s;
+  double spread_m;
+  double diameter_x_m, diameter_y_m;
+  double max_speed_m_s;
+  double volume_error;  ///< relative (0.01 = 1 %)
+};
+
+struct SlumpProgress {
+  double time_s, end_time_s;
+  long steps;
+  double wall_time_s;
+  double spread_m;
+  double max_speed_m_s;
+  double dt_s;
+};
+
+/// Return false to stop the run (e.g. on Ctrl-C); results so far are still returned.
+using SlumpProgressCallback = std::function<bool(const SlumpProgress&)>;
+/// Called after every step (the caller decides which steps to write out).
+using SnapshotCallback = std::function<void(const Solver&, long step)>;
+
+/// Results of one run: the hook for storing runs (database) and for the CLI's JSON.
+struct SlumpResult {
+  std::optional<double> t500_s;
+  double spread_m = 0;                       ///< at the end of the run
+  std::optional<double> final_spread_m;      ///< when stopped
+  bool stopped = false;
+  std::optional<double> stop_time_s;
+  double simulated_time_s = 0;
+  double wall_time_s = 0;
+  int particles = 0;
+  double spacing_m = 0;
+  long steps = 0;
+  double volume_error_pct = 0;               ///< at the end
+  double max_volume_error_pct = 0;           ///< largest |error| over the run
+  double max_speed_m_s = 0;                  ///< at the end
+  bool interrupted = false;
+  std::vector<SpreadSample> history;
+  std::vector<HeightProfilePoint> height_profile;  ///< at the end
+  SolverStats stats;
+  SlumpParams params;                        ///< as used
+  /// Spread at time t (interpolated in history), nullopt outside.
+  std::optional<double> spreadAt(double t_s) const;
+};
+
+/// Runs the slump-flow test.
+SlumpResult runSlumpTest(const SlumpParams& params, const SlumpProgressCallback& progress = {},
+                         const SnapshotCallback& snapshot = {});
+
+}  // namespace sccmix::sim

@@ -1,0 +1,15 @@
+# Verification tests of the SPH engine (coarse resolution, each well under a minute).
+set(SCCMIX_SIM_TESTS
+  KernelTest
+  NeighbourTest
+  HydrostaticTest
+)
+foreach(t ${SCCMIX_SIM_TESTS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
+    list(APPEND SCCMIX_SIM_TEST_SOURCES ${t}.cpp)
+  endif()
+endforeach()
+add_executable(sccmix_sim_tests ${SCCMIX_SIM_TEST_SOURCES})
+target_link_libraries(sccmix_sim_tests PRIVATE sccmix::sim GTest::gtest_main sccmix::warnings sccmix::optimise)
+include(GoogleTest)
+gtest_discover_tests(sccmix_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

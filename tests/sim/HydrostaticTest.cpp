@@ -1,0 +1,60 @@
+// Hydrostatic column: p = rho g depth in a resting column (SPEC §8).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "SceneHelpers.h"
+
+using namespace sccmix::sim;
+
+TEST(Hydrostatic, PressureMatchesRhoGDepth) {
+  const double s = 0.01, H = 0.2, W = 0.1;
+  SolverParams p;
+  p.density_kg_m3 = 1000;
+  p.plastic_viscosity_pa_s = 5.0;  // Newtonian, damps the start-up
+  p.spacing_m = s;
+  Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(W, W, H), s);
+  std::vector<std::unique_ptr<Wall>> walls;
+  walls.push_back(std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(W, W, 1.0),
+                                             std::array<bool, 6>{true, true, true, true, true, false}, s,
+                                             scenes::wallLayers(p), p.domain));
+  walls[0]->setContact({1.0, 0.0});
+  Solver solver(p, std::move(P), std::move(walls));
+  while (solver.time_s() < 0.5) solver.step();
+  const Particles& Q = solver.particles();
+  // free-surface level of the column's volume, and the mean height of the top layer
+  const double zTop = static_cast<double>(Q.size()) * Q.volume_m3 / (W * W);
+  double zMax = 0;
+  for (const Vec3& x : Q.x) zMax = std::max(zMax, x.z());
+  double errSum = 0;
+  int count = 0;
+  double maxErr = 0;
+  const double pBottom = 1000 * 9.81 * H;
+  for (std::size_t i = 0; i < Q.size(); ++i) {
+    const double depth = zTop - Q.x[i].z();
+    if (depth < 2 * s) continue;  // surface layer: P = 0 by construction
+    const double err = std::abs(Q.p[i] - 1000 * 9.81 * depth) / pBottom;
+    errSum += err;
+    maxErr = std::max(maxErr, err);
+    ++count;
+  }
+  const double meanErr = errSum / count;
+  RecordProperty("mean_error", std::to_string(meanErr));
+  std::printf("hydrostatic: mean error %.3f %%, max %.3f %% of rho g H, column top %.4f m, clamps %ld\n",
+              100 * meanErr, 100 * maxErr, zTop, solver.stats().clamps);
+  EXPECT_LT(meanErr, 0.05);
+  EXPECT_LT(maxErr, 0.10);
+  double bottom = 1e9;
+  for (const Vec3& x : Q.x) bottom = std::min(bottom, x.z());
+  EXPECT_GT(bottom, 0.0);              // no penetration of the floor
+  std::vector<double> z;
+  for (const Vec3& x : Q.x) z.push_back(x.z());
+  std::sort(z.begin(), z.end());
+  const double z99 = z[static_cast<std::size_t>(0.99 * static_cast<double>(z.size()))];
+  std::printf("hydrostatic: highest particle %.4f m, 99th percentile %.4f m\n", zMax, z99);
+  // no collapse, no blow-up (the top layer near the side walls rises by about half a
+  // spacing in 0.5 s: a known defect of the wall/free-surface corner, see docs/sph.md)
+  EXPECT_NEAR(z99 + 0.5 * s, H, 0.1 * H);
+}

@@ -1,0 +1,34 @@
+// Small scene builders for the verification tests.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "sim/Solver.h"
+#include "sim/Walls.h"
+
+namespace sccmix::sim::scenes {
+
+/// Lattice block of fluid [lo, hi] with spacing s (points at (i + 1/2) s from lo).
+inline Particles latticeBlock(const Vec3& lo, const Vec3& hi, double s) {
+  Particles P;
+  const long nx = std::lround((hi.x() - lo.x()) / s), ny = std::lround((hi.y() - lo.y()) / s),
+             nz = std::lround((hi.z() - lo.z()) / s);
+  P.resize(static_cast<std::size_t>(nx * ny * nz));
+  std::size_t i = 0;
+  for (long k = 0; k < nz; ++k)
+    for (long j = 0; j < ny; ++j)
+      for (long q = 0; q < nx; ++q) {
+        P.x[i] = lo + s * Vec3(static_cast<double>(q) + 0.5, static_cast<double>(j) + 0.5, static_cast<double>(k) + 0.5);
+        P.id[i] = static_cast<int>(i);
+        ++i;
+      }
+  P.volume_m3 = s * s * s;
+  return P;
+}
+
+inline int wallLayers(const SolverParams& p) { return static_cast<int>(std::ceil(2.0 * p.h_over_spacing)); }
+
+}  // namespace sccmix::sim::scenes
