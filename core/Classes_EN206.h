@@ -64,8 +64,8 @@ struct FreshProperties {
   std::optional<double> slump_flow_spread_mm;
   std::optional<double> t500_s;
   std::optional<double> v_funnel_s;
-  std::optional<double> lbox_passing_ratio;  ///< H2/H1
-  std::optional<int> lbox_bars;              ///< 2 or 3
+  std::optional<double> lbox_passing_ratio;      ///< H2/H1
+  std::optional<int> lbox_bars;                  ///< 2 or 3
   std::optional<double> jring_blocking_step_mm;  ///< P_J [2.3]
   std::optional<int> jring_bars;                 ///< 12 or 16
   std::optional<double> sieve_segregation_pct;

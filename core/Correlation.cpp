@@ -17,9 +17,9 @@ void validateCorrelationTable(const CorrelationTable& t) {
       throw InputError("plastic_viscosity_pa_s[" + std::to_string(i) + "]", formatNumber(x[i]),
                        "must be > 0");
     if (i > 0 && !(x[i] > x[i - 1]))
-      throw InputError("plastic_viscosity_pa_s[" + std::to_string(i) + "]", formatNumber(x[i]),
-                       "viscosities must increase strictly (previous " + formatNumber(x[i - 1]) +
-                           ")");
+      throw InputError(
+          "plastic_viscosity_pa_s[" + std::to_string(i) + "]", formatNumber(x[i]),
+          "viscosities must increase strictly (previous " + formatNumber(x[i - 1]) + ")");
   }
   auto column = [&](const char* name, const std::vector<double>& y) {
     if (y.empty()) return;
@@ -82,8 +82,7 @@ double interpolateMonotone(const std::vector<double>& x, const std::vector<doubl
     const double slope = (y[i + 1] - y[i]) / (x[i + 1] - x[i]);
     return low ? y.front() + slope * (xq - x.front()) : y.back() + slope * (xq - x.back());
   }
-  const size_t i =
-      static_cast<size_t>(std::upper_bound(x.begin(), x.end(), xq) - x.begin()) - 1;
+  const size_t i = static_cast<size_t>(std::upper_bound(x.begin(), x.end(), xq) - x.begin()) - 1;
   const double h = x[i + 1] - x[i];
   const double s = (xq - x[i]) / h;
   if (method == Interpolation::Linear) return y[i] + s * (y[i + 1] - y[i]);

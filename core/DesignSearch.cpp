@@ -277,9 +277,9 @@ class Problem {
       throw InputError("paste_viscosity_pa_s", formatNumber(*rq_.paste_viscosity_pa_s),
                        "must be > 0");
     if (rq_.objective == DesignObjective::Closest && !rq_.reference_mix)
-      throw InputError("reference_mix", "missing",
-                       "objective \"closest\" needs the grade's reference mix (" +
-                           g.reference_mix + ")");
+      throw InputError(
+          "reference_mix", "missing",
+          "objective \"closest\" needs the grade's reference mix (" + g.reference_mix + ")");
     if (!rq_.paste_viscosity_pa_s) {
       model_ = rq_.paste_model;
       if (!model_) {
@@ -312,7 +312,8 @@ class Problem {
       v.scale = b.max_kg_m3;
       if (rq_.reference_mix) {
         const int i = rq_.reference_mix->indexOf(name);
-        if (i >= 0) v.reference = rq_.reference_mix->constituents[static_cast<size_t>(i)].mass_kg_m3;
+        if (i >= 0)
+          v.reference = rq_.reference_mix->constituents[static_cast<size_t>(i)].mass_kg_m3;
         else if (rq_.objective == DesignObjective::Closest)
           throw InputError("reference_mix." + name, "missing",
                            "the reference mix has no " + name + " (needed by \"closest\")");
@@ -323,7 +324,8 @@ class Problem {
     // Phases in order.
     std::map<std::string, int> phase_order;
     for (const auto& v : vars_)
-      if (isSolidPhaseKind(v.material->kind)) phase_order[v.material->phase] = v.material->phase_order;
+      if (isSolidPhaseKind(v.material->kind))
+        phase_order[v.material->phase] = v.material->phase_order;
     if (rq_.order.empty()) {
       std::vector<std::pair<int, std::string>> sorted;
       for (const auto& [p, o] : phase_order) sorted.push_back({o, p});
@@ -360,13 +362,15 @@ class Problem {
       const double own = 1.0 / mat.density_kg_m3;
       const double liq = is_binder_[j] ? liquid_per_binder : 0.0;
       a_vol_[j] = own + liq;
-      const bool agg = mat.kind == MaterialKind::FineAggregate ||
-                       mat.kind == MaterialKind::CoarseAggregate;
+      const bool agg =
+          mat.kind == MaterialKind::FineAggregate || mat.kind == MaterialKind::CoarseAggregate;
       a_solids_[j] = agg ? own : 0.0;
       a_paste_[j] = (agg ? 0.0 : own) + liq;
       a_pv_[j] = (j == 0 ? own : 0.0) + liq;
-      const double wprice = is_binder_[j] ? wb * (water_->price_eur_per_kg + spw * sp_->price_eur_per_kg) : 0.0;
-      const double wco2 = is_binder_[j] ? wb * (water_->co2_kg_per_kg + spw * sp_->co2_kg_per_kg) : 0.0;
+      const double wprice =
+          is_binder_[j] ? wb * (water_->price_eur_per_kg + spw * sp_->price_eur_per_kg) : 0.0;
+      const double wco2 =
+          is_binder_[j] ? wb * (water_->co2_kg_per_kg + spw * sp_->co2_kg_per_kg) : 0.0;
       a_cost_[j] = mat.price_eur_per_kg + wprice;
       a_co2_[j] = mat.co2_kg_per_kg + wco2;
     }
@@ -569,9 +573,8 @@ class Designer {
   DesignResult run() {
     DesignResult res;
     res.requested = rq_.count;
-    res.distance_definition =
-        "max over cement and the solid phases of |a - b| / max(a, b) >= " +
-        formatNumber(rq_.min_distance);
+    res.distance_definition = "max over cement and the solid phases of |a - b| / max(a, b) >= " +
+                              formatNumber(rq_.min_distance);
     const size_t n = p_.n();
     std::vector<double> lb(n), ub(n);
     for (size_t j = 0; j < n; ++j) {
@@ -607,8 +610,10 @@ class Designer {
           for (const auto& c : found)
             edge = dir > 0 ? std::max(edge, c.x[j] / (1.0 - rq_.min_distance))
                            : std::min(edge, c.x[j] * (1.0 - rq_.min_distance));
-          if (dir > 0) l[j] = std::max(l[j], edge * (1 + 1e-9));
-          else u[j] = std::min(u[j], edge * (1 - 1e-9));
+          if (dir > 0)
+            l[j] = std::max(l[j], edge * (1 + 1e-9));
+          else
+            u[j] = std::min(u[j], edge * (1 - 1e-9));
           if (l[j] > u[j]) continue;
           std::vector<double> start = found.back().x;
           start[j] = dir > 0 ? l[j] : u[j];
@@ -625,7 +630,8 @@ class Designer {
     for (size_t a = 0; a < found.size(); ++a) {
       double da = 1.0;
       for (size_t b = 0; b < found.size(); ++b)
-        if (a != b) da = std::min(da, mixDistance(found[a].mix.recipe, found[b].mix.recipe, var_names_));
+        if (a != b)
+          da = std::min(da, mixDistance(found[a].mix.recipe, found[b].mix.recipe, var_names_));
       found[a].mix.min_distance_to_others = da;
       dmin = std::min(dmin, da);
       found[a].mix.recipe.id = "design_" + rq_.grade.id + "_" + std::to_string(a + 1);
@@ -634,8 +640,8 @@ class Designer {
       res.mixes.push_back(found[a].mix);
     }
     res.min_pairwise_distance = dmin;
-    res.info = "found " + std::to_string(found.size()) + " of " + std::to_string(rq_.count) +
-               " mixes";
+    res.info =
+        "found " + std::to_string(found.size()) + " of " + std::to_string(rq_.count) + " mixes";
     if (static_cast<int>(found.size()) < rq_.count)
       res.info += "; no further mix at distance >= " + formatNumber(rq_.min_distance) +
                   " from the others meets every constraint";
@@ -686,8 +692,7 @@ class Designer {
       const bool narrow = two && pass == 0;
       // In the narrow pass a mix must hit the aim band itself (with a little
       // slack for the re-check), else it is not a success of that pass.
-      const double accept = narrow ? 2.0 * std::min(rq_.target_band, rq_.tolerance)
-                                   : rq_.tolerance;
+      const double accept = narrow ? 2.0 * std::min(rq_.target_band, rq_.tolerance) : rq_.tolerance;
       const auto sets = branchSets(start);
       std::vector<std::vector<double>> ends;
       for (const auto& br : sets) {  // SLSQP on every branch set
@@ -705,7 +710,7 @@ class Designer {
         auto x = solveLocal(s, ends[k], rq_.max_evaluations, nlopt::LD_SLSQP);
         auto c = verify(x, others, &lb, &ub, accept);
         if (!c && others.empty()) {  // COBYLA only for mix 1: later mixes have
-          ++solves_;                    // 2n directions to choose from anyway
+          ++solves_;                 // 2n directions to choose from anyway
           x = solveLocal(s, x, rq_.max_evaluations, nlopt::LN_COBYLA);
           c = verify(x, others, &lb, &ub, accept);
         }
@@ -823,8 +828,10 @@ class Designer {
     m.paste_to_solids = sum.paste_to_solids;
     m.paste_viscosity_pa_s = *eta_p;
     m.paste_viscosity_source =
-        rq_.paste_viscosity_pa_s ? "fixed" : "model:" + (rq_.paste_model ? rq_.paste_model->name()
-                                                                         : std::string("krieger_dougherty_sp"));
+        rq_.paste_viscosity_pa_s
+            ? "fixed"
+            : "model:" +
+                  (rq_.paste_model ? rq_.paste_model->name() : std::string("krieger_dougherty_sp"));
     m.plastic_viscosity_without_fibres_pa_s = vr.plastic_viscosity_without_fibres_pa_s;
     m.plastic_viscosity_pa_s = vr.plastic_viscosity_pa_s;
     m.target_viscosity_pa_s = target;
@@ -871,7 +878,8 @@ class Designer {
         ViscosityOptions vo;
         vo.suspension = rq_.suspension;
         vo.order = p_.phases();
-        eta = estimateViscosity(p_.recipeOf(x.data(), *eta_p), vo).plastic_viscosity_without_fibres_pa_s;
+        eta = estimateViscosity(p_.recipeOf(x.data(), *eta_p), vo)
+                  .plastic_viscosity_without_fibres_pa_s;
       } catch (const InputError&) {
       }
     }
@@ -902,11 +910,13 @@ class Designer {
     const auto& v = p_.vars();
     for (size_t j = 0; j < x.size(); ++j) {
       if (x[j] >= ub[j] * (1 - 1e-6))
-        res.binding.push_back({"bounds." + v[j].name + ".max", x[j], ub[j], 0.0,
-                               v[j].name + " at its upper bound " + formatNumber(ub[j]) + " kg/m3"});
+        res.binding.push_back(
+            {"bounds." + v[j].name + ".max", x[j], ub[j], 0.0,
+             v[j].name + " at its upper bound " + formatNumber(ub[j]) + " kg/m3"});
       else if (x[j] <= lb[j] * (1 + 1e-6) + 1e-9)
-        res.binding.push_back({"bounds." + v[j].name + ".min", x[j], lb[j], 0.0,
-                               v[j].name + " at its lower bound " + formatNumber(lb[j]) + " kg/m3"});
+        res.binding.push_back(
+            {"bounds." + v[j].name + ".min", x[j], lb[j], 0.0,
+             v[j].name + " at its lower bound " + formatNumber(lb[j]) + " kg/m3"});
     }
     const double ps = p_.pasteToSolids(x.data());
     if (ps >= p_.psMax() * (1 - 1e-6))
@@ -935,6 +945,8 @@ class Designer {
 
 }  // namespace
 
-DesignResult designMixes(const DesignRequest& request) { return Designer(request).run(); }
+DesignResult designMixes(const DesignRequest& request) {
+  return Designer(request).run();
+}
 
 }  // namespace core

@@ -79,22 +79,22 @@ DesignObjective designObjectiveFromString(const std::string& name);
 
 struct DesignRequest {
   Grade grade;
-  MaterialLibrary materials;             ///< densities, prices, CO2 (user-overridable)
-  std::optional<Recipe> reference_mix;   ///< the grade's reference (needed for "closest")
+  MaterialLibrary materials;                     ///< densities, prices, CO2 (user-overridable)
+  std::optional<Recipe> reference_mix;           ///< the grade's reference (needed for "closest")
   std::optional<double> target_viscosity_pa_s;   ///< overrides the grade's (without fibres)
   std::optional<double> fibres_volume_fraction;  ///< overrides the grade's
   int count = 4;
   DesignObjective objective = DesignObjective::Closest;
-  double air_content = 0;           ///< volume fraction of entrapped air
-  double tolerance = 0.05;          ///< on the viscosity, relative
+  double air_content = 0;              ///< volume fraction of entrapped air
+  double tolerance = 0.05;             ///< on the viscosity, relative
   double paste_to_solids_band = 0.10;  ///< relative, around the grade's value
-  double min_distance = 0.05;       ///< between any two mixes (see d above)
+  double min_distance = 0.05;          ///< between any two mixes (see d above)
   /// true: every local solve aims at the target itself (|error| <= target_band),
   /// and falls back to the whole tolerance band only where that fails; false:
   /// any viscosity within the tolerance (linear objectives then sit at the
   /// band's edge, e.g. +4.99 %).
   bool hit_target = true;
-  double target_band = 1e-5;        ///< relative, used when hit_target
+  double target_band = 1e-5;  ///< relative, used when hit_target
   double volume_tolerance_m3 = 1e-4;
   /// Paste viscosity: fixed if given, else `paste_model`, else the default
   /// PasteViscosity_KriegerDoughertySP.
@@ -113,7 +113,7 @@ struct DesignRequest {
 struct DesignedMix {
   Recipe recipe;  ///< a recipe v1: constituents, fibres, air, paste_viscosity_pa_s set
   std::vector<std::pair<std::string, double>> kg_per_m3;  ///< cement, solids, water, SP
-  double volume_m3 = 0;  ///< total incl. fibres and air
+  double volume_m3 = 0;                                   ///< total incl. fibres and air
   double water_to_binder = 0;
   double water_to_cement = 0;
   double superplasticiser_to_water = 0;
@@ -134,9 +134,9 @@ struct DesignedMix {
 };
 
 struct BindingConstraint {
-  std::string name;   ///< "plastic_viscosity", "volume", "paste_to_solids_min/max",
-                      ///< "bounds.<constituent>.min/max", "phase_branch.<phase>"
-  double value = 0;   ///< at the closest point found
+  std::string name;  ///< "plastic_viscosity", "volume", "paste_to_solids_min/max",
+                     ///< "bounds.<constituent>.min/max", "phase_branch.<phase>"
+  double value = 0;  ///< at the closest point found
   double limit = 0;
   double violation = 0;  ///< how far beyond the limit (0: active but holding)
   std::string message;

@@ -23,7 +23,8 @@ void validateGrade(const Grade& g, const MaterialLibrary& lib) {
   const std::string f = "grades[" + g.id + "]";
   if (g.id.empty()) throw InputError("grades[].id", "\"\"", "a grade needs an id");
   auto positive = [&](const std::string& field, double v) {
-    if (!(v > 0) || !std::isfinite(v)) throw InputError(f + "." + field, formatNumber(v), "must be > 0");
+    if (!(v > 0) || !std::isfinite(v))
+      throw InputError(f + "." + field, formatNumber(v), "must be > 0");
   };
   positive("cube_strength_mpa", g.cube_strength_mpa);
   positive("water_to_binder", g.water_to_binder);
@@ -35,7 +36,8 @@ void validateGrade(const Grade& g, const MaterialLibrary& lib) {
   if (!(g.fibres_volume_fraction >= 0 && g.fibres_volume_fraction < 0.2))
     throw InputError(f + ".fibres_volume_fraction", formatNumber(g.fibres_volume_fraction),
                      "must be in [0, 0.2)");
-  if (g.fibres_volume_fraction > 0 && !(g.fibre_length_m > g.fibre_diameter_m && g.fibre_diameter_m > 0))
+  if (g.fibres_volume_fraction > 0 &&
+      !(g.fibre_length_m > g.fibre_diameter_m && g.fibre_diameter_m > 0))
     throw InputError(f + ".fibre_length_mm", formatNumber(g.fibre_length_m * 1e3),
                      "must exceed fibre_diameter_mm > 0");
   if (g.binder.empty()) throw InputError(f + ".binder", "[]", "name the cement first");

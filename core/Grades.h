@@ -58,12 +58,12 @@ struct Grade {
   std::vector<std::string> binder;  ///< cement first, then CRMs
   double water_to_binder = 0;
   double superplasticiser_to_water = 0;
-  std::string reference_mix;  ///< mix id
-  double paste_to_solids = 0;  ///< by volume (Table 4.4)
+  std::string reference_mix;         ///< mix id
+  double paste_to_solids = 0;        ///< by volume (Table 4.4)
   double target_viscosity_pa_s = 0;  ///< without fibres
   std::optional<double> target_viscosity_with_fibres_pa_s;
   std::string target_reason;
-  std::vector<std::string> solid_phases;  ///< constituent names, finest first
+  std::vector<std::string> solid_phases;            ///< constituent names, finest first
   std::map<std::string, ConstituentBounds> bounds;  ///< cement and each solid phase
 
   /// The grade's fibres, if any.

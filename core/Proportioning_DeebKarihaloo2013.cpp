@@ -10,20 +10,20 @@
 namespace core {
 
 void phasesFromT(double target, double eta_p, const std::vector<PhaseShare>& t,
-                 const SuspensionParameters& model, double product_tolerance, double& u,
-                 double& x, std::vector<PhasePhi>& phi) {
+                 const SuspensionParameters& model, double product_tolerance, double& u, double& x,
+                 std::vector<PhasePhi>& phi) {
   if (t.empty()) throw InputError("t", "[]", "give one t_i per solid phase [7.4]");
   double prod = 1;
   for (size_t i = 0; i < t.size(); ++i) {
     if (!(t[i].t > 0) || !std::isfinite(t[i].t))
-      throw InputError("t[" + std::to_string(i) + "] (" + t[i].phase + ")",
-                       formatNumber(t[i].t), "must be > 0");
+      throw InputError("t[" + std::to_string(i) + "] (" + t[i].phase + ")", formatNumber(t[i].t),
+                       "must be > 0");
     prod *= t[i].t;
   }
   if (std::abs(prod - 1.0) > product_tolerance)
-    throw InputError("t", "product " + formatNumber(prod),
-                     "the product of the t_i must be 1 [7.5] (to " +
-                         formatNumber(product_tolerance) + ")");
+    throw InputError(
+        "t", "product " + formatNumber(prod),
+        "the product of the t_i must be 1 [7.5] (to " + formatNumber(product_tolerance) + ")");
   const double n = static_cast<double>(t.size());
   const double pm = model.max_packing;
   // [7.2] -> [7.3]: prod (1 - phi_i/pm) = (eta_p/eta_NF)^(1/([eta] pm))
@@ -33,8 +33,7 @@ void phasesFromT(double target, double eta_p, const std::vector<PhaseShare>& t,
   for (size_t i = 0; i < t.size(); ++i) {
     const double p = pm - t[i].t * x;  // [7.4]
     if (!(p > 0 && p < pm))
-      throw InputError("t[" + std::to_string(i) + "] (" + t[i].phase + ")",
-                       formatNumber(t[i].t),
+      throw InputError("t[" + std::to_string(i) + "] (" + t[i].phase + ")", formatNumber(t[i].t),
                        "gives phi = " + formatNumber(p) + ", outside (0, " + formatNumber(pm) +
                            "); t_i must be below phi_m/x = " + formatNumber(pm / x));
     phi.push_back({t[i].phase, t[i].t, p});
@@ -69,10 +68,10 @@ Proportioning_DeebKarihaloo2013::Proportioning_DeebKarihaloo2013(ProportioningIn
                      "must be in [0, 0.2)");
   if (in_.fibres_volume_fraction > 0 &&
       !(in_.fibre_diameter_m > 0 && in_.fibre_length_m > in_.fibre_diameter_m))
-    throw InputError("fibre_length_mm / fibre_diameter_mm",
-                     formatNumber(in_.fibre_length_m * 1e3) + " / " +
-                         formatNumber(in_.fibre_diameter_m * 1e3),
-                     "need length > diameter > 0");
+    throw InputError(
+        "fibre_length_mm / fibre_diameter_mm",
+        formatNumber(in_.fibre_length_m * 1e3) + " / " + formatNumber(in_.fibre_diameter_m * 1e3),
+        "need length > diameter > 0");
   if (in_.correlation) validateCorrelationTable(*in_.correlation);
   lib_.get(in_.cement, "cement");
   lib_.get(in_.water, "water");
@@ -120,9 +119,9 @@ Proportioning_DeebKarihaloo2013::Proportioning_DeebKarihaloo2013(ProportioningIn
         lib_.get(in_.superplasticiser, "superplasticiser").density_kg_m3;
     const PasteEstimate e = in_.paste_model->estimate(p);
     if (!e.applies)
-      throw InputError("paste_viscosity_pa_s", "missing",
-                       "paste model \"" + in_.paste_model->name() + "\" does not apply: " +
-                           e.reason);
+      throw InputError(
+          "paste_viscosity_pa_s", "missing",
+          "paste model \"" + in_.paste_model->name() + "\" does not apply: " + e.reason);
     eta_p_ = e.viscosity_pa_s;
   } else {
     throw InputError("paste_viscosity_pa_s", "missing", "give a paste viscosity or a paste model");
@@ -130,8 +129,8 @@ Proportioning_DeebKarihaloo2013::Proportioning_DeebKarihaloo2013(ProportioningIn
   if (!(eta_p_ < in_.target_viscosity_pa_s))
     throw InputError("target_viscosity_pa_s", formatNumber(in_.target_viscosity_pa_s),
                      "must exceed the paste viscosity " + formatNumber(eta_p_) + " Pa s");
-  phasesFromT(in_.target_viscosity_pa_s, eta_p_, in_.t, in_.design_model, in_.product_tolerance,
-              u_, x_, phi_);
+  phasesFromT(in_.target_viscosity_pa_s, eta_p_, in_.t, in_.design_model, in_.product_tolerance, u_,
+              x_, phi_);
 }
 
 ProportioningTrial Proportioning_DeebKarihaloo2013::trial(double cement, int number) const {
@@ -187,9 +186,9 @@ ProportioningTrial Proportioning_DeebKarihaloo2013::trial(double cement, int num
   if (in_.paste_model) {
     const PasteEstimate e = in_.paste_model->estimate(pasteOf(r));
     if (!e.applies)
-      throw InputError("paste_viscosity_pa_s", "trial " + std::to_string(number),
-                       "paste model \"" + in_.paste_model->name() + "\" does not apply: " +
-                           e.reason);
+      throw InputError(
+          "paste_viscosity_pa_s", "trial " + std::to_string(number),
+          "paste model \"" + in_.paste_model->name() + "\" does not apply: " + e.reason);
     tr.paste_viscosity_pa_s = e.viscosity_pa_s;
     tr.paste_viscosity_source = "model:" + in_.paste_model->name();
   }

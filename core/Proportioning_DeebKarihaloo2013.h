@@ -90,30 +90,29 @@ struct ProportioningInput {
   double cement_kg_m3 = 500;                         ///< step 1
   double water_kg_m3 = 138;                          ///< step 1, reference mix
   double superplasticiser_kg_m3 = 19.32;             ///< step 1, reference mix
-  std::vector<PhaseShare> t;       ///< step 2, one per solid phase; product 1 [7.5]
-  std::vector<std::string> order;  ///< steps 3-4, finest first; empty: the order of t
-  double water_to_binder = 0.24;   ///< step 5 (binder = cement + CRMs)
+  std::vector<PhaseShare> t;                ///< step 2, one per solid phase; product 1 [7.5]
+  std::vector<std::string> order;           ///< steps 3-4, finest first; empty: the order of t
+  double water_to_binder = 0.24;            ///< step 5 (binder = cement + CRMs)
   double superplasticiser_to_water = 0.14;  ///< step 6, by mass
-  double fibres_volume_fraction = 0;  ///< [4.5]; 0: no fibres
-  double fibre_length_m = 0.030;      ///< thesis: 30 mm
-  double fibre_diameter_m = 0.00055;  ///< thesis: 0.55 mm
+  double fibres_volume_fraction = 0;        ///< [4.5]; 0: no fibres
+  double fibre_length_m = 0.030;            ///< thesis: 30 mm
+  double fibre_diameter_m = 0.00055;        ///< thesis: 0.55 mm
   double fibre_density_kg_m3 = 7800;
   /// Step 10: the correlation table for the flow times; empty: thesisMix4Table().
   std::optional<CorrelationTable> correlation;
-  double tolerance = 0.05;         ///< step 9, relative to the target
+  double tolerance = 0.05;  ///< step 9, relative to the target
   int max_trials = 20;
   double first_cement_step_kg = 5;  ///< step 9, trial 2 (the thesis: 500 -> 495)
   double max_cement_step_kg = 50;   ///< step 9, secant step limit
   double min_cement_kg_m3 = 150;
   double max_cement_kg_m3 = 1000;
-  double product_tolerance = 1e-6;  ///< |prod t_i - 1| allowed [7.5]
+  double product_tolerance = 1e-6;                    ///< |prod t_i - 1| allowed [7.5]
   SuspensionParameters design_model{2.5, 0.63, 0.0};  ///< [7.2]: Krieger-Dougherty for all
-  SuspensionParameters check_model{};                  ///< step 8: SPEC §2 as is
+  SuspensionParameters check_model{};                 ///< step 8: SPEC §2 as is
   std::string cement = "cement";
   std::string water = "water";
   std::string superplasticiser = "superplasticiser";
 };
-
 
 struct PhasePhi {
   std::string phase;
@@ -128,26 +127,26 @@ struct ProportioningTrial {
   /// water, SP (kg per nominal m3).
   std::vector<std::pair<std::string, double>> kg_per_m3;
   double volume_m3 = 0;  ///< sum of the volumes (+ fibres): the method does not hold 1 m3
-  double paste_viscosity_pa_s = 0;  ///< step 7
-  std::string paste_viscosity_source;  ///< "input" or "model:<name>"
+  double paste_viscosity_pa_s = 0;                   ///< step 7
+  std::string paste_viscosity_source;                ///< "input" or "model:<name>"
   double plastic_viscosity_without_fibres_pa_s = 0;  ///< step 8
   double fibre_factor = 1;                           ///< [4.5], 1 without fibres
   double plastic_viscosity_pa_s = 0;                 ///< with fibres
-  double error_pct = 0;  ///< (eta_NF - target)/target x 100, signed
+  double error_pct = 0;                              ///< (eta_NF - target)/target x 100, signed
   bool within_tolerance = false;
   std::vector<ViscosityStep> steps;  ///< step 8 in detail
   Recipe recipe;                     ///< the trial as a recipe (paste_viscosity_pa_s set)
 };
 
 struct ProportioningResult {
-  double u = 0;  ///< [7.3]
-  double x = 0;  ///< [7.4]
+  double u = 0;               ///< [7.3]
+  double x = 0;               ///< [7.4]
   std::vector<PhasePhi> phi;  ///< in the order of t
   std::vector<ProportioningTrial> trials;
   bool converged = false;
-  int iterations = 0;  ///< trials run
-  std::string info;    ///< why it stopped
-  Recipe recipe;       ///< the last trial's recipe (the final one when converged)
+  int iterations = 0;            ///< trials run
+  std::string info;              ///< why it stopped
+  Recipe recipe;                 ///< the last trial's recipe (the final one when converged)
   FlowTimePrediction predicted;  ///< step 10, for the last trial
 };
 

@@ -93,13 +93,19 @@ TEST(ClassesEN206, DataFileMatchesTheBuiltInRules) {
     EXPECT_EQ(jc.at("family"), c.family);
     EXPECT_EQ(jc.at("quantity"), c.quantity);
     EXPECT_EQ(jc.contains("min"), c.min.has_value()) << c.name;
-    if (c.min) { EXPECT_DOUBLE_EQ(jc["min"].get<double>(), *c.min) << c.name; }
+    if (c.min) {
+      EXPECT_DOUBLE_EQ(jc["min"].get<double>(), *c.min) << c.name;
+    }
     EXPECT_EQ(jc.contains("max"), c.max.has_value()) << c.name;
-    if (c.max) { EXPECT_DOUBLE_EQ(jc["max"].get<double>(), *c.max) << c.name; }
+    if (c.max) {
+      EXPECT_DOUBLE_EQ(jc["max"].get<double>(), *c.max) << c.name;
+    }
     EXPECT_EQ(jc.value("max_inclusive", true), c.max_inclusive) << c.name;
     EXPECT_EQ(jc.value("min_inclusive", true), c.min_inclusive) << c.name;
     EXPECT_EQ(jc.contains("bars"), c.bars.has_value()) << c.name;
-    if (c.bars) { EXPECT_EQ(jc["bars"].get<int>(), *c.bars) << c.name; }
+    if (c.bars) {
+      EXPECT_EQ(jc["bars"].get<int>(), *c.bars) << c.name;
+    }
   }
   EXPECT_DOUBLE_EQ(j.at("rounding").at("SF").get<double>(), r.rounding.at("SF"));
 }

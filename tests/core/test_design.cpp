@@ -14,8 +14,12 @@
 namespace {
 
 core::Recipe mix3() {
-  return testmix::makeRecipe({{"cement", 294}, {"ggbs", 98}, {"limestone_powder", 176},
-                              {"sand", 732.6}, {"coarse_aggregate", 896.3}, {"water", 196},
+  return testmix::makeRecipe({{"cement", 294},
+                              {"ggbs", 98},
+                              {"limestone_powder", 176},
+                              {"sand", 732.6},
+                              {"coarse_aggregate", 896.3},
+                              {"water", 196},
                               {"superplasticiser", 0.02 * 196}});
 }
 
@@ -55,8 +59,7 @@ void expectValidMix(const core::DesignRequest& rq, const core::DesignedMix& m, d
   const double target = m.target_viscosity_pa_s;
   EXPECT_LE(std::abs(v.plastic_viscosity_without_fibres_pa_s - target) / target * 100,
             tol_pct + 1e-9);
-  EXPECT_NEAR(m.error_pct, (v.plastic_viscosity_without_fibres_pa_s - target) / target * 100,
-              1e-9);
+  EXPECT_NEAR(m.error_pct, (v.plastic_viscosity_without_fibres_pa_s - target) / target * 100, 1e-9);
   EXPECT_EQ(m.predicted.table, "thesis_mix4");
   ASSERT_TRUE(m.predicted.t500_s);
   EXPECT_TRUE(m.classes.vs);

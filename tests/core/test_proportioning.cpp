@@ -13,7 +13,7 @@ namespace {
 constexpr double kRel = 0.005;  // 0.5 %, the thesis rounds phi to 4 digits
 
 #define EXPECT_REL(actual, expected) \
-  EXPECT_NEAR((actual), (expected), kRel * std::abs(expected)) << #actual
+  EXPECT_NEAR((actual), (expected), kRel* std::abs(expected)) << #actual
 
 core::ProportioningInput workedExample() {
   core::ProportioningInput in;
