@@ -232,6 +232,18 @@ TEST(Design, EveryGradeOfTheDataDesigns) {
   }
 }
 
+TEST(Design, FewerDistinctMixesThanAskedIsAResult) {
+  auto rq = grade60();
+  rq.count = 6;
+  rq.min_distance = 0.45;  // the bounds leave room for few mixes this far apart
+  const auto r = core::designMixes(rq);
+  ASSERT_TRUE(r.feasible) << r.info;
+  EXPECT_GE(r.mixes.size(), 1u);
+  EXPECT_LT(r.mixes.size(), 6u);
+  EXPECT_NE(r.info.find("no further mix"), std::string::npos) << r.info;
+  expectPairwiseDistinct(r, 0.45);
+}
+
 TEST(Design, BadRequestsAreInputErrors) {
   auto rq = grade60();
   rq.count = 0;
