@@ -1,0 +1,9 @@
+# Benchmarks of the SPH engine (speed is measured here, never in tests).
+add_executable(sccmix_bench_slump slump_run.cpp)
+target_link_libraries(sccmix_bench_slump PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
+
+# design search (issue 3, core): one design < 100 ms, five grades < 1 s
+add_executable(bench_design bench_design.cpp)
+target_link_libraries(bench_design PRIVATE sccmix::core benchmark::benchmark nlohmann_json::nlohmann_json)
+target_include_directories(bench_design PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_design PRIVATE SCCMIX_DATA_DIR="${SCCMIX_SOURCE_DATA_DIR}")
