@@ -872,16 +872,24 @@ class Designer {
     auto [x, err] = closestViscosity(x0, lb, ub);
     (void)err;
     const auto eta_p = p_.pasteViscosity(x.data());
+    if (!eta_p) {
+      BindingConstraint b;
+      b.name = "paste_model";
+      b.message =
+          "the paste viscosity model does not apply to the pastes the bounds allow (its fitted "
+          "range of cement fraction and SP/water); give a fixed paste viscosity";
+      res.binding.push_back(b);
+      res.info = "infeasible: " + b.message;
+      return;
+    }
     double eta = std::exp(p_.lnEta(x.data(), p_.branchesAt(x.data())));
-    if (eta_p) {
-      try {
-        ViscosityOptions vo;
-        vo.suspension = rq_.suspension;
-        vo.order = p_.phases();
-        eta = estimateViscosity(p_.recipeOf(x.data(), *eta_p), vo)
-                  .plastic_viscosity_without_fibres_pa_s;
-      } catch (const InputError&) {
-      }
+    try {
+      ViscosityOptions vo;
+      vo.suspension = rq_.suspension;
+      vo.order = p_.phases();
+      eta = estimateViscosity(p_.recipeOf(x.data(), *eta_p), vo)
+                .plastic_viscosity_without_fibres_pa_s;
+    } catch (const InputError&) {
     }
     const double t = p_.target();
     BindingConstraint b;

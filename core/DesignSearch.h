@@ -134,7 +134,7 @@ struct DesignedMix {
 };
 
 struct BindingConstraint {
-  std::string name;  ///< "plastic_viscosity", "volume", "paste_to_solids_min/max",
+  std::string name;  ///< "plastic_viscosity", "volume", "paste_model", "paste_to_solids_min/max",
                      ///< "bounds.<constituent>.min/max", "phase_branch.<phase>"
   double value = 0;  ///< at the closest point found
   double limit = 0;

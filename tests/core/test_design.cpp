@@ -232,6 +232,18 @@ TEST(Design, EveryGradeOfTheDataDesigns) {
   }
 }
 
+TEST(Design, PasteModelOutOfItsRangeIsNamed) {
+  auto rq = grade60();
+  core::PasteModelParameters pm;
+  pm.min_cement_fraction = 0.60;  // grade 60 pastes are near 0.33: never in range
+  const core::PasteViscosity_KriegerDoughertySP model(pm);
+  rq.paste_model = &model;
+  const auto r = core::designMixes(rq);
+  EXPECT_FALSE(r.feasible);
+  ASSERT_FALSE(r.binding.empty());
+  EXPECT_EQ(r.binding.front().name, "paste_model");
+}
+
 TEST(Design, FewerDistinctMixesThanAskedIsAResult) {
   auto rq = grade60();
   rq.count = 6;
