@@ -12,6 +12,9 @@ add_library(sccmix_app_lib STATIC
   DataFiles.cpp
   DbCommand.cpp
   ExportCommand.cpp
+  MixOutput.cpp
+  ProportionCommand.cpp
+  DesignCommand.cpp
 )
 target_include_directories(sccmix_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sccmix_app_lib PUBLIC

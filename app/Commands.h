@@ -10,5 +10,7 @@ void setupRecipeCommand(CLI::App& parent);     // recipe show
 void setupViscosityCommand(CLI::App& parent);  // viscosity
 void setupDbCommand(CLI::App& parent);         // db list|show|export|import
 void setupExportCommand(CLI::App& parent);     // export
+void setupProportionCommand(CLI::App& parent); // proportion
+void setupDesignCommand(CLI::App& parent);     // design
 
 }  // namespace app

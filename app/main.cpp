@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   app::setupViscosityCommand(cli);
   app::setupDbCommand(cli);
   app::setupExportCommand(cli);
+  app::setupProportionCommand(cli);
+  app::setupDesignCommand(cli);
 
   try {
     cli.parse(argc, argv);

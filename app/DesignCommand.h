@@ -1,0 +1,72 @@
+#pragma once
+// `sccmix design --grade G [--target-viscosity PA_S] [--count N] [--fibres VF]
+//   [--objective closest|min-cement|min-cost|min-co2] [--air PCT] [--tolerance PCT]
+//   [--json] [--out DIR]`
+//
+// The NLopt design search (core::designMixes): N distinct mixes of exactly
+// 1 m3 (minus air) at the grade's w/b and SP/w within the tolerance of the
+// target viscosity. JSON: grade, objective, target_viscosity_pa_s, feasible,
+// design_id, mixes [{...recipe v1..., kg_per_m3, volume_m3, water_to_binder,
+// water_to_cement, superplasticiser_to_water, paste_to_solids,
+// plastic_viscosity_without_fibres_pa_s, plastic_viscosity_pa_s,
+// target_viscosity_pa_s, error_pct, predicted {t500_s, t200_s, t400_s,
+// level_off_s, table}, classes {...}}]. Each mix is a recipe v1 (with its
+// paste_viscosity_pa_s), so `sccmix viscosity` on it gives the same
+// viscosity. The design is stored in the project database (design:N, its
+// mixes as recipes); --out DIR also writes DIR/<grade>_mix<K>.json and
+// DIR/design.json. Infeasible: the binding constraint on stderr, exit 4.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "AppContext.h"
+#include "Database.h"
+#include "TextTable.h"
+#include "core/DesignSearch.h"
+
+namespace app {
+
+struct DesignCommandOptions {
+  std::string grade;
+  std::optional<double> target_viscosity_pa_s;
+  int count = 4;
+  std::optional<double> fibres_volume_fraction;
+  std::string objective = "closest";
+  double air_pct = 0;
+  double tolerance_pct = 5;
+  bool json = false;
+  std::string out;
+};
+
+/// The core request for a grade: data/grades.json, the reference mix, the
+/// material library, the paste model, the database's default correlation
+/// table and data/classes.json.
+core::DesignRequest makeDesignRequest(const DesignCommandOptions& options, const AppContext& ctx,
+                                      const Database& db);
+
+/// One designed mix as JSON: a recipe v1 plus the keys of issue 3.
+nlohmann::ordered_json designedMixJson(const core::DesignedMix& mix, const core::DesignRequest& request,
+                                       int rank, const nlohmann::ordered_json& inputs);
+
+/// The whole design as JSON (without design_id).
+nlohmann::ordered_json designResultJson(const core::DesignResult& result, const core::DesignRequest& request,
+                                        const nlohmann::ordered_json& inputs);
+
+/// The request flags as JSON (stored with the design, and as provenance).
+nlohmann::ordered_json designInputsJson(const DesignCommandOptions& options, const core::DesignRequest& request);
+
+/// A thesis-style typical-mix table: a row per quantity, a column per mix.
+TextTable designTable(const core::DesignResult& result);
+
+/// Message for an infeasible result: the binding constraint(s), by how much.
+std::string infeasibleMessage(const core::DesignResult& result, const core::DesignRequest& request);
+
+/// Stores the design and its mixes; returns the design id.
+std::int64_t storeDesign(Database& db, const core::DesignRequest& request, const nlohmann::ordered_json& inputs,
+                         nlohmann::ordered_json& result_json);
+
+void setupDesignCommand(CLI::App& parent);
+void runDesign(const DesignCommandOptions& options);
+
+}  // namespace app
