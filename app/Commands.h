@@ -12,5 +12,6 @@ void setupDbCommand(CLI::App& parent);         // db list|show|export|import
 void setupExportCommand(CLI::App& parent);     // export
 void setupProportionCommand(CLI::App& parent); // proportion
 void setupDesignCommand(CLI::App& parent);     // design
+void setupMixTableCommand(CLI::App& parent);   // mix-table
 
 }  // namespace app

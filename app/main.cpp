@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   app::setupExportCommand(cli);
   app::setupProportionCommand(cli);
   app::setupDesignCommand(cli);
+  app::setupMixTableCommand(cli);
 
   try {
     cli.parse(argc, argv);

@@ -1,0 +1,159 @@
+#include "MixTableCommand.h"
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "AppContext.h"
+#include "DataFiles.h"
+#include "Database.h"
+#include "DesignCommand.h"
+#include "ExitCodes.h"
+#include "MixOutput.h"
+#include "TextTable.h"
+
+namespace app {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+struct GradeRun {
+  core::DesignRequest request;
+  core::DesignResult result;
+};
+
+std::string csvNumber(const std::optional<double>& v, int digits) { return v ? fixed(*v, digits) : std::string(); }
+
+std::string mixTableCsv(const std::vector<GradeRun>& runs) {
+  std::vector<std::string> constituents;
+  for (const auto& g : runs)
+    for (const auto& m : g.result.mixes)
+      for (const auto& [n, v] : m.kg_per_m3)
+        if (std::find(constituents.begin(), constituents.end(), n) == constituents.end()) constituents.push_back(n);
+  std::vector<std::string> header = {"grade", "mix"};
+  for (const auto& c : constituents) header.push_back(c + "_kg_m3");
+  for (const char* h : {"steel_fibre_kg_m3", "volume_m3", "superplasticiser_to_water", "water_to_binder",
+                        "water_to_cement", "paste_to_solids", "plastic_viscosity_without_fibres_pa_s",
+                        "plastic_viscosity_pa_s", "target_viscosity_pa_s", "error_pct", "t500_s", "t200_s",
+                        "t400_s", "level_off_s", "extrapolated", "table", "classes"})
+    header.push_back(h);
+  TextTable t(header);
+  for (const auto& g : runs) {
+    int k = 1;
+    for (const auto& m : g.result.mixes) {
+      std::vector<std::string> row = {g.request.grade.id, std::to_string(k++)};
+      for (const auto& c : constituents) {
+        std::string cell;
+        for (const auto& [n, v] : m.kg_per_m3)
+          if (n == c) cell = fixed(v, 2);
+        row.push_back(cell);
+      }
+      row.push_back(fixed(m.recipe.fibres ? m.recipe.fibres->massKgPerM3() : 0.0, 2));
+      row.push_back(fixed(m.volume_m3, 5));
+      row.push_back(fixed(m.superplasticiser_to_water, 4));
+      row.push_back(fixed(m.water_to_binder, 4));
+      row.push_back(fixed(m.water_to_cement, 4));
+      row.push_back(fixed(m.paste_to_solids, 4));
+      row.push_back(fixed(m.plastic_viscosity_without_fibres_pa_s, 3));
+      row.push_back(fixed(m.plastic_viscosity_pa_s, 3));
+      row.push_back(fixed(m.target_viscosity_pa_s, 3));
+      row.push_back(fixed(std::abs(m.error_pct) < 0.0005 ? 0.0 : m.error_pct, 3));
+      row.push_back(csvNumber(m.predicted.t500_s, 3));
+      row.push_back(csvNumber(m.predicted.t200_s, 3));
+      row.push_back(csvNumber(m.predicted.t400_s, 3));
+      row.push_back(csvNumber(m.predicted.level_off_s, 3));
+      row.push_back(m.predicted.extrapolated ? "true" : "false");
+      row.push_back(m.predicted.table);
+      std::string cls;
+      for (const auto& [f, c] : m.classes.asMap()) cls += (cls.empty() ? "" : " ") + c;
+      row.push_back(cls);
+      t.addRow(row);
+    }
+  }
+  return t.csv();
+}
+
+}  // namespace
+
+void setupMixTableCommand(CLI::App& parent) {
+  auto o = std::make_shared<MixTableCommandOptions>();
+  auto* cmd = parent.add_subcommand(
+      "mix-table", "Typical-mix tables per strength grade (design search, predicted flow times, EN 206 classes)");
+  cmd->add_option("--grades", o->grades, "Strength grades (comma list)")->delimiter(',')->capture_default_str();
+  cmd->add_option("--count", o->count, "Mixes per grade")->capture_default_str()->check(CLI::Range(1, 20));
+  cmd->add_option("--format", o->format, "text, csv, json or markdown")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"text", "csv", "json", "markdown"}));
+  cmd->add_option("--objective", o->objective, "Objective of the design search")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"closest", "min-cement", "min-cost", "min-co2"}));
+  cmd->callback([o] { runMixTable(*o); });
+}
+
+void runMixTable(const MixTableCommandOptions& o) {
+  AppContext& ctx = context();
+  auto db = openProjectDatabase(ctx);
+  std::vector<GradeRun> runs;
+  std::vector<std::string> failures;
+  // Resolve every grade first: a typo fails before any work is done.
+  for (const auto& g : o.grades) {
+    DesignCommandOptions d;
+    d.grade = g;
+    d.count = o.count;
+    d.objective = o.objective;
+    runs.push_back({makeDesignRequest(d, ctx, *db), {}});
+  }
+  for (auto& run : runs) {
+    run.result = core::designMixes(run.request);
+    if (!run.result.feasible || run.result.mixes.empty()) failures.push_back(infeasibleMessage(run.result, run.request));
+  }
+  const core::CorrelationTable& table = *runs.front().request.correlation;
+
+  if (o.format == "json") {
+    ordered_json j;
+    j["correlation_table"] = {{"name", table.name}, {"source", table.source}};
+    j["count"] = o.count;
+    ordered_json grades = ordered_json::array();
+    for (const auto& run : runs) {
+      DesignCommandOptions d;
+      d.grade = run.request.grade.id;
+      d.count = o.count;
+      d.objective = o.objective;
+      grades.push_back(designResultJson(run.result, run.request, designInputsJson(d, run.request)));
+    }
+    j["grades"] = grades;
+    std::cout << j.dump(2) << "\n";
+  } else if (o.format == "csv") {
+    std::cout << mixTableCsv(runs);
+  } else {
+    const bool md = o.format == "markdown";
+    for (const auto& run : runs) {
+      const core::Grade& g = run.request.grade;
+      std::string title = "Grade " + g.id + " (" + fixed(g.cube_strength_mpa, 0) + " MPa" +
+                          (g.strength_class ? ", " + *g.strength_class : std::string()) + "): w/b " +
+                          fixed(g.water_to_binder, 2) + ", SP/w " + fixed(g.superplasticiser_to_water, 3) +
+                          ", target " + fixed(run.request.target_viscosity_pa_s.value_or(g.target_viscosity_pa_s), 2) +
+                          " Pa s without fibres, reference " + g.reference_mix;
+      std::cout << (md ? "### " : "") << title << "\n\n";
+      if (run.result.mixes.empty()) {
+        std::cout << "infeasible: " << infeasibleMessage(run.result, run.request) << "\n\n";
+        continue;
+      }
+      const TextTable t = designTable(run.result);
+      std::cout << (md ? t.markdown() : t.str()) << "\n";
+    }
+    std::cout << "Predicted flow times from correlation table " << table.name
+              << " (* = extrapolated beyond its " << fixed(table.plastic_viscosity_pa_s.front(), 0) << "-"
+              << fixed(table.plastic_viscosity_pa_s.back(), 0) << " Pa s)"
+              << (table.source.empty() ? "" : ": " + table.source) << "\n";
+  }
+  if (!failures.empty()) {
+    std::string msg;
+    for (const auto& f : failures) msg += (msg.empty() ? "" : "\n") + f;
+    throw CommandFailed(msg, kExitInfeasible);
+  }
+}
+
+}  // namespace app

@@ -1,0 +1,29 @@
+#pragma once
+// `sccmix mix-table [--grades 35,45,60,80,100] [--count 4]
+//   [--format text|csv|json|markdown] [--objective closest|...]`
+//
+// The thesis's typical-mix tables, one per grade, by the design search:
+// constituents, SP/w, w/b, w/c, viscosity without and with fibres, error %,
+// predicted t500, t200, t400, level-off time (from the database's default
+// correlation table, thesis_mix4 until the engine builds its own; every
+// prediction names its table) and EN 206 classes. README's main job.
+// csv: one row per mix (grade, mix, constituents in kg/m3, ratios, ...).
+// json: {"correlation_table", "grades": [design of each grade (as `design --json`)]}.
+// A grade that is infeasible is reported and the command exits 4 at the end.
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct MixTableCommandOptions {
+  std::vector<std::string> grades = {"35", "45", "60", "80", "100"};
+  int count = 4;
+  std::string format = "text";
+  std::string objective = "closest";
+};
+
+void setupMixTableCommand(CLI::App& parent);
+void runMixTable(const MixTableCommandOptions& options);
+
+}  // namespace app
