@@ -193,6 +193,7 @@ void setupDbCommand(CLI::App& parent) {
       ->default_val("recipe")
       ->check(CLI::IsMember({"recipe", "table"}));
   imp->add_option("--name", io->name, "Name to store (default: the recipe's name / the table's name)");
+  imp->add_flag("--default", io->make_default, "With --kind table: predictions use this table from now on");
   imp->add_flag("--json", io->json, "JSON output");
   imp->callback([io] { runDbImport(*io); });
 }
@@ -309,10 +310,16 @@ void runDbImport(const DbCommandOptions& o) {
     stored["name"] = rec.name;
     rec.json = stored.dump();
     auto db = openProjectDatabase(ctx);
-    const auto id = db->upsertCorrelationTable(rec);
+    std::int64_t id = 0;
+    db->transaction([&] {
+      id = db->upsertCorrelationTable(rec);
+      if (o.make_default) db->setDefaultCorrelationTable(rec.name);
+    });
     out["id"] = "table:" + std::to_string(id);
     out["name"] = rec.name;
+    out["default"] = db->defaultCorrelationTable() && db->defaultCorrelationTable()->name == rec.name;
   } else {
+    if (o.make_default) throw UsageError("--default applies to --kind table only");
     const std::string path = resolveRecipePath(o.what, ctx);
     json j = readJsonFile(path, "recipe");
     const LoadedRecipe loaded = [&] {

@@ -5,7 +5,8 @@
 //   sccmix db list [recipes|designs|runs|tables|materials] [--json]
 //   sccmix db show ID [--json]
 //   sccmix db export ID [--out FILE]
-//   sccmix db import FILE [--kind recipe|table] [--name NAME] [--json]
+//   sccmix db import FILE [--kind recipe|table] [--name NAME] [--default] [--json]
+//     (--default: make an imported table the one predictions use)
 //
 // IDs name a kind and a row: `recipe:3`, `design:2`, `run:5`, `table:1`
 // (or a table by name, `table:thesis_mix4`), `material:4`; `design:2:3` is the
@@ -52,6 +53,7 @@ struct DbCommandOptions {
   std::string out;   ///< --out
   std::string name;  ///< --name
   bool json = false;
+  bool make_default = false;  ///< import --kind table --default
 };
 
 void setupDbCommand(CLI::App& parent);

@@ -1,0 +1,91 @@
+// `sccmix mix-table`: the README's main job, every format, predictions named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "CliRunner.h"
+
+using nlohmann::json;
+
+TEST(CliMixTable, FiveGradesJson) {
+  const CliResult r = runSccmix({"mix-table", "--grades", "35,45,60,80,100", "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["correlation_table"]["name"], "thesis_mix4");
+  ASSERT_EQ(j["grades"].size(), 5u);
+  const std::vector<std::string> ids = {"35", "45", "60", "80", "100"};
+  for (size_t g = 0; g < 5; ++g) {
+    const json& grade = j["grades"][g];
+    EXPECT_EQ(grade["grade"], ids[g]);
+    ASSERT_EQ(grade["mixes"].size(), 4u) << ids[g];
+    for (const auto& m : grade["mixes"]) {
+      EXPECT_EQ(m["predicted"]["table"], "thesis_mix4");
+      EXPECT_NEAR(m["volume_m3"].get<double>(), 1.0, 1e-4);
+      EXPECT_LE(std::abs(m["error_pct"].get<double>()), 5.0);
+    }
+  }
+}
+
+TEST(CliMixTable, TextHasEveryRowOfTheThesisTables) {
+  const CliResult r = runSccmix({"mix-table", "--grades", "60", "--count", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* row : {"cement (kg/m3)", "SP/w", "w/b", "w/c", "eta without fibres", "eta with fibres",
+                          "error (%)", "t500 (s)", "L-box t200 (s)", "L-box t400 (s)", "L-box level-off (s)",
+                          "EN 206 classes", "correlation table thesis_mix4"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row;
+}
+
+TEST(CliMixTable, CsvOneRowPerMix) {
+  const CliResult r = runSccmix({"mix-table", "--grades", "60,80", "--count", "3", "--format", "csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("grade,mix,cement_kg_m3", 0), 0u) << line;
+  EXPECT_NE(line.find("t500_s"), std::string::npos);
+  EXPECT_NE(line.find(",table,"), std::string::npos);
+  int rows = 0;
+  while (std::getline(in, line))
+    if (!line.empty()) {
+      ++rows;
+      EXPECT_NE(line.find("thesis_mix4"), std::string::npos) << line;
+    }
+  EXPECT_EQ(rows, 6);
+}
+
+TEST(CliMixTable, Markdown) {
+  const CliResult r = runSccmix({"mix-table", "--grades", "80", "--count", "2", "--format", "markdown"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("### Grade 80"), std::string::npos);
+  EXPECT_NE(r.out.find("| quantity | mix 1 | mix 2 |"), std::string::npos) << r.out;
+}
+
+TEST(CliMixTable, PredictionsComeFromTheDatabaseDefaultTable) {
+  const std::string db = sccmix_test::tempDir() + "/mixtable_table.db";
+  for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(db + s);
+  const std::string f = sccmix_test::tempDir() + "/slow_table.json";
+  {
+    std::ofstream o(f);  // twice the thesis's t500 at every viscosity
+    o << R"({"name":"slow","source":"test","plastic_viscosity_pa_s":[6,8,10,12,14],)"
+      << R"("t500_s":[3.4,3.8,4.4,5.0,5.8]})";
+  }
+  CliResult r = runSccmixWith({"db", "import", f, "--kind", "table", "--default"}, db);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = runSccmixWith({"mix-table", "--grades", "60", "--count", "1", "--format", "json"}, db);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json m = json::parse(r.out)["grades"][0]["mixes"][0];
+  EXPECT_EQ(m["predicted"]["table"], "slow");
+  EXPECT_NEAR(m["predicted"]["t500_s"].get<double>(), 4.4, 0.01);  // 10 Pa s
+  EXPECT_TRUE(m["predicted"]["t200_s"].is_null());                  // the table has no L-box column
+}
+
+TEST(CliMixTable, UnknownGradeFailsBeforeAnyWork) {
+  const CliResult r = runSccmix({"mix-table", "--grades", "60,77"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("77"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
