@@ -5,6 +5,7 @@
 //       ppetol, visctol, shift=lind2012|none, surf, settle, noslip, seed, inverted
 #include <omp.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
   p.yield_stress_pa = argc > 3 ? std::atof(argv[3]) : 12.0;
   p.wall_friction_n_s_m = argc > 4 ? std::atof(argv[4]) : 0.55;
   p.plastic_viscosity_pa_s = argc > 5 ? std::atof(argv[5]) : 9.69;
-  bool verbose = false;
+  bool verbose = false, debug = false;
   for (int i = 6; i < argc; ++i) {
     std::string a = argv[i];
     const auto eq = a.find('=');
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     else if (k == "hr") p.solver.h_over_spacing = std::atof(v.c_str());
     else if (k == "max") p.max_time_s = std::atof(v.c_str());
     else if (k == "v") verbose = true;
+    else if (k == "dbg") debug = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }
   }
   std::printf("threads %d, particles %d, until %.3g s, tau_y %.4g Pa, friction %.4g N s/m, eta %.4g Pa s\n",
@@ -58,7 +60,32 @@ int main(int argc, char** argv) {
     }
     return true;
   };
-  const SlumpResult r = runSlumpTest(p, cb);
+  double lastDbg = -1;
+  SnapshotCallback snap = [&](const Solver& sv, long) {
+    if (!debug || sv.time_s() - lastDbg < 0.1) return;
+    lastDbg = sv.time_s();
+    const Particles& P = sv.particles();
+    std::size_t im = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.v[i].squaredNorm() > P.v[im].squaredNorm()) im = i;
+    const StepData& d = sv.stepData();
+    {
+      int outside = 0, below = 0;
+      double zb = sv.time_s() > 0 ? p.lift_speed_m_s * sv.time_s() : 0.0;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        const double r = std::hypot(P.x[i].x(), P.x[i].y()), z = P.x[i].z();
+        const double R = 0.1 - 0.05 * (z - zb) / 0.3;
+        if (z > zb + 0.01 && z < zb + 0.3 && r > R + 0.005) ++outside;
+        if (z < zb) ++below;
+      }
+      std::printf("    t %.3f: outside the cone wall %d, below the rim %d\n", sv.time_s(), outside, below);
+    }
+    std::printf("    fastest: x (%.3f %.3f %.3f) v (%.3f %.3f %.3f) surf %d p %.1f eta %.3g S %.3f nb %d/%d\n", P.x[im].x(),
+                P.x[im].y(), P.x[im].z(), P.v[im].x(), P.v[im].y(), P.v[im].z(), P.surface[im], P.p[im], P.eta[im],
+                im < d.corrAll.S.size() ? d.corrAll.S[im] : 0.0, im < d.nl.count.size() ? d.nl.countFluid[im] : 0,
+                im < d.nl.count.size() ? d.nl.count[im] : 0);
+  };
+  const SlumpResult r = runSlumpTest(p, cb, snap);
   const SolverStats& s = r.stats;
   std::printf("particles %d  spacing %.3f mm  steps %ld  simulated %.3f s  wall %.2f s\n", r.particles,
               1e3 * r.spacing_m, r.steps, r.simulated_time_s, r.wall_time_s);

@@ -5,6 +5,58 @@
 
 namespace sccmix::sim {
 
+namespace {
+struct Sums {
+  double S;
+  Vec3 gS, w1;
+  Mat3 G;
+};
+void finish(const Sums& u, int m, std::size_t a, CorrectionSet& out) {
+  const Vec3 gamma = u.gS / u.S;
+  const Mat3 M = (u.G - gamma * u.w1.transpose()) / u.S;
+  Mat3 L = Mat3::Identity();
+  const double det = M.determinant();
+  if (m >= 4 && std::abs(det) > 1e-3) {
+    L = M.inverse();
+    if (!L.allFinite() || L.norm() > 1e2) L = Mat3::Identity();
+  }
+  out.S[a] = u.S;
+  out.gamma[a] = gamma;
+  out.L[a] = L;
+}
+}  // namespace
+
+void Correction_BonetLok1999::computeBoth(const NeighbourLists& nl, int n, double volume_m3, double w0,
+                                          CorrectionSet& all, CorrectionSet& fluid) {
+  for (CorrectionSet* c : {&all, &fluid}) {
+    c->S.resize(static_cast<std::size_t>(n));
+    c->gamma.resize(static_cast<std::size_t>(n));
+    c->L.resize(static_cast<std::size_t>(n));
+  }
+  const double V = volume_m3;
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    const Pair* p = nl.begin(a);
+    const int nf = nl.countFluid[ia], m = nl.count[ia];
+    Sums u{V * w0, Vec3::Zero(), Vec3::Zero(), Mat3::Zero()};
+    Sums f = u;
+    for (int k = 0; k < m; ++k) {
+      if (k == nf) f = u;
+      const Vec3 g(p[k].gx, p[k].gy, p[k].gz);
+      const Vec3 r(p[k].rx, p[k].ry, p[k].rz);
+      const double W = p[k].W;
+      u.S += V * W;
+      u.gS += V * g;
+      u.G.noalias() += (V * g) * r.transpose();
+      u.w1 += (V * W) * r;
+    }
+    if (m == nf) f = u;
+    finish(u, m, ia, all);
+    finish(f, nf, ia, fluid);
+  }
+}
+
 void Correction_BonetLok1999::compute(const NeighbourLists& nl, int n, double volume_m3, double w0,
                                       bool fluidOnly, CorrectionSet& out) {
   out.S.resize(static_cast<std::size_t>(n));

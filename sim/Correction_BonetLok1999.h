@@ -36,6 +36,9 @@ class Correction_BonetLok1999 {
   /// volume_m3: volume of every particle (uniform); w0: W(0) (self contribution).
   static void compute(const NeighbourLists& nl, int n, double volume_m3, double w0, bool fluidOnly,
                       CorrectionSet& out);
+  /// Both sets in one pass over the neighbour lists.
+  static void computeBoth(const NeighbourLists& nl, int n, double volume_m3, double w0,
+                          CorrectionSet& all, CorrectionSet& fluid);
 
   /// Corrected gradient of a scalar from the raw sums A1 = sum V (f_b - f_a) grad W and
   /// A0 = sum V (f_b - f_a) W:  grad f = L (A1 - gamma A0) / S.

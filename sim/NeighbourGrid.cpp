@@ -68,12 +68,22 @@ void NeighbourGrid::build(const std::vector<Vec3>& x, double cell_m, const Domai
 void NeighbourGrid::findNeighbours(const std::vector<Vec3>& x, int nQuery, int nFluid,
                                    const Kernel_CubicSpline& kernel, NeighbourLists& out) const {
   const double support = kernel.support();
-  const double support2 = support * support;
+  const float support2f = static_cast<float>(support * support) * 1.0001f;
   const double eta2 = 0.01 * kernel.h() * kernel.h();
   if (out.stride == 0) out.stride = 96;
   out.count.assign(static_cast<std::size_t>(nQuery), 0);
   out.countFluid.assign(static_cast<std::size_t>(nQuery), 0);
-  bool any = false;
+  const long ncell = static_cast<long>(dims_[0]) * dims_[1] * dims_[2];
+  float periodF[3], halfF[3];
+  for (int k = 0; k < 3; ++k) {
+    periodF[k] = domain_.periodic[k] ? static_cast<float>(domain_.hi[k] - domain_.lo[k]) : 0.0f;
+    halfF[k] = domain_.periodic[k] ? 0.5f * periodF[k] : 1e30f;
+  }
+  auto wrapf = [&](float e, int k) {
+    if (e > halfF[k]) return e - periodF[k];
+    if (e < -halfF[k]) return e + periodF[k];
+    return e;
+  };
   for (;;) {
     out.pairs.resize(static_cast<std::size_t>(nQuery) * static_cast<std::size_t>(out.stride));
     int overflow = 0;
@@ -81,14 +91,24 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& x, int nQuery, int n
     {
       std::vector<Pair> wallBuf;
       wallBuf.reserve(64);
-#pragma omp for schedule(static)
-      for (int a = 0; a < nQuery; ++a) {
-        Pair* dst = out.pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(out.stride);
-        int nf = 0;
-        wallBuf.clear();
-        const Vec3 xa = x[static_cast<std::size_t>(a)];
-        int c[3];
-        cellCoords(xa, c);
+      // candidates of the current cell: positions (float, relative to the cell) and indices
+      std::vector<float> cx, cy, cz;
+      std::vector<int> cidx;
+      std::vector<Vec3> cpos;
+#pragma omp for schedule(dynamic, 64)
+      for (long cell = 0; cell < ncell; ++cell) {
+        const int s0 = cellStart_[static_cast<std::size_t>(cell)], s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
+        bool anyQuery = false;
+        for (int s = s0; s < s1 && !anyQuery; ++s) anyQuery = sorted_[static_cast<std::size_t>(s)] < nQuery;
+        if (!anyQuery) continue;
+        int c[3] = {static_cast<int>(cell % dims_[0]), static_cast<int>((cell / dims_[0]) % dims_[1]),
+                    static_cast<int>(cell / (static_cast<long>(dims_[0]) * dims_[1]))};
+        const Vec3 ref = sortedX_[static_cast<std::size_t>(s0)];
+        cx.clear();
+        cy.clear();
+        cz.clear();
+        cidx.clear();
+        cpos.clear();
         int lo[3], hi[3];
         for (int k = 0; k < 3; ++k) {
           if (domain_.periodic[k]) {
@@ -100,59 +120,94 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& x, int nQuery, int n
           }
         }
         for (int kz = lo[2]; kz <= hi[2]; ++kz) {
-          const int cz = (kz + dims_[2]) % dims_[2];
+          const int zz = (kz + dims_[2]) % dims_[2];
           for (int ky = lo[1]; ky <= hi[1]; ++ky) {
-            const int cy = (ky + dims_[1]) % dims_[1];
+            const int yy = (ky + dims_[1]) % dims_[1];
             for (int kx = lo[0]; kx <= hi[0]; ++kx) {
-              const int cx = (kx + dims_[0]) % dims_[0];
-              const std::size_t cell = (static_cast<std::size_t>(cz) * static_cast<std::size_t>(dims_[1]) + static_cast<std::size_t>(cy)) * static_cast<std::size_t>(dims_[0]) + static_cast<std::size_t>(cx);
-              for (int s = cellStart_[cell]; s < cellStart_[cell + 1]; ++s) {
-                Vec3 d = sortedX_[static_cast<std::size_t>(s)] - xa;
-                if (anyPeriodic_) d = domain_.minimumImage(d);
-                const double r2 = d.squaredNorm();
-                if (r2 >= support2) continue;
-                const int b = sorted_[static_cast<std::size_t>(s)];
-                if (b == a) continue;
-                const double r = std::sqrt(r2);
-                const double dw = kernel.dWdr(r);
-                Pair p;
-                p.j = b;
-                p.W = static_cast<float>(kernel.W(r));
-                // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
-                const double g = r > 0 ? -dw / r : 0.0;
-                p.gx = static_cast<float>(g * d[0]);
-                p.gy = static_cast<float>(g * d[1]);
-                p.gz = static_cast<float>(g * d[2]);
-                p.rx = static_cast<float>(d[0]);
-                p.ry = static_cast<float>(d[1]);
-                p.rz = static_cast<float>(d[2]);
-                // r_ab . grad_a W_ab = r dW/dr
-                p.F = static_cast<float>(r * dw / (r2 + eta2));
-                if (b < nFluid) {
-                  if (nf < out.stride) dst[nf] = p;
-                  ++nf;
-                } else {
-                  wallBuf.push_back(p);
-                }
+              const int xx = (kx + dims_[0]) % dims_[0];
+              const std::size_t nc = (static_cast<std::size_t>(zz) * static_cast<std::size_t>(dims_[1]) + static_cast<std::size_t>(yy)) * static_cast<std::size_t>(dims_[0]) + static_cast<std::size_t>(xx);
+              for (int s = cellStart_[nc]; s < cellStart_[nc + 1]; ++s) {
+                Vec3 d = sortedX_[static_cast<std::size_t>(s)] - ref;
+                if (anyPeriodic_) d = domain_.minimumImage(d);  // once per candidate and cell
+                cx.push_back(static_cast<float>(d[0]));
+                cy.push_back(static_cast<float>(d[1]));
+                cz.push_back(static_cast<float>(d[2]));
+                cidx.push_back(sorted_[static_cast<std::size_t>(s)]);
+                cpos.push_back(d);
               }
             }
           }
         }
-        const int total = nf + static_cast<int>(wallBuf.size());
-        if (total > out.stride) {
-          overflow = std::max(overflow, total);
-        } else {
-          for (std::size_t k = 0; k < wallBuf.size(); ++k) dst[nf + static_cast<int>(k)] = wallBuf[k];
+        const int nc = static_cast<int>(cidx.size());
+        for (int s = s0; s < s1; ++s) {
+          const int a = sorted_[static_cast<std::size_t>(s)];
+          if (a >= nQuery) continue;
+          Vec3 da = sortedX_[static_cast<std::size_t>(s)] - ref;
+          if (anyPeriodic_) da = domain_.minimumImage(da);
+          const float ax = static_cast<float>(da[0]), ay = static_cast<float>(da[1]), az = static_cast<float>(da[2]);
+          Pair* dst = out.pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(out.stride);
+          int nf = 0;
+          wallBuf.clear();
+          for (int q = 0; q < nc; ++q) {
+            float ex = cx[static_cast<std::size_t>(q)] - ax, ey = cy[static_cast<std::size_t>(q)] - ay,
+                  ez = cz[static_cast<std::size_t>(q)] - az;
+            if (anyPeriodic_) {
+              ex = wrapf(ex, 0);
+              ey = wrapf(ey, 1);
+              ez = wrapf(ez, 2);
+            }
+            const float r2f = ex * ex + ey * ey + ez * ez;
+            if (r2f >= support2f) continue;
+            const int b = cidx[static_cast<std::size_t>(q)];
+            if (b == a) continue;
+            Vec3 d = cpos[static_cast<std::size_t>(q)] - da;
+            if (anyPeriodic_) {
+              for (int k = 0; k < 3; ++k) {
+                if (!domain_.periodic[k]) continue;
+                const double L = domain_.hi[k] - domain_.lo[k];
+                if (d[k] > 0.5 * L) d[k] -= L;
+                else if (d[k] < -0.5 * L) d[k] += L;
+              }
+            }
+            const double r2 = d.squaredNorm();
+            if (r2 >= support * support) continue;
+            const double r = std::sqrt(r2);
+            const double dw = kernel.dWdr(r);
+            Pair pr;
+            pr.j = b;
+            pr.W = static_cast<float>(kernel.W(r));
+            // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
+            const double g = r > 0 ? -dw / r : 0.0;
+            pr.gx = static_cast<float>(g * d[0]);
+            pr.gy = static_cast<float>(g * d[1]);
+            pr.gz = static_cast<float>(g * d[2]);
+            pr.rx = static_cast<float>(d[0]);
+            pr.ry = static_cast<float>(d[1]);
+            pr.rz = static_cast<float>(d[2]);
+            // r_ab . grad_a W_ab = r dW/dr
+            pr.F = static_cast<float>(r * dw / (r2 + eta2));
+            if (b < nFluid) {
+              if (nf < out.stride) dst[nf] = pr;
+              ++nf;
+            } else {
+              wallBuf.push_back(pr);
+            }
+          }
+          // the order is deterministic: cells and their contents are scanned in a fixed order
+          const int total = nf + static_cast<int>(wallBuf.size());
+          if (total > out.stride) {
+            overflow = std::max(overflow, total);
+          } else {
+            for (std::size_t k = 0; k < wallBuf.size(); ++k) dst[nf + static_cast<int>(k)] = wallBuf[k];
+          }
+          out.count[static_cast<std::size_t>(a)] = total;
+          out.countFluid[static_cast<std::size_t>(a)] = nf;
         }
-        out.count[static_cast<std::size_t>(a)] = total;
-        out.countFluid[static_cast<std::size_t>(a)] = nf;
       }
     }
     if (overflow == 0) break;
     out.stride = overflow + 16;
-    any = true;
   }
-  (void)any;
 }
 
 std::vector<std::vector<int>> bruteForceNeighbours(const std::vector<Vec3>& x, int nQuery,

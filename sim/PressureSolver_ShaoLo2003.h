@@ -20,14 +20,15 @@ namespace sccmix::sim {
 struct PressureSettings {
   double tolerance = 1e-4;
   int max_iterations = 500;
-  /// Relaxed density-invariance term (Asai et al. 2012): two-sided in the bulk,
-  /// compression only next to the free surface.
+  /// Relaxed density-invariance term (Asai et al. 2012), alpha.
   double density_relaxation = 0.02;
+  /// true: next to the free surface only compression is corrected (S is deficient there)
+  bool one_sided_near_surface = false;
 };
 
 /// Solves
 ///   lap P_a = rho/dt div v*_a - alpha rho (S_a/S_ref - 1) / dt^2                    [5.29]
-/// (the density term, Asai et al. 2012, only for compression next to the free surface)
+/// (the density term of Asai et al. 2012 for all unknowns, optionally one-sided next to the surface)
 /// with the Laplacian of Cummins & Rudman / Shao & Lo over fluid neighbours,
 ///   lap P_a = sum_b 2 V_b (P_a - P_b) (r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2),
 /// (symmetric, so CG applies), div v* from the Bonet-Lok corrected gradient over fluid

@@ -126,10 +126,11 @@ void Solver::step() {
 
   // --- corrections, free surface, wall contact
   const double w0 = kernel_.W(0.0);
-  Correction_BonetLok1999::compute(d_.nl, n, V, w0, false, d_.corrAll);
-  Correction_BonetLok1999::compute(d_.nl, n, V, w0, true, d_.corrFluid);
+  Correction_BonetLok1999::computeBoth(d_.nl, n, V, w0, d_.corrAll, d_.corrFluid);
   FreeSurface_LeeEtAl2008(params_.surface_threshold).detect(d_);
   d_.contact.assign(static_cast<std::size_t>(n), StepData::ContactInfo{});
+  d_.nWalls = static_cast<int>(walls_.size());
+  d_.wallDistance.resize(static_cast<std::size_t>(n) * walls_.size());
   const double contactDist = params_.contact_fraction * r0;
   std::vector<double>& eta = P_.eta;
 #pragma omp parallel for schedule(static)
@@ -137,9 +138,10 @@ void Solver::step() {
     const std::size_t ia = static_cast<std::size_t>(a);
     StepData::ContactInfo& c = d_.contact[ia];
     int q = 0;
-    for (std::size_t w = 0; w < walls_.size() && q < 2; ++w) {
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
       const double sd = walls_[w]->signedDistance(P_.x[ia]);
-      if (sd < contactDist) {
+      d_.wallDistance[ia * walls_.size() + w] = sd;
+      if (sd < contactDist && q < 2) {
         c.wall[q] = static_cast<int>(w);
         c.n[q] = walls_[w]->normal(P_.x[ia]);
         ++q;
@@ -191,13 +193,16 @@ void Solver::step() {
     double A0 = 0;
     const double pa = P_.p[ia];
     const int nf = d_.nl.countFluid[ia];
-    for (int k = 0; k < d_.nl.count[ia]; ++k) {
+    // free-surface particles: fluid neighbours only (walls act on them kinematically below)
+    const bool surf = d_.surface[ia] != 0;
+    const int nk = surf ? nf : d_.nl.count[ia];
+    for (int k = 0; k < nk; ++k) {
       const double dp = k < nf ? P_.p[static_cast<std::size_t>(p[k].j)] - pa
                                : wallPressureJump(d_, vStar_[ia], p[k]);
       A1 += V * dp * Vec3(p[k].gx, p[k].gy, p[k].gz);
       A0 += V * dp * static_cast<double>(p[k].W);
     }
-    const Vec3 gradP = Correction_BonetLok1999::gradient(d_.corrAll, a, A1, A0);
+    const Vec3 gradP = Correction_BonetLok1999::gradient(surf ? d_.corrFluid : d_.corrAll, a, A1, A0);
     Vec3 v = vStar_[ia] - dt / rho * gradP;
     // free-surface particles touching a wall get no PPE support: no inward normal velocity
     if (d_.surface[ia]) {

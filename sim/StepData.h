@@ -34,6 +34,9 @@ struct StepData {
     Vec3 n[2];
   };
   std::vector<ContactInfo> contact;
+  /// Signed distance of fluid particle a from wall w: wallDistance[a * nWalls + w].
+  std::vector<double> wallDistance;
+  int nWalls = 0;
 };
 
 }  // namespace sccmix::sim

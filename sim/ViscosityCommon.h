@@ -22,8 +22,15 @@ inline void wallTerms(const StepData& d, int a, double etaA, double frictionScal
     const double beta = walls[static_cast<std::size_t>(d.dummies.wall[w])]->contact().no_slip_fraction;
     const Vec3& nw = d.dummies.n[w];
     const Mat3 M = beta * Mat3::Identity() + (1.0 - beta) * nw * nw.transpose();
-    D += kaw * M;
-    rhs += kaw * (M * d.dummies.v[w]);
+    // Morris et al. (1997): the dummy's velocity is extrapolated across the wall surface,
+    // v_a - v_w = f (v_a - v_wall), f = min(1.5, 1 + d_w / d_a), so that the no-slip
+    // condition holds at the wall surface, not at the dummies.
+    const int wi = d.dummies.wall[w];
+    const double da = std::max(d.wallDistance[static_cast<std::size_t>(a) * static_cast<std::size_t>(d.nWalls) + static_cast<std::size_t>(wi)], 1e-3 * d.spacing_m);
+    const double dw = std::max(0.0, -(static_cast<double>(p[k].rx) * nw[0] + static_cast<double>(p[k].ry) * nw[1] + static_cast<double>(p[k].rz) * nw[2]) - da);
+    const double f = std::min(1.5, 1.0 + dw / da);
+    D += (kaw * f) * M;
+    rhs += (kaw * f) * (M * walls[static_cast<std::size_t>(wi)]->velocity());
   }
   const StepData::ContactInfo& c = d.contact[static_cast<std::size_t>(a)];
   for (int q = 0; q < 2; ++q) {

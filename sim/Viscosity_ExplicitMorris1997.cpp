@@ -22,7 +22,7 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
     double s = 0;
     for (int k = 0; k < d.nl.count[ia]; ++k) {
       const double eb = k < d.nl.countFluid[ia] ? eta[static_cast<std::size_t>(p[k].j)] : eta[ia];
-      s += V * (eta[ia] + eb) * (-static_cast<double>(p[k].F));
+      s += V * 2.0 * std::sqrt(eta[ia] * eb) * (-static_cast<double>(p[k].F));
     }
     Mat3 D = Mat3::Zero();
     Vec3 r = Vec3::Zero();
@@ -43,7 +43,7 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
       Vec3 f = Vec3::Zero();
       for (int k = 0; k < d.nl.countFluid[ia]; ++k) {
         const std::size_t b = static_cast<std::size_t>(p[k].j);
-        f += V * (eta[ia] + eta[b]) * (-static_cast<double>(p[k].F)) * (v_[b] - v_[ia]);
+        f += V * 2.0 * std::sqrt(eta[ia] * eta[b]) * (-static_cast<double>(p[k].F)) * (v_[b] - v_[ia]);
       }
       Mat3 D = Mat3::Zero();
       Vec3 r = Vec3::Zero();

@@ -1,6 +1,7 @@
 #include "sim/Viscosity_ImplicitMorris1997.h"
 
 #include <Eigen/LU>
+#include <cmath>
 
 #include "sim/ViscosityCommon.h"
 
@@ -33,7 +34,8 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
     Vec3 rhs = rhoDt * vIn[ia] + d.density_kg_m3 * d.gravity;
     double sum = 0;
     for (int k = 0; k < nf; ++k) {
-      const double kab = V * (eta[ia] + eta[static_cast<std::size_t>(p[k].j)]) * (-static_cast<double>(p[k].F));
+      const double eb = eta[static_cast<std::size_t>(p[k].j)];
+      const double kab = V * (2.0 * std::sqrt(eta[ia] * eb)) * (-static_cast<double>(p[k].F));
       ka[k] = static_cast<float>(kab);
       ca[k] = p[k].j;
       sum += kab;

@@ -20,8 +20,12 @@ namespace sccmix::sim {
 /// Backward-Euler predictor [5.23] with the viscous term of the Bingham fluid [5.3]:
 ///
 ///   rho/dt (v*_a - v_a) = sum_b k_ab (v*_b - v*_a) + walls + friction + rho g,
-///   k_ab = V_b (eta_a + eta_b) (-(r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2))     (Morris 1997)
+///   k_ab = V_b 2 sqrt(eta_a eta_b) (-(r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2))  (Morris 1997)
 ///
+/// Morris uses the arithmetic mean (eta_a + eta_b); at a plug boundary, where eta_eff
+/// jumps by orders of magnitude, the arithmetic mean widens the plug and the harmonic mean
+/// softens it; the geometric mean reproduces the analytic Bingham Poiseuille profile
+/// (PoiseuilleTest, within 5 %), so it is used here.
 /// eta = eta_eff of [5.12] from v_n (lagged, i.e. semi-implicit in the rheology).
 /// Wall dummies carry the wall velocity; their coupling is k_aw [beta I + (1 - beta) n n^T]
 /// (beta = no-slip fraction: 1 no slip, 0 free slip, the normal part always). Slip with

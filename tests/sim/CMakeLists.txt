@@ -3,6 +3,8 @@ set(SCCMIX_SIM_TESTS
   KernelTest
   NeighbourTest
   HydrostaticTest
+  DamBreakTest
+  PoiseuilleTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -1,0 +1,61 @@
+// Newtonian dam break: front position against Martin & Moyce (1952), n^2 = 2 column
+// (height 2a, width a), data as digitised in PySPH (SPEC §8). Quasi-2D: a thin slab,
+// periodic across.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+#include <cstdio>
+
+#include "SceneHelpers.h"
+
+using namespace sccmix::sim;
+
+namespace {
+struct MMPoint {
+  double T, Z;
+};
+// (T = t sqrt(2g/a), Z = z/a)
+const MMPoint kMartinMoyce[] = {{0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292}, {2.547, 2.995},
+                                {3.345, 4.134}, {4.034, 4.944}};
+}  // namespace
+
+TEST(DamBreak, FrontFollowsMartinMoyce) {
+  const double a = 0.05715;  // 2.25 in
+  const double s = a / 16;
+  const double g = 9.81;
+  SolverParams p;
+  p.density_kg_m3 = 1000;
+  p.plastic_viscosity_pa_s = 0.05;
+  p.spacing_m = s;
+  const double Ly = 8 * s;
+  p.domain.periodic[1] = true;
+  p.domain.lo = Vec3(0, 0, 0);
+  p.domain.hi = Vec3(0, Ly, 0);
+  Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(a, Ly, 2 * a), s);
+  std::vector<std::unique_ptr<Wall>> walls;
+  walls.push_back(std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(8 * a, Ly, 4 * a),
+                                             std::array<bool, 6>{true, true, false, false, true, false}, s,
+                                             scenes::wallLayers(p), p.domain));
+  walls[0]->setContact({0.0, 0.0});  // free slip
+  Solver solver(p, std::move(P), std::move(walls));
+  const double tScale = std::sqrt(a / (2 * g));
+  double maxRel = 0;
+  for (const MMPoint& m : kMartinMoyce) {
+    while (solver.time_s() < m.T * tScale) solver.step();
+    // front: 3rd farthest particle on the floor, plus half a spacing
+    std::vector<double> xs;
+    for (const Vec3& x : solver.particles().x)
+      if (x.z() < 2 * s) xs.push_back(x.x());
+    std::sort(xs.begin(), xs.end(), std::greater<double>());
+    const double front = xs[std::min<std::size_t>(2, xs.size() - 1)] + 0.5 * s;
+    const double Z = front / a;
+    const double rel = std::abs(Z - m.Z) / m.Z;
+    maxRel = std::max(maxRel, rel);
+    std::printf("dam break: T %.3f  Z sim %.3f  exp %.3f  (%.1f %%)\n", m.T, Z, m.Z, 100 * rel);
+  }
+  std::printf("dam break: steps %ld, clamps %ld\n", solver.stats().steps, solver.stats().clamps);
+  EXPECT_LT(maxRel, 0.10);
+}

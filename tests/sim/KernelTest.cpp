@@ -1,0 +1,96 @@
+// Kernel normalisation and gradient [3.31]; Bonet-Lok correction [B.28-B.32].
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "SceneHelpers.h"
+#include "sim/Correction_BonetLok1999.h"
+#include "sim/Kernel_CubicSpline.h"
+#include "sim/NeighbourGrid.h"
+
+using namespace sccmix::sim;
+
+TEST(Kernel, NormalisedToOne) {
+  const double h = 0.01;
+  Kernel_CubicSpline k(h);
+  // integral of W over its support by a fine lattice (midpoint rule)
+  const double dx = h / 40;
+  const int n = static_cast<int>(std::ceil(2 * h / dx));
+  double sum = 0;
+  for (int i = -n; i < n; ++i)
+    for (int j = -n; j < n; ++j)
+      for (int l = -n; l < n; ++l) {
+        const double r = dx * std::sqrt((i + 0.5) * (i + 0.5) + (j + 0.5) * (j + 0.5) + (l + 0.5) * (l + 0.5));
+        sum += k.W(r) * dx * dx * dx;
+      }
+  EXPECT_NEAR(sum, 1.0, 1e-3);
+  EXPECT_EQ(k.W(2 * h), 0.0);
+  EXPECT_EQ(k.dWdr(2.0001 * h), 0.0);
+}
+
+TEST(Kernel, DerivativeMatchesFiniteDifference) {
+  const double h = 0.02;
+  Kernel_CubicSpline k(h);
+  for (double q : {0.1, 0.5, 0.9, 1.1, 1.5, 1.9}) {
+    const double r = q * h, e = 1e-7;
+    const double fd = (k.W(r + e) - k.W(r - e)) / (2 * e);
+    EXPECT_NEAR(k.dWdr(r), fd, 1e-5 * std::abs(fd) + 1e-3) << "q = " << q;
+  }
+  // continuity at q = 1
+  EXPECT_NEAR(k.W(h * (1 - 1e-9)), k.W(h * (1 + 1e-9)), 1e-6 * k.W(h));
+}
+
+TEST(Kernel, LatticeMomentIsIdentity) {
+  // sum_b V (x_b - x_a) (x) grad_a W_ab = I on a full lattice (no correction)
+  const double s = 0.01;
+  Kernel_CubicSpline k(1.3 * s);
+  Mat3 M = Mat3::Zero();
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j)
+      for (int l = -4; l <= 4; ++l) {
+        const Vec3 r = s * Vec3(i, j, l);
+        const double rn = r.norm();
+        if (rn == 0) continue;
+        const Vec3 g = -r / rn * k.dWdr(rn);  // grad_a W(x_a - x_b), x_b - x_a = r
+        M += s * s * s * r * g.transpose();
+      }
+  EXPECT_LT((M - Mat3::Identity()).norm(), 0.03);
+}
+
+TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
+  // random particles: the corrected gradient of a linear field is exact
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(0, 1);
+  const double s = 0.01;
+  std::vector<Vec3> x;
+  for (int i = 0; i < 3000; ++i) x.emplace_back(0.15 * U(rng), 0.15 * U(rng), 0.15 * U(rng));
+  const double V = 0.15 * 0.15 * 0.15 / 3000;
+  Kernel_CubicSpline k(1.3 * std::cbrt(V));
+  NeighbourGrid grid;
+  Domain dom;
+  grid.build(x, k.support(), dom);
+  NeighbourLists nl;
+  const int n = static_cast<int>(x.size());
+  grid.findNeighbours(x, n, n, k, nl);
+  CorrectionSet all, fluid;
+  Correction_BonetLok1999::computeBoth(nl, n, V, k.W(0), all, fluid);
+  const Vec3 c(1.5, -2.0, 0.7);
+  double maxErr = 0, maxRaw = 0;
+  for (int a = 0; a < n; ++a) {
+    const Pair* p = nl.begin(a);
+    Vec3 A1 = Vec3::Zero();
+    double A0 = 0;
+    for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q) {
+      const double df = c.dot(x[static_cast<std::size_t>(p[q].j)] - x[static_cast<std::size_t>(a)]);
+      A1 += V * df * Vec3(p[q].gx, p[q].gy, p[q].gz);
+      A0 += V * df * p[q].W;
+    }
+    if (nl.count[static_cast<std::size_t>(a)] < 8) continue;
+    maxErr = std::max(maxErr, (Correction_BonetLok1999::gradient(all, a, A1, A0) - c).norm() / c.norm());
+    maxRaw = std::max(maxRaw, (A1 - c).norm() / c.norm());
+  }
+  (void)s;
+  EXPECT_LT(maxErr, 1e-5);  // float pair data
+  EXPECT_GT(maxRaw, 0.1);   // the uncorrected gradient is not exact: the test can fail
+}
