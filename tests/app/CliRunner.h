@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -31,17 +32,28 @@ struct CliResult {
   std::string err;     ///< stderr
 };
 
-/// A temporary directory for this test process, created once (mkdtemp).
+/// A temporary directory for this test process, created once (mkdtemp) and
+/// removed when the process exits normally (SCCMIX_KEEP_TEST_DIR=1 keeps it).
 inline const std::string& tempDir() {
-  static const std::string dir = [] {
+  struct Owner {
+    std::string dir;
+    pid_t pid = ::getpid();
+    ~Owner() {
+      const char* keep = std::getenv("SCCMIX_KEEP_TEST_DIR");
+      if (pid == ::getpid() && !(keep && *keep == '1') && dir.rfind("/sccmix_test_") != std::string::npos) {
+        std::error_code ec;
+        std::filesystem::remove_all(dir, ec);
+      }
+    }
+  };
+  static const Owner owner{[] {
     const char* base = std::getenv("TMPDIR");
     std::string templ = std::string(base && *base ? base : "/tmp") + "/sccmix_test_XXXXXX";
     std::vector<char> buf(templ.begin(), templ.end());
     buf.push_back('\0');
-    if (!::mkdtemp(buf.data())) return std::string("/tmp");
-    return std::string(buf.data());
-  }();
-  return dir;
+    return ::mkdtemp(buf.data()) ? std::string(buf.data()) : std::string("/tmp");
+  }()};
+  return owner.dir;
 }
 
 /// The database every run uses unless told otherwise.
