@@ -7,3 +7,10 @@ add_executable(bench_design bench_design.cpp)
 target_link_libraries(bench_design PRIVATE sccmix::core benchmark::benchmark nlohmann_json::nlohmann_json)
 target_include_directories(bench_design PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_design PRIVATE SCCMIX_DATA_DIR="${SCCMIX_SOURCE_DATA_DIR}")
+
+# the issue-3 commands end to end on the built sccmix (app side)
+add_executable(bench_cli bench_cli.cpp)
+target_link_libraries(bench_cli PRIVATE benchmark::benchmark)
+target_compile_definitions(bench_cli PRIVATE SCCMIX_EXE="$<TARGET_FILE:sccmix>"
+                                             SCCMIX_DATA_DIR="${SCCMIX_SOURCE_DATA_DIR}")
+add_dependencies(bench_cli sccmix)
