@@ -16,7 +16,8 @@ using nlohmann::json;
 
 namespace {
 
-double num(const json& obj, const std::string& key, const std::string& field, std::optional<double> fallback = {}) {
+double num(const json& obj, const std::string& key, const std::string& field,
+           std::optional<double> fallback = {}) {
   if (!obj.contains(key) || obj.at(key).is_null()) {
     if (fallback) return *fallback;
     throw InputError(field + "." + key, "missing", "required number");
@@ -33,11 +34,13 @@ std::string str(const json& obj, const std::string& key, const std::string& fiel
     if (required) throw InputError(field + "." + key, "missing", "required string");
     return {};
   }
-  if (!obj.at(key).is_string()) throw InputError(field + "." + key, obj.at(key).dump(), "must be a string");
+  if (!obj.at(key).is_string())
+    throw InputError(field + "." + key, obj.at(key).dump(), "must be a string");
   return obj.at(key).get<std::string>();
 }
 
-std::vector<std::string> strings(const json& obj, const std::string& key, const std::string& field) {
+std::vector<std::string> strings(const json& obj, const std::string& key,
+                                 const std::string& field) {
   std::vector<std::string> out;
   if (!obj.contains(key)) return out;
   const json& a = obj.at(key);
@@ -77,7 +80,8 @@ std::vector<core::Grade> gradesFromJson(const json& j, const std::string& source
                                         const core::MaterialLibrary& materials) {
   return inFile(source, [&] {
     if (!j.is_object() || !j.contains("grades") || !j.at("grades").is_array())
-      throw InputError("grades", j.contains("grades") ? j.at("grades").dump().substr(0, 40) : "missing",
+      throw InputError("grades",
+                       j.contains("grades") ? j.at("grades").dump().substr(0, 40) : "missing",
                        "an array of grades");
     std::vector<core::Grade> out;
     for (const auto& g : j.at("grades")) {
@@ -96,7 +100,8 @@ std::vector<core::Grade> gradesFromJson(const json& j, const std::string& source
       gr.fibre_length_m = num(g, "fibre_length_mm", f, 30.0) * 1e-3;
       gr.fibre_diameter_m = num(g, "fibre_diameter_mm", f, 0.55) * 1e-3;
       const core::Material* steel = materials.find("steel_fibre");
-      gr.fibre_density_kg_m3 = num(g, "fibre_density_kg_m3", f, steel ? steel->density_kg_m3 : 7800.0);
+      gr.fibre_density_kg_m3 =
+          num(g, "fibre_density_kg_m3", f, steel ? steel->density_kg_m3 : 7800.0);
       gr.binder = strings(g, "binder", f);
       gr.water_to_binder = num(g, "water_to_binder", f);
       gr.superplasticiser_to_water = num(g, "superplasticiser_to_water", f);
@@ -109,7 +114,8 @@ std::vector<core::Grade> gradesFromJson(const json& j, const std::string& source
       gr.solid_phases = strings(g, "solid_phases", f);
       if (g.contains("bounds_kg_m3")) {
         const json& b = g.at("bounds_kg_m3");
-        if (!b.is_object()) throw InputError(f + ".bounds_kg_m3", b.dump(), "must be an object of [min, max]");
+        if (!b.is_object())
+          throw InputError(f + ".bounds_kg_m3", b.dump(), "must be an object of [min, max]");
         for (const auto& [name, mm] : b.items()) {
           if (!mm.is_array() || mm.size() != 2 || !mm[0].is_number() || !mm[1].is_number())
             throw InputError(f + ".bounds_kg_m3." + name, mm.dump(), "must be [min, max] in kg/m3");
@@ -129,7 +135,8 @@ core::ClassRules classRulesFromJson(const json& j, const std::string& source) {
       throw InputError("classes", "missing", "an array of classes");
     core::ClassRules rules;
     if (j.contains("rounding")) {
-      if (!j.at("rounding").is_object()) throw InputError("rounding", j.at("rounding").dump(), "must be an object");
+      if (!j.at("rounding").is_object())
+        throw InputError("rounding", j.at("rounding").dump(), "must be an object");
       for (const auto& [fam, v] : j.at("rounding").items()) {
         if (!v.is_number()) throw InputError("rounding." + fam, v.dump(), "must be a number");
         rules.rounding[fam] = v.get<double>();
@@ -147,7 +154,8 @@ core::ClassRules classRulesFromJson(const json& j, const std::string& source) {
       if (c.contains("max") && !c.at("max").is_null()) l.max = num(c, "max", f);
       l.min_inclusive = c.value("min_inclusive", true);
       l.max_inclusive = c.value("max_inclusive", true);
-      if (c.contains("bars") && !c.at("bars").is_null()) l.bars = static_cast<int>(num(c, "bars", f));
+      if (c.contains("bars") && !c.at("bars").is_null())
+        l.bars = static_cast<int>(num(c, "bars", f));
       l.note = str(c, "note", f, false);
       rules.classes.push_back(std::move(l));
     }
@@ -169,7 +177,8 @@ core::CorrelationTable correlationTableFromJson(const json& j, const std::string
     // The thesis's file says lbox_t200_s; accept the short names too.
     t.t200_s = numbers(j, j.contains("lbox_t200_s") ? "lbox_t200_s" : "t200_s", "table");
     t.t400_s = numbers(j, j.contains("lbox_t400_s") ? "lbox_t400_s" : "t400_s", "table");
-    t.level_off_s = numbers(j, j.contains("lbox_level_off_s") ? "lbox_level_off_s" : "level_off_s", "table");
+    t.level_off_s =
+        numbers(j, j.contains("lbox_level_off_s") ? "lbox_level_off_s" : "level_off_s", "table");
     core::validateCorrelationTable(t);
     return t;
   });
@@ -192,8 +201,9 @@ const core::ClassRules& loadClassRules(const AppContext& ctx) {
   if (!slot) {
     const fs::path path = fs::path(ctx.dataDir()) / "classes.json";
     slot = std::make_unique<core::ClassRules>(
-        fs::exists(path) ? classRulesFromJson(readJsonFile(path.string(), "class file"), path.string())
-                         : core::en206Classes());
+        fs::exists(path)
+            ? classRulesFromJson(readJsonFile(path.string(), "class file"), path.string())
+            : core::en206Classes());
   }
   return *slot;
 }
@@ -212,7 +222,8 @@ core::CorrelationTable correlationTableFromDb(const Database& db, const std::str
   try {
     j = json::parse(rec->json);
   } catch (const json::exception& e) {
-    throw FileError("database " + db.path() + ": correlation table " + rec->name + " is not valid JSON");
+    throw FileError("database " + db.path() + ": correlation table " + rec->name +
+                    " is not valid JSON");
   }
   core::CorrelationTable t = correlationTableFromJson(j, db.path() + ": table:" + rec->name);
   if (t.name.empty()) t.name = rec->name;

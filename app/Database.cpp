@@ -86,7 +86,8 @@ CREATE TABLE settings (
 
 Statement::Statement(sqlite3* db, const std::string& sql, const std::string& db_path)
     : db_(db), sql_(sql), db_path_(db_path) {
-  const int rc = sqlite3_prepare_v2(db_, sql.c_str(), static_cast<int>(sql.size()), &stmt_, nullptr);
+  const int rc =
+      sqlite3_prepare_v2(db_, sql.c_str(), static_cast<int>(sql.size()), &stmt_, nullptr);
   if (rc != SQLITE_OK) fail("cannot prepare", rc);
 }
 
@@ -104,7 +105,8 @@ void Statement::fail(const std::string& what, int rc) const {
   for (char& c : sql)
     if (c == '\n') c = ' ';
   if (sql.size() > 80) sql = sql.substr(0, 77) + "...";
-  throw DatabaseError("database " + db_path_ + ": " + what + " \"" + sql + "\": " + errorText(db_, rc));
+  throw DatabaseError("database " + db_path_ + ": " + what + " \"" + sql +
+                      "\": " + errorText(db_, rc));
 }
 
 Statement& Statement::bind(int index, std::int64_t value) {
@@ -120,7 +122,8 @@ Statement& Statement::bind(int index, double value) {
 }
 
 Statement& Statement::bind(int index, const std::string& value) {
-  const int rc = sqlite3_bind_text(stmt_, index, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT);
+  const int rc = sqlite3_bind_text(stmt_, index, value.data(), static_cast<int>(value.size()),
+                                   SQLITE_TRANSIENT);
   if (rc != SQLITE_OK) fail("cannot bind parameter " + std::to_string(index) + " of", rc);
   return *this;
 }
@@ -156,14 +159,21 @@ void Statement::reset() {
   sqlite3_clear_bindings(stmt_);
 }
 
-std::int64_t Statement::columnInt(int col) const { return sqlite3_column_int64(stmt_, col); }
-double Statement::columnDouble(int col) const { return sqlite3_column_double(stmt_, col); }
+std::int64_t Statement::columnInt(int col) const {
+  return sqlite3_column_int64(stmt_, col);
+}
+double Statement::columnDouble(int col) const {
+  return sqlite3_column_double(stmt_, col);
+}
 std::string Statement::columnText(int col) const {
   const unsigned char* t = sqlite3_column_text(stmt_, col);
   if (!t) return {};
-  return std::string(reinterpret_cast<const char*>(t), static_cast<size_t>(sqlite3_column_bytes(stmt_, col)));
+  return std::string(reinterpret_cast<const char*>(t),
+                     static_cast<size_t>(sqlite3_column_bytes(stmt_, col)));
 }
-bool Statement::columnIsNull(int col) const { return sqlite3_column_type(stmt_, col) == SQLITE_NULL; }
+bool Statement::columnIsNull(int col) const {
+  return sqlite3_column_type(stmt_, col) == SQLITE_NULL;
+}
 
 // ----------------------------------------------------------------- Database
 
@@ -198,13 +208,16 @@ void Database::configure() {
   if (path_ != ":memory:" && !path_.empty()) {
     Statement s = prepare("PRAGMA journal_mode = WAL");
     std::string mode = s.step() ? s.columnText(0) : "";
-    if (mode != "wal") throw DatabaseError("cannot switch to WAL journal mode (got \"" + mode + "\")");
+    if (mode != "wal")
+      throw DatabaseError("cannot switch to WAL journal mode (got \"" + mode + "\")");
   }
   // WAL + NORMAL: always consistent; a commit may be lost only on power loss.
   exec("PRAGMA synchronous = NORMAL");
 }
 
-int Database::latestSchemaVersion() { return static_cast<int>(migrations().size()); }
+int Database::latestSchemaVersion() {
+  return static_cast<int>(migrations().size());
+}
 
 int Database::schemaVersion() const {
   Statement s = prepare("PRAGMA user_version");
@@ -246,7 +259,9 @@ void Database::migrate() {
   }
 }
 
-Statement Database::prepare(const std::string& sql) const { return Statement(db_, sql, path_); }
+Statement Database::prepare(const std::string& sql) const {
+  return Statement(db_, sql, path_);
+}
 
 void Database::exec(const std::string& sql) const {
   char* err = nullptr;
@@ -262,7 +277,9 @@ void Database::exec(const std::string& sql) const {
   }
 }
 
-std::int64_t Database::lastInsertId() const { return sqlite3_last_insert_rowid(db_); }
+std::int64_t Database::lastInsertId() const {
+  return sqlite3_last_insert_rowid(db_);
+}
 
 Database::Transaction::Transaction(Database& db) : db_(db), depth_(db.tx_depth_) {
   if (depth_ == 0)
@@ -291,7 +308,8 @@ Database::Transaction::~Transaction() {
     sqlite3_exec(db_.db_, "ROLLBACK", nullptr, nullptr, nullptr);
   } else {
     const std::string sp = "sp" + std::to_string(depth_);
-    sqlite3_exec(db_.db_, ("ROLLBACK TO " + sp + "; RELEASE " + sp).c_str(), nullptr, nullptr, nullptr);
+    sqlite3_exec(db_.db_, ("ROLLBACK TO " + sp + "; RELEASE " + sp).c_str(), nullptr, nullptr,
+                 nullptr);
   }
 }
 
@@ -307,7 +325,8 @@ std::int64_t Database::upsertMaterial(const MaterialRecord& m) {
   Transaction tx(*this);
   prepare(
       "INSERT INTO materials(name, kind, density_kg_m3, json) VALUES(?1, ?2, ?3, ?4) "
-      "ON CONFLICT(name) DO UPDATE SET kind = excluded.kind, density_kg_m3 = excluded.density_kg_m3, "
+      "ON CONFLICT(name) DO UPDATE SET kind = excluded.kind, density_kg_m3 = "
+      "excluded.density_kg_m3, "
       "json = excluded.json")
       .bind(1, m.name)
       .bind(2, m.kind)
@@ -324,7 +343,9 @@ std::int64_t Database::upsertMaterial(const MaterialRecord& m) {
 std::vector<MaterialRecord> Database::listMaterials() const {
   std::vector<MaterialRecord> out;
   Statement s = prepare("SELECT id, name, kind, density_kg_m3, json FROM materials ORDER BY name");
-  while (s.step()) out.push_back({s.columnInt(0), s.columnText(1), s.columnText(2), s.columnDouble(3), s.columnText(4)});
+  while (s.step())
+    out.push_back(
+        {s.columnInt(0), s.columnText(1), s.columnText(2), s.columnDouble(3), s.columnText(4)});
   return out;
 }
 
@@ -373,7 +394,8 @@ std::int64_t Database::addDesign(const DesignRecord& d, const std::vector<Recipe
       .bind(4, d.results_json)
       .run();
   const std::int64_t design_id = lastInsertId();
-  Statement link = prepare("INSERT INTO design_mixes(design_id, rank, recipe_id) VALUES(?1, ?2, ?3)");
+  Statement link =
+      prepare("INSERT INTO design_mixes(design_id, rank, recipe_id) VALUES(?1, ?2, ?3)");
   int rank = 1;
   for (RecipeRecord m : mixes) {
     if (m.source.empty()) m.source = "design:" + std::to_string(design_id);
@@ -387,8 +409,13 @@ std::int64_t Database::addDesign(const DesignRecord& d, const std::vector<Recipe
 
 namespace {
 DesignRecord designRow(const Database& db, const Statement& s) {
-  DesignRecord d{s.columnInt(0), s.columnText(1), s.columnText(2), s.columnText(3), s.columnText(4),
-                 s.columnText(5), {}};
+  DesignRecord d{s.columnInt(0),
+                 s.columnText(1),
+                 s.columnText(2),
+                 s.columnText(3),
+                 s.columnText(4),
+                 s.columnText(5),
+                 {}};
   Statement m = db.prepare("SELECT recipe_id FROM design_mixes WHERE design_id = ?1 ORDER BY rank");
   m.bind(1, d.id);
   while (m.step()) d.recipe_ids.push_back(m.columnInt(0));
@@ -398,7 +425,8 @@ DesignRecord designRow(const Database& db, const Statement& s) {
 
 std::optional<DesignRecord> Database::design(std::int64_t id) const {
   Statement s = prepare(
-      "SELECT id, grade, objective, inputs_json, results_json, created_utc FROM designs WHERE id = ?1");
+      "SELECT id, grade, objective, inputs_json, results_json, created_utc FROM designs WHERE id = "
+      "?1");
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
   return designRow(*this, s);
@@ -406,8 +434,9 @@ std::optional<DesignRecord> Database::design(std::int64_t id) const {
 
 std::vector<DesignRecord> Database::listDesigns() const {
   std::vector<DesignRecord> out;
-  Statement s =
-      prepare("SELECT id, grade, objective, inputs_json, results_json, created_utc FROM designs ORDER BY id");
+  Statement s = prepare(
+      "SELECT id, grade, objective, inputs_json, results_json, created_utc FROM designs ORDER BY "
+      "id");
   while (s.step()) out.push_back(designRow(*this, s));
   return out;
 }
@@ -417,7 +446,8 @@ std::vector<DesignRecord> Database::listDesigns() const {
 std::int64_t Database::storeSimulationRun(const SimulationRunRecord& run) {
   Transaction tx(*this);
   prepare(
-      "INSERT INTO simulation_runs(scene, recipe_id, recipe_json, parameters_json, results_json, wall_time_s) "
+      "INSERT INTO simulation_runs(scene, recipe_id, recipe_json, parameters_json, results_json, "
+      "wall_time_s) "
       "VALUES(?1, ?2, ?3, ?4, ?5, ?6)")
       .bind(1, run.scene)
       .bind(2, run.recipe_id)
@@ -433,7 +463,8 @@ std::int64_t Database::storeSimulationRun(const SimulationRunRecord& run) {
 
 namespace {
 constexpr const char* kRunColumns =
-    "SELECT id, scene, recipe_id, recipe_json, parameters_json, results_json, wall_time_s, created_utc "
+    "SELECT id, scene, recipe_id, recipe_json, parameters_json, results_json, wall_time_s, "
+    "created_utc "
     "FROM simulation_runs";
 SimulationRunRecord runRow(const Statement& s) {
   SimulationRunRecord r;
@@ -493,7 +524,8 @@ void Database::seedCorrelationTable(const CorrelationTableRecord& t) {
 }
 
 namespace {
-constexpr const char* kTableColumns = "SELECT id, name, source, json, created_utc FROM correlation_tables";
+constexpr const char* kTableColumns =
+    "SELECT id, name, source, json, created_utc FROM correlation_tables";
 CorrelationTableRecord tableRow(const Statement& s) {
   return {s.columnInt(0), s.columnText(1), s.columnText(2), s.columnText(3), s.columnText(4)};
 }
@@ -527,7 +559,8 @@ std::optional<CorrelationTableRecord> Database::defaultCorrelationTable() const 
 }
 
 void Database::setDefaultCorrelationTable(const std::string& name) {
-  if (!correlationTable(name)) throw DatabaseError("database " + path_ + ": no correlation table named " + name);
+  if (!correlationTable(name))
+    throw DatabaseError("database " + path_ + ": no correlation table named " + name);
   setSetting("default_correlation_table", name);
 }
 
@@ -542,7 +575,9 @@ std::optional<std::string> Database::setting(const std::string& key) const {
 
 void Database::setSetting(const std::string& key, const std::string& value) {
   Transaction tx(*this);
-  prepare("INSERT INTO settings(key, value) VALUES(?1, ?2) ON CONFLICT(key) DO UPDATE SET value = excluded.value")
+  prepare(
+      "INSERT INTO settings(key, value) VALUES(?1, ?2) ON CONFLICT(key) DO UPDATE SET value = "
+      "excluded.value")
       .bind(1, key)
       .bind(2, value)
       .run();
@@ -579,7 +614,8 @@ std::unique_ptr<Database> openProjectDatabase(const AppContext& ctx) {
       rec.source = j.value("source", table.string());
       rec.json = j.dump();
       db->seedCorrelationTable(rec);
-      if (!db->setting("default_correlation_table")) db->setSetting("default_correlation_table", rec.name);
+      if (!db->setting("default_correlation_table"))
+        db->setSetting("default_correlation_table", rec.name);
     }
     const fs::path mats = fs::path(ctx.dataDir()) / "materials.json";
     const nlohmann::json mj = readJsonFile(mats.string(), "material library");

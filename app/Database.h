@@ -101,11 +101,11 @@ struct DesignRecord {
 /// A simulation run, as the SPH engine reports it (issue 4).
 struct SimulationRunRecord {
   std::int64_t id = 0;
-  std::string scene;                       ///< e.g. "slump", "lbox", "jring"
-  std::optional<std::int64_t> recipe_id;   ///< a recipe of this database, if any
-  std::string recipe_json;                 ///< the recipe simulated (JSON v1 text)
-  std::string parameters_json;             ///< particles, spacing, tau_y, friction, seed ...
-  std::string results_json;                ///< t500_s, spread_mm, stopped ...
+  std::string scene;                      ///< e.g. "slump", "lbox", "jring"
+  std::optional<std::int64_t> recipe_id;  ///< a recipe of this database, if any
+  std::string recipe_json;                ///< the recipe simulated (JSON v1 text)
+  std::string parameters_json;            ///< particles, spacing, tau_y, friction, seed ...
+  std::string results_json;               ///< t500_s, spread_mm, stopped ...
   double wall_time_s = 0;
   std::string created_utc;
 };

@@ -25,7 +25,9 @@ const std::vector<std::string>& kinds() {
   return k;
 }
 
-bool isKind(const std::string& k) { return std::find(kinds().begin(), kinds().end(), k) != kinds().end(); }
+bool isKind(const std::string& k) {
+  return std::find(kinds().begin(), kinds().end(), k) != kinds().end();
+}
 
 /// "recipes" -> "recipe" (list takes the plural).
 std::string singular(std::string k) {
@@ -65,14 +67,17 @@ std::optional<DbRef> parseDbRef(const std::string& text, const std::string& defa
   static const std::regex named("^table:([A-Za-z0-9_.-]+)$");
   std::smatch m;
   if (std::regex_match(text, plain)) {
-    if (!isKind(default_kind)) throw UsageError("--kind " + default_kind + ": not one of recipe, design, run, table, material");
+    if (!isKind(default_kind))
+      throw UsageError("--kind " + default_kind +
+                       ": not one of recipe, design, run, table, material");
     return DbRef{default_kind, std::stoll(text), "", std::nullopt};
   }
   if (std::regex_match(text, m, full)) {
     DbRef r{m[1].str(), std::stoll(m[2].str()), "", std::nullopt};
     if (!isKind(r.kind)) return std::nullopt;
     if (m[3].matched) {
-      if (r.kind != "design") throw UsageError(text + ": only a design takes a mix number (design:N:K)");
+      if (r.kind != "design")
+        throw UsageError(text + ": only a design takes a mix number (design:N:K)");
       r.mix = std::stoi(m[3].str());
       if (*r.mix < 1) throw UsageError(text + ": mix numbers start at 1");
     }
@@ -80,7 +85,8 @@ std::optional<DbRef> parseDbRef(const std::string& text, const std::string& defa
   }
   if (std::regex_match(text, m, named)) return DbRef{"table", 0, m[1].str(), std::nullopt};
   if (looksLikeDbRef(text))
-    throw UsageError(text + ": not a database id (recipe:N, design:N[:K], run:N, table:N|NAME, material:N)");
+    throw UsageError(
+        text + ": not a database id (recipe:N, design:N[:K], run:N, table:N|NAME, material:N)");
   return std::nullopt;
 }
 
@@ -94,7 +100,8 @@ json recipeJsonFromDb(const Database& db, const DbRef& ref, std::string* source)
     const int k = ref.mix.value_or(1);
     if (k > static_cast<int>(d->recipe_ids.size()))
       throw DatabaseError("database " + db.path() + ": design:" + std::to_string(ref.id) + " has " +
-                          std::to_string(d->recipe_ids.size()) + " mixes, no mix " + std::to_string(k));
+                          std::to_string(d->recipe_ids.size()) + " mixes, no mix " +
+                          std::to_string(k));
     rid = d->recipe_ids[static_cast<size_t>(k - 1)];
   } else {
     throw UsageError(ref.str() + " is not a recipe (give recipe:N or design:N:K)");
@@ -131,7 +138,8 @@ ordered_json recordJson(const Database& db, const DbRef& ref) {
     if (!r) notFound(ref, db);
     j["id"] = "run:" + std::to_string(r->id);
     j["scene"] = r->scene;
-    j["recipe_id"] = r->recipe_id ? ordered_json("recipe:" + std::to_string(*r->recipe_id)) : ordered_json();
+    j["recipe_id"] =
+        r->recipe_id ? ordered_json("recipe:" + std::to_string(*r->recipe_id)) : ordered_json();
     j["wall_time_s"] = r->wall_time_s;
     j["created_utc"] = r->created_utc;
     j["recipe"] = ordered_json::parse(r->recipe_json);
@@ -158,42 +166,51 @@ ordered_json recordJson(const Database& db, const DbRef& ref) {
 }
 
 void setupDbCommand(CLI::App& parent) {
-  auto* db = parent.add_subcommand("db", "The project database (--db PATH, else $SCCMIX_DB, else ./sccmix.db)");
+  auto* db = parent.add_subcommand(
+      "db", "The project database (--db PATH, else $SCCMIX_DB, else ./sccmix.db)");
   db->require_subcommand(1);
   db->footer(
-      "IDs: recipe:N, design:N (design:N:K = its K-th mix, a recipe), run:N, table:N or table:NAME, "
+      "IDs: recipe:N, design:N (design:N:K = its K-th mix, a recipe), run:N, table:N or "
+      "table:NAME, "
       "material:N; a plain integer is a recipe (or of --kind).");
 
   auto lo = std::make_shared<DbCommandOptions>();
   auto* list = db->add_subcommand("list", "List the rows of one kind, or count every kind");
-  list->add_option("KIND", lo->what, "recipes, designs, runs, tables or materials (default: a count of each)")
-      ->check(CLI::IsMember({"recipes", "designs", "runs", "tables", "materials", "recipe", "design", "run",
-                             "table", "material"}));
+  list->add_option("KIND", lo->what,
+                   "recipes, designs, runs, tables or materials (default: a count of each)")
+      ->check(CLI::IsMember({"recipes", "designs", "runs", "tables", "materials", "recipe",
+                             "design", "run", "table", "material"}));
   list->add_flag("--json", lo->json, "JSON output");
   list->callback([lo] { runDbList(*lo); });
 
   auto so = std::make_shared<DbCommandOptions>();
   auto* show = db->add_subcommand("show", "Show one row (JSON)");
-  show->add_option("ID", so->what, "recipe:N, design:N[:K], run:N, table:N|NAME, material:N")->required();
+  show->add_option("ID", so->what, "recipe:N, design:N[:K], run:N, table:N|NAME, material:N")
+      ->required();
   show->add_option("--kind", so->kind, "Kind of a plain integer ID")->default_val("recipe");
   show->add_flag("--json", so->json, "JSON output (the default; kept for symmetry)");
   show->callback([so] { runDbShow(*so); });
 
   auto eo = std::make_shared<DbCommandOptions>();
-  auto* exp = db->add_subcommand("export", "Write one row's JSON (a recipe: recipe JSON v1) to stdout or a file");
+  auto* exp = db->add_subcommand(
+      "export", "Write one row's JSON (a recipe: recipe JSON v1) to stdout or a file");
   exp->add_option("ID", eo->what, "recipe:N, design:N[:K], run:N, table:N|NAME")->required();
   exp->add_option("--kind", eo->kind, "Kind of a plain integer ID")->default_val("recipe");
   exp->add_option("--out", eo->out, "Output file (written atomically; default: stdout)");
   exp->callback([eo] { runDbExport(*eo); });
 
   auto io = std::make_shared<DbCommandOptions>();
-  auto* imp = db->add_subcommand("import", "Import a recipe JSON v1 (or a correlation table) into the database");
-  imp->add_option("FILE", io->what, "Recipe file, reference mix id (mix1 ... mix8), or table file")->required();
+  auto* imp = db->add_subcommand(
+      "import", "Import a recipe JSON v1 (or a correlation table) into the database");
+  imp->add_option("FILE", io->what, "Recipe file, reference mix id (mix1 ... mix8), or table file")
+      ->required();
   imp->add_option("--kind", io->kind, "recipe (default) or table")
       ->default_val("recipe")
       ->check(CLI::IsMember({"recipe", "table"}));
-  imp->add_option("--name", io->name, "Name to store (default: the recipe's name / the table's name)");
-  imp->add_flag("--default", io->make_default, "With --kind table: predictions use this table from now on");
+  imp->add_option("--name", io->name,
+                  "Name to store (default: the recipe's name / the table's name)");
+  imp->add_flag("--default", io->make_default,
+                "With --kind table: predictions use this table from now on");
   imp->add_flag("--json", io->json, "JSON output");
   imp->callback([io] { runDbImport(*io); });
 }
@@ -206,15 +223,19 @@ void runDbList(const DbCommandOptions& o) {
   if (kind.empty()) {
     const auto c = db->counts();
     j["schema_version"] = db->schemaVersion();
-    j["counts"] = {{"recipes", c.recipes}, {"designs", c.designs}, {"runs", c.runs},
-                   {"tables", c.tables}, {"materials", c.materials}};
+    j["counts"] = {{"recipes", c.recipes},
+                   {"designs", c.designs},
+                   {"runs", c.runs},
+                   {"tables", c.tables},
+                   {"materials", c.materials}};
     if (o.json) {
       std::cout << j.dump(2) << "\n";
       return;
     }
     std::cout << "database " << db->path() << " (schema " << db->schemaVersion() << ")\n";
     TextTable t({"kind", "rows"});
-    for (const auto& [k, v] : j["counts"].items()) t.addRow({k, std::to_string(v.get<std::int64_t>())});
+    for (const auto& [k, v] : j["counts"].items())
+      t.addRow({k, std::to_string(v.get<std::int64_t>())});
     std::cout << t.str();
     return;
   }
@@ -224,42 +245,57 @@ void runDbList(const DbCommandOptions& o) {
   if (kind == "recipe") {
     header = {"id", "name", "source", "created"};
     for (const auto& r : db->listRecipes()) {
-      rows.push_back({{"id", "recipe:" + std::to_string(r.id)}, {"name", r.name}, {"source", r.source},
+      rows.push_back({{"id", "recipe:" + std::to_string(r.id)},
+                      {"name", r.name},
+                      {"source", r.source},
                       {"created_utc", r.created_utc}});
       text.push_back({"recipe:" + std::to_string(r.id), r.name, r.source, r.created_utc});
     }
   } else if (kind == "design") {
     header = {"id", "grade", "objective", "mixes", "created"};
     for (const auto& d : db->listDesigns()) {
-      rows.push_back({{"id", "design:" + std::to_string(d.id)}, {"grade", d.grade}, {"objective", d.objective},
-                      {"mixes", d.recipe_ids.size()}, {"created_utc", d.created_utc}});
-      text.push_back({"design:" + std::to_string(d.id), d.grade, d.objective, std::to_string(d.recipe_ids.size()),
-                      d.created_utc});
+      rows.push_back({{"id", "design:" + std::to_string(d.id)},
+                      {"grade", d.grade},
+                      {"objective", d.objective},
+                      {"mixes", d.recipe_ids.size()},
+                      {"created_utc", d.created_utc}});
+      text.push_back({"design:" + std::to_string(d.id), d.grade, d.objective,
+                      std::to_string(d.recipe_ids.size()), d.created_utc});
     }
   } else if (kind == "run") {
     header = {"id", "scene", "recipe", "wall time s", "created"};
     for (const auto& r : db->listSimulationRuns()) {
       const std::string rec = r.recipe_id ? "recipe:" + std::to_string(*r.recipe_id) : "";
-      rows.push_back({{"id", "run:" + std::to_string(r.id)}, {"scene", r.scene}, {"recipe_id", rec},
-                      {"wall_time_s", r.wall_time_s}, {"created_utc", r.created_utc}});
-      text.push_back({"run:" + std::to_string(r.id), r.scene, rec, fixed(r.wall_time_s, 2), r.created_utc});
+      rows.push_back({{"id", "run:" + std::to_string(r.id)},
+                      {"scene", r.scene},
+                      {"recipe_id", rec},
+                      {"wall_time_s", r.wall_time_s},
+                      {"created_utc", r.created_utc}});
+      text.push_back(
+          {"run:" + std::to_string(r.id), r.scene, rec, fixed(r.wall_time_s, 2), r.created_utc});
     }
   } else if (kind == "table") {
     const auto def = db->defaultCorrelationTable();
     header = {"id", "name", "default", "source"};
     for (const auto& t : db->listCorrelationTables()) {
       const bool is_def = def && def->name == t.name;
-      rows.push_back({{"id", "table:" + std::to_string(t.id)}, {"name", t.name}, {"default", is_def},
-                      {"source", t.source}, {"created_utc", t.created_utc}});
+      rows.push_back({{"id", "table:" + std::to_string(t.id)},
+                      {"name", t.name},
+                      {"default", is_def},
+                      {"source", t.source},
+                      {"created_utc", t.created_utc}});
       text.push_back({"table:" + std::to_string(t.id), t.name, is_def ? "yes" : "",
                       t.source.size() > 60 ? t.source.substr(0, 57) + "..." : t.source});
     }
   } else if (kind == "material") {
     header = {"id", "name", "kind", "density kg/m3"};
     for (const auto& m : db->listMaterials()) {
-      rows.push_back({{"id", "material:" + std::to_string(m.id)}, {"name", m.name}, {"kind", m.kind},
+      rows.push_back({{"id", "material:" + std::to_string(m.id)},
+                      {"name", m.name},
+                      {"kind", m.kind},
                       {"density_kg_m3", m.density_kg_m3}});
-      text.push_back({"material:" + std::to_string(m.id), m.name, m.kind, fixed(m.density_kg_m3, 0)});
+      text.push_back(
+          {"material:" + std::to_string(m.id), m.name, m.kind, fixed(m.density_kg_m3, 0)});
     }
   }
   if (o.json) {
@@ -275,7 +311,9 @@ void runDbList(const DbCommandOptions& o) {
 namespace {
 DbRef requireRef(const DbCommandOptions& o) {
   const auto ref = parseDbRef(o.what, o.kind.empty() ? "recipe" : o.kind);
-  if (!ref) throw UsageError(o.what + ": not a database id (recipe:N, design:N[:K], run:N, table:N|NAME, material:N)");
+  if (!ref)
+    throw UsageError(
+        o.what + ": not a database id (recipe:N, design:N[:K], run:N, table:N|NAME, material:N)");
   return *ref;
 }
 }  // namespace
@@ -304,7 +342,8 @@ void runDbImport(const DbCommandOptions& o) {
     const core::CorrelationTable t = correlationTableFromJson(j, o.what);  // validates
     CorrelationTableRecord rec;
     rec.name = o.name.empty() ? t.name : o.name;
-    if (rec.name.empty()) throw core::InputError(o.what + ": name", "missing", "give the table a name (--name)");
+    if (rec.name.empty())
+      throw core::InputError(o.what + ": name", "missing", "give the table a name (--name)");
     rec.source = t.source.empty() ? o.what : t.source;
     json stored = j;
     stored["name"] = rec.name;
@@ -317,7 +356,8 @@ void runDbImport(const DbCommandOptions& o) {
     });
     out["id"] = "table:" + std::to_string(id);
     out["name"] = rec.name;
-    out["default"] = db->defaultCorrelationTable() && db->defaultCorrelationTable()->name == rec.name;
+    out["default"] =
+        db->defaultCorrelationTable() && db->defaultCorrelationTable()->name == rec.name;
   } else {
     if (o.make_default) throw UsageError("--default applies to --kind table only");
     const std::string path = resolveRecipePath(o.what, ctx);
@@ -343,7 +383,8 @@ void runDbImport(const DbCommandOptions& o) {
   if (o.json)
     std::cout << out.dump(2) << "\n";
   else
-    std::cout << "imported " << out["id"].get<std::string>() << " (" << out["name"].get<std::string>() << ")\n";
+    std::cout << "imported " << out["id"].get<std::string>() << " ("
+              << out["name"].get<std::string>() << ")\n";
 }
 
 }  // namespace app

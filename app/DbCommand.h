@@ -33,7 +33,8 @@ struct DbRef {
 /// Parses `kind:N`, `design:N:K`, `table:NAME`, or a plain integer (of
 /// `default_kind`). std::nullopt when `text` is none of these (e.g. a file
 /// path or a reference mix id).
-std::optional<DbRef> parseDbRef(const std::string& text, const std::string& default_kind = "recipe");
+std::optional<DbRef> parseDbRef(const std::string& text,
+                                const std::string& default_kind = "recipe");
 
 /// Whether `text` looks like a database reference (kind:...), for commands
 /// that take either a reference or a recipe file.
@@ -42,7 +43,8 @@ bool looksLikeDbRef(const std::string& text);
 /// The recipe JSON v1 a reference names: recipe:N or design:N[:K] (K default
 /// 1). Throws UsageError for another kind, FileError (DatabaseError) for a
 /// missing row.
-nlohmann::json recipeJsonFromDb(const Database& db, const DbRef& ref, std::string* source = nullptr);
+nlohmann::json recipeJsonFromDb(const Database& db, const DbRef& ref,
+                                std::string* source = nullptr);
 
 /// The full record a reference names, as JSON (for show and export).
 nlohmann::ordered_json recordJson(const Database& db, const DbRef& ref);

@@ -18,7 +18,8 @@ namespace app {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-core::DesignRequest makeDesignRequest(const DesignCommandOptions& o, const AppContext& ctx, const Database& db) {
+core::DesignRequest makeDesignRequest(const DesignCommandOptions& o, const AppContext& ctx,
+                                      const Database& db) {
   core::DesignRequest rq;
   rq.grade = core::findGrade(loadGrades(ctx), o.grade);
   rq.materials = ctx.materials();
@@ -40,9 +41,11 @@ ordered_json designInputsJson(const DesignCommandOptions& o, const core::DesignR
   ordered_json j;
   j["grade"] = rq.grade.id;
   j["grade_query"] = o.grade;
-  j["target_viscosity_pa_s"] = o.target_viscosity_pa_s ? ordered_json(*o.target_viscosity_pa_s) : ordered_json();
+  j["target_viscosity_pa_s"] =
+      o.target_viscosity_pa_s ? ordered_json(*o.target_viscosity_pa_s) : ordered_json();
   j["count"] = o.count;
-  j["fibres_volume_fraction"] = o.fibres_volume_fraction ? ordered_json(*o.fibres_volume_fraction) : ordered_json();
+  j["fibres_volume_fraction"] =
+      o.fibres_volume_fraction ? ordered_json(*o.fibres_volume_fraction) : ordered_json();
   j["objective"] = o.objective;
   j["air_pct"] = o.air_pct;
   j["tolerance_pct"] = o.tolerance_pct;
@@ -85,13 +88,15 @@ ordered_json designedMixJson(const core::DesignedMix& m, const core::DesignReque
   return j;
 }
 
-ordered_json designResultJson(const core::DesignResult& r, const core::DesignRequest& rq, const ordered_json& inputs) {
+ordered_json designResultJson(const core::DesignResult& r, const core::DesignRequest& rq,
+                              const ordered_json& inputs) {
   ordered_json j;
   j["grade"] = rq.grade.id;
   j["cube_strength_mpa"] = rq.grade.cube_strength_mpa;
   j["objective"] = core::toString(rq.objective);
   j["target_viscosity_pa_s"] = rq.target_viscosity_pa_s.value_or(rq.grade.target_viscosity_pa_s);
-  j["target_reason"] = rq.target_viscosity_pa_s ? std::string("--target-viscosity") : rq.grade.target_reason;
+  j["target_reason"] =
+      rq.target_viscosity_pa_s ? std::string("--target-viscosity") : rq.grade.target_reason;
   j["requested"] = r.requested;
   j["feasible"] = r.feasible;
   j["info"] = r.info;
@@ -106,7 +111,10 @@ ordered_json designResultJson(const core::DesignResult& r, const core::DesignReq
   if (!r.feasible) {
     ordered_json b = ordered_json::array();
     for (const auto& c : r.binding)
-      b.push_back({{"name", c.name}, {"value", c.value}, {"limit", c.limit}, {"violation", c.violation},
+      b.push_back({{"name", c.name},
+                   {"value", c.value},
+                   {"limit", c.limit},
+                   {"violation", c.violation},
                    {"message", c.message}});
     j["binding"] = b;
   }
@@ -142,20 +150,26 @@ TextTable designTable(const core::DesignResult& r) {
   row("paste/solids", [](const core::DesignedMix& m) { return fixed(m.paste_to_solids, 3); });
   row("eta without fibres (Pa s)",
       [](const core::DesignedMix& m) { return fixed(m.plastic_viscosity_without_fibres_pa_s, 2); });
-  row("eta with fibres (Pa s)", [](const core::DesignedMix& m) { return fixed(m.plastic_viscosity_pa_s, 2); });
+  row("eta with fibres (Pa s)",
+      [](const core::DesignedMix& m) { return fixed(m.plastic_viscosity_pa_s, 2); });
   row("error (%)", [](const core::DesignedMix& m) {
     return fixed(std::abs(m.error_pct) < 0.005 ? 0.0 : m.error_pct, 2);  // no "-0.00"
   });
   auto time = [](const std::optional<double>& v, bool extrapolated) {
     return v ? fixed(*v, 2) + (extrapolated ? "*" : "") : std::string("-");
   };
-  row("t500 (s)", [&](const core::DesignedMix& m) { return time(m.predicted.t500_s, m.predicted.extrapolated); });
-  row("L-box t200 (s)",
-      [&](const core::DesignedMix& m) { return time(m.predicted.t200_s, m.predicted.extrapolated); });
-  row("L-box t400 (s)",
-      [&](const core::DesignedMix& m) { return time(m.predicted.t400_s, m.predicted.extrapolated); });
-  row("L-box level-off (s)",
-      [&](const core::DesignedMix& m) { return time(m.predicted.level_off_s, m.predicted.extrapolated); });
+  row("t500 (s)", [&](const core::DesignedMix& m) {
+    return time(m.predicted.t500_s, m.predicted.extrapolated);
+  });
+  row("L-box t200 (s)", [&](const core::DesignedMix& m) {
+    return time(m.predicted.t200_s, m.predicted.extrapolated);
+  });
+  row("L-box t400 (s)", [&](const core::DesignedMix& m) {
+    return time(m.predicted.t400_s, m.predicted.extrapolated);
+  });
+  row("L-box level-off (s)", [&](const core::DesignedMix& m) {
+    return time(m.predicted.level_off_s, m.predicted.extrapolated);
+  });
   row("EN 206 classes", [](const core::DesignedMix& m) {
     std::string s;
     for (const auto& [f, c] : m.classes.asMap()) s += (s.empty() ? "" : " ") + c;
@@ -170,7 +184,8 @@ std::string infeasibleMessage(const core::DesignResult& r, const core::DesignReq
   std::string msg = "design infeasible for grade " + rq.grade.id;
   if (r.binding.empty()) return msg + ": " + r.info;
   msg += ": binding constraint " + r.binding.front().name + ": " + r.binding.front().message;
-  for (size_t i = 1; i < r.binding.size(); ++i) msg += "; held back by " + r.binding[i].name + " (" + r.binding[i].message + ")";
+  for (size_t i = 1; i < r.binding.size(); ++i)
+    msg += "; held back by " + r.binding[i].name + " (" + r.binding[i].message + ")";
   return msg;
 }
 
@@ -194,14 +209,19 @@ std::int64_t storeDesign(Database& db, const core::DesignRequest& rq, const orde
 void setupDesignCommand(CLI::App& parent) {
   auto o = std::make_shared<DesignCommandOptions>();
   auto* cmd = parent.add_subcommand(
-      "design", "Design N distinct mixes of a strength grade (exactly 1 m3) at a target plastic viscosity");
-  cmd->add_option("--grade", o->grade, "Strength grade: 35, 45, 60, 80, 100, 100f, 140, 160 or C50/60-style")
+      "design",
+      "Design N distinct mixes of a strength grade (exactly 1 m3) at a target plastic viscosity");
+  cmd->add_option("--grade", o->grade,
+                  "Strength grade: 35, 45, 60, 80, 100, 100f, 140, 160 or C50/60-style")
       ->required();
   cmd->add_option("--target-viscosity", o->target_viscosity_pa_s,
                   "Target plastic viscosity without fibres, Pa s (default: the grade's)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--count", o->count, "Number of distinct mixes")->capture_default_str()->check(CLI::Range(1, 50));
-  cmd->add_option("--fibres", o->fibres_volume_fraction, "Steel fibres, volume fraction (default: the grade's)")
+  cmd->add_option("--count", o->count, "Number of distinct mixes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 50));
+  cmd->add_option("--fibres", o->fibres_volume_fraction,
+                  "Steel fibres, volume fraction (default: the grade's)")
       ->check(CLI::Range(0.0, 0.1));
   cmd->add_option("--objective", o->objective, "What to optimise with the remaining freedom")
       ->capture_default_str()
@@ -213,7 +233,8 @@ void setupDesignCommand(CLI::App& parent) {
       ->capture_default_str()
       ->check(CLI::Range(0.1, 50.0));
   cmd->add_flag("--json", o->json, "JSON output");
-  cmd->add_option("--out", o->out, "Also write each mix as DIR/<grade>_mix<K>.json and DIR/design.json");
+  cmd->add_option("--out", o->out,
+                  "Also write each mix as DIR/<grade>_mix<K>.json and DIR/design.json");
   cmd->callback([o] { runDesign(*o); });
 }
 
@@ -242,16 +263,18 @@ void runDesign(const DesignCommandOptions& o) {
     if (ec) throw FileError("cannot create directory " + o.out + ": " + ec.message());
     int k = 1;
     for (const auto& m : out["mixes"])
-      writeFileAtomically((fs::path(o.out) / (rq.grade.id + "_mix" + std::to_string(k++) + ".json")).string(),
-                          m.dump(2) + "\n");
+      writeFileAtomically(
+          (fs::path(o.out) / (rq.grade.id + "_mix" + std::to_string(k++) + ".json")).string(),
+          m.dump(2) + "\n");
     writeFileAtomically((fs::path(o.out) / "design.json").string(), out.dump(2) + "\n");
   }
   if (o.json) {
     std::cout << out.dump(2) << "\n";
     return;
   }
-  std::cout << "Grade " << rq.grade.id << " (" << rq.grade.cube_strength_mpa << " MPa): " << r.mixes.size()
-            << " mixes, objective " << core::toString(rq.objective) << ", target "
+  std::cout << "Grade " << rq.grade.id << " (" << rq.grade.cube_strength_mpa
+            << " MPa): " << r.mixes.size() << " mixes, objective " << core::toString(rq.objective)
+            << ", target "
             << fixed(rq.target_viscosity_pa_s.value_or(rq.grade.target_viscosity_pa_s), 2)
             << " Pa s without fibres; stored as design:" << id << "\n\n";
   std::cout << designTable(r).str();

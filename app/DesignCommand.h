@@ -46,15 +46,18 @@ core::DesignRequest makeDesignRequest(const DesignCommandOptions& options, const
                                       const Database& db);
 
 /// One designed mix as JSON: a recipe v1 plus the keys of issue 3.
-nlohmann::ordered_json designedMixJson(const core::DesignedMix& mix, const core::DesignRequest& request,
-                                       int rank, const nlohmann::ordered_json& inputs);
+nlohmann::ordered_json designedMixJson(const core::DesignedMix& mix,
+                                       const core::DesignRequest& request, int rank,
+                                       const nlohmann::ordered_json& inputs);
 
 /// The whole design as JSON (without design_id).
-nlohmann::ordered_json designResultJson(const core::DesignResult& result, const core::DesignRequest& request,
+nlohmann::ordered_json designResultJson(const core::DesignResult& result,
+                                        const core::DesignRequest& request,
                                         const nlohmann::ordered_json& inputs);
 
 /// The request flags as JSON (stored with the design, and as provenance).
-nlohmann::ordered_json designInputsJson(const DesignCommandOptions& options, const core::DesignRequest& request);
+nlohmann::ordered_json designInputsJson(const DesignCommandOptions& options,
+                                        const core::DesignRequest& request);
 
 /// A thesis-style typical-mix table: a row per quantity, a column per mix.
 TextTable designTable(const core::DesignResult& result);
@@ -63,8 +66,8 @@ TextTable designTable(const core::DesignResult& result);
 std::string infeasibleMessage(const core::DesignResult& result, const core::DesignRequest& request);
 
 /// Stores the design and its mixes; returns the design id.
-std::int64_t storeDesign(Database& db, const core::DesignRequest& request, const nlohmann::ordered_json& inputs,
-                         nlohmann::ordered_json& result_json);
+std::int64_t storeDesign(Database& db, const core::DesignRequest& request,
+                         const nlohmann::ordered_json& inputs, nlohmann::ordered_json& result_json);
 
 void setupDesignCommand(CLI::App& parent);
 void runDesign(const DesignCommandOptions& options);

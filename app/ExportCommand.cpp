@@ -72,7 +72,8 @@ ordered_json exportRecipeJson(const SourcedRecipe& r, const AppContext& ctx) {
     if (!j.contains(k)) j[k] = ordered_json::parse(v.dump());
   // Informative keys of the original that the canonical form drops.
   for (const char* key : {"water_to_binder", "max_aggregate_mm", "grade", "lab"})
-    if (r.original.contains(key) && !j.contains(key)) j[key] = ordered_json::parse(r.original.at(key).dump());
+    if (r.original.contains(key) && !j.contains(key))
+      j[key] = ordered_json::parse(r.original.at(key).dump());
 
   ordered_json prov;
   const json old = r.original.value("provenance", json::object());
@@ -80,8 +81,10 @@ ordered_json exportRecipeJson(const SourcedRecipe& r, const AppContext& ctx) {
   prov["exported_utc"] = nowUtc();
   prov["source"] = r.source;
   prov["method"] = old.value("method", std::string("given"));
-  prov["target"] = old.contains("target") ? ordered_json::parse(old.at("target").dump()) : ordered_json();
-  prov["inputs"] = old.contains("inputs") ? ordered_json::parse(old.at("inputs").dump()) : ordered_json::object();
+  prov["target"] =
+      old.contains("target") ? ordered_json::parse(old.at("target").dump()) : ordered_json();
+  prov["inputs"] = old.contains("inputs") ? ordered_json::parse(old.at("inputs").dump())
+                                          : ordered_json::object();
   for (const auto& [k, v] : old.items())
     if (!prov.contains(k)) prov[k] = ordered_json::parse(v.dump());
   j["provenance"] = prov;
@@ -89,10 +92,11 @@ ordered_json exportRecipeJson(const SourcedRecipe& r, const AppContext& ctx) {
   core::ViscosityOptions vo;
   vo.paste_model = ctx.pasteModel();
   const core::ViscosityResult v = core::estimateViscosity(r.loaded.recipe, vo);
-  j["viscosity"] = {{"paste_viscosity_pa_s", v.paste_viscosity_pa_s},
-                    {"paste_viscosity_source", v.paste_viscosity_source},
-                    {"plastic_viscosity_without_fibres_pa_s", v.plastic_viscosity_without_fibres_pa_s},
-                    {"plastic_viscosity_pa_s", v.plastic_viscosity_pa_s}};
+  j["viscosity"] = {
+      {"paste_viscosity_pa_s", v.paste_viscosity_pa_s},
+      {"paste_viscosity_source", v.paste_viscosity_source},
+      {"plastic_viscosity_without_fibres_pa_s", v.plastic_viscosity_without_fibres_pa_s},
+      {"plastic_viscosity_pa_s", v.plastic_viscosity_pa_s}};
   return j;
 }
 
@@ -105,7 +109,10 @@ ordered_json batchTicketJson(const core::BatchTicket& t) {
   j["yield_m3"] = t.yield_m3;
   ordered_json lines = ordered_json::array();
   for (const auto& l : t.lines)
-    lines.push_back({{"ingredient", l.ingredient}, {"unit", l.unit}, {"amount", l.amount}, {"kg_per_m3", l.kg_per_m3}});
+    lines.push_back({{"ingredient", l.ingredient},
+                     {"unit", l.unit},
+                     {"amount", l.amount},
+                     {"kg_per_m3", l.kg_per_m3}});
   j["lines"] = lines;
   j["total_mass_kg"] = t.total_mass_kg;
   return j;
@@ -119,17 +126,22 @@ std::string batchTicketCsv(const core::BatchTicket& t) {
 
 void setupExportCommand(CLI::App& parent) {
   auto opt = std::make_shared<ExportCommandOptions>();
-  auto* cmd = parent.add_subcommand("export", "Export a recipe (JSON v1 + provenance) or a batch ticket (CSV)");
-  cmd->add_option("RECIPE", opt->recipe,
-                  "Database id (recipe:N, design:N[:K]), reference mix id (mix1 ... mix8) or recipe file")
+  auto* cmd = parent.add_subcommand(
+      "export", "Export a recipe (JSON v1 + provenance) or a batch ticket (CSV)");
+  cmd->add_option(
+         "RECIPE", opt->recipe,
+         "Database id (recipe:N, design:N[:K]), reference mix id (mix1 ... mix8) or recipe file")
       ->required();
-  cmd->add_option("--format", opt->format, "json (recipe) or csv (batch ticket: ingredient,unit,amount)")
+  cmd->add_option("--format", opt->format,
+                  "json (recipe) or csv (batch ticket: ingredient,unit,amount)")
       ->capture_default_str()
       ->check(CLI::IsMember({"json", "csv"}));
-  cmd->add_option("--batch-volume", opt->batch_volume_m3,
-                  "Batch volume in m3 (e.g. 0.014 for an L-box trial, 6 for a truck; csv default 1)");
-  cmd->add_flag("--nominal", opt->nominal,
-                "Batch = kg/m3 x volume (default: yield-corrected, so the batch makes exactly that volume)");
+  cmd->add_option(
+      "--batch-volume", opt->batch_volume_m3,
+      "Batch volume in m3 (e.g. 0.014 for an L-box trial, 6 for a truck; csv default 1)");
+  cmd->add_flag(
+      "--nominal", opt->nominal,
+      "Batch = kg/m3 x volume (default: yield-corrected, so the batch makes exactly that volume)");
   cmd->add_option("--out", opt->out, "Output file (written atomically; default: stdout)");
   cmd->callback([opt] { runExport(*opt); });
 }

@@ -11,7 +11,9 @@ namespace app {
 using nlohmann::ordered_json;
 
 namespace {
-ordered_json opt(const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(); }
+ordered_json opt(const std::optional<double>& v) {
+  return v ? ordered_json(*v) : ordered_json();
+}
 }  // namespace
 
 ordered_json predictionJson(const core::FlowTimePrediction& p) {
@@ -48,7 +50,8 @@ ordered_json recipeJsonWithProvenance(const core::Recipe& recipe, const std::str
   return j;
 }
 
-core::FreshClasses classesFromPrediction(const core::ClassRules& rules, const core::FlowTimePrediction& p) {
+core::FreshClasses classesFromPrediction(const core::ClassRules& rules,
+                                         const core::FlowTimePrediction& p) {
   core::FreshProperties fp;
   fp.t500_s = p.t500_s;
   return core::classifyFresh(rules, fp);

@@ -16,10 +16,12 @@ nlohmann::ordered_json predictionJson(const core::FlowTimePrediction& p);
 nlohmann::ordered_json classesJson(const core::FreshClasses& c);
 /// Recipe JSON v1 (schema, id, name first) plus `provenance` {tool, method,
 /// target, inputs}.
-nlohmann::ordered_json recipeJsonWithProvenance(const core::Recipe& recipe, const std::string& method,
+nlohmann::ordered_json recipeJsonWithProvenance(const core::Recipe& recipe,
+                                                const std::string& method,
                                                 const nlohmann::ordered_json& target,
                                                 const nlohmann::ordered_json& inputs);
 /// EN 206 classes known from a prediction (VS from t500).
-core::FreshClasses classesFromPrediction(const core::ClassRules& rules, const core::FlowTimePrediction& p);
+core::FreshClasses classesFromPrediction(const core::ClassRules& rules,
+                                         const core::FlowTimePrediction& p);
 
 }  // namespace app

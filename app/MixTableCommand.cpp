@@ -24,20 +24,24 @@ struct GradeRun {
   core::DesignResult result;
 };
 
-std::string csvNumber(const std::optional<double>& v, int digits) { return v ? fixed(*v, digits) : std::string(); }
+std::string csvNumber(const std::optional<double>& v, int digits) {
+  return v ? fixed(*v, digits) : std::string();
+}
 
 std::string mixTableCsv(const std::vector<GradeRun>& runs) {
   std::vector<std::string> constituents;
   for (const auto& g : runs)
     for (const auto& m : g.result.mixes)
       for (const auto& [n, v] : m.kg_per_m3)
-        if (std::find(constituents.begin(), constituents.end(), n) == constituents.end()) constituents.push_back(n);
+        if (std::find(constituents.begin(), constituents.end(), n) == constituents.end())
+          constituents.push_back(n);
   std::vector<std::string> header = {"grade", "mix"};
   for (const auto& c : constituents) header.push_back(c + "_kg_m3");
-  for (const char* h : {"steel_fibre_kg_m3", "volume_m3", "superplasticiser_to_water", "water_to_binder",
-                        "water_to_cement", "paste_to_solids", "plastic_viscosity_without_fibres_pa_s",
-                        "plastic_viscosity_pa_s", "target_viscosity_pa_s", "error_pct", "t500_s", "t200_s",
-                        "t400_s", "level_off_s", "extrapolated", "table", "classes"})
+  for (const char* h :
+       {"steel_fibre_kg_m3", "volume_m3", "superplasticiser_to_water", "water_to_binder",
+        "water_to_cement", "paste_to_solids", "plastic_viscosity_without_fibres_pa_s",
+        "plastic_viscosity_pa_s", "target_viscosity_pa_s", "error_pct", "t500_s", "t200_s",
+        "t400_s", "level_off_s", "extrapolated", "table", "classes"})
     header.push_back(h);
   TextTable t(header);
   for (const auto& g : runs) {
@@ -79,10 +83,15 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
 
 void setupMixTableCommand(CLI::App& parent) {
   auto o = std::make_shared<MixTableCommandOptions>();
-  auto* cmd = parent.add_subcommand(
-      "mix-table", "Typical-mix tables per strength grade (design search, predicted flow times, EN 206 classes)");
-  cmd->add_option("--grades", o->grades, "Strength grades (comma list)")->delimiter(',')->capture_default_str();
-  cmd->add_option("--count", o->count, "Mixes per grade")->capture_default_str()->check(CLI::Range(1, 20));
+  auto* cmd = parent.add_subcommand("mix-table",
+                                    "Typical-mix tables per strength grade (design search, "
+                                    "predicted flow times, EN 206 classes)");
+  cmd->add_option("--grades", o->grades, "Strength grades (comma list)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--count", o->count, "Mixes per grade")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
   cmd->add_option("--format", o->format, "text, csv, json or markdown")
       ->capture_default_str()
       ->check(CLI::IsMember({"text", "csv", "json", "markdown"}));
@@ -107,7 +116,8 @@ void runMixTable(const MixTableCommandOptions& o) {
   }
   for (auto& run : runs) {
     run.result = core::designMixes(run.request);
-    if (!run.result.feasible || run.result.mixes.empty()) failures.push_back(infeasibleMessage(run.result, run.request));
+    if (!run.result.feasible || run.result.mixes.empty())
+      failures.push_back(infeasibleMessage(run.result, run.request));
   }
   const core::CorrelationTable& table = *runs.front().request.correlation;
 
@@ -131,11 +141,13 @@ void runMixTable(const MixTableCommandOptions& o) {
     const bool md = o.format == "markdown";
     for (const auto& run : runs) {
       const core::Grade& g = run.request.grade;
-      std::string title = "Grade " + g.id + " (" + fixed(g.cube_strength_mpa, 0) + " MPa" +
-                          (g.strength_class ? ", " + *g.strength_class : std::string()) + "): w/b " +
-                          fixed(g.water_to_binder, 2) + ", SP/w " + fixed(g.superplasticiser_to_water, 3) +
-                          ", target " + fixed(run.request.target_viscosity_pa_s.value_or(g.target_viscosity_pa_s), 2) +
-                          " Pa s without fibres, reference " + g.reference_mix;
+      std::string title =
+          "Grade " + g.id + " (" + fixed(g.cube_strength_mpa, 0) + " MPa" +
+          (g.strength_class ? ", " + *g.strength_class : std::string()) + "): w/b " +
+          fixed(g.water_to_binder, 2) + ", SP/w " + fixed(g.superplasticiser_to_water, 3) +
+          ", target " +
+          fixed(run.request.target_viscosity_pa_s.value_or(g.target_viscosity_pa_s), 2) +
+          " Pa s without fibres, reference " + g.reference_mix;
       std::cout << (md ? "### " : "") << title << "\n\n";
       if (run.result.mixes.empty()) {
         std::cout << "infeasible: " << infeasibleMessage(run.result, run.request) << "\n\n";
@@ -145,8 +157,8 @@ void runMixTable(const MixTableCommandOptions& o) {
       std::cout << (md ? t.markdown() : t.str()) << "\n";
     }
     std::cout << "Predicted flow times from correlation table " << table.name
-              << " (* = extrapolated beyond its " << fixed(table.plastic_viscosity_pa_s.front(), 0) << "-"
-              << fixed(table.plastic_viscosity_pa_s.back(), 0) << " Pa s)"
+              << " (* = extrapolated beyond its " << fixed(table.plastic_viscosity_pa_s.front(), 0)
+              << "-" << fixed(table.plastic_viscosity_pa_s.back(), 0) << " Pa s)"
               << (table.source.empty() ? "" : ": " + table.source) << "\n";
   }
   if (!failures.empty()) {

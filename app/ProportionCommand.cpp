@@ -41,14 +41,17 @@ double parseValue(const std::string& text, const std::string& entry) {
 }
 
 const std::vector<core::PhaseShare>& workedExampleT() {
-  static const std::vector<core::PhaseShare> t = {
-      {"micro_silica", 1.5}, {"limestone_powder", 1 / 1.5}, {"sand", 0.87}, {"coarse_aggregate", 1 / 0.87}};
+  static const std::vector<core::PhaseShare> t = {{"micro_silica", 1.5},
+                                                  {"limestone_powder", 1 / 1.5},
+                                                  {"sand", 0.87},
+                                                  {"coarse_aggregate", 1 / 0.87}};
   return t;
 }
 
 }  // namespace
 
-std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t, const std::vector<std::string>& order) {
+std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t,
+                                         const std::vector<std::string>& order) {
   std::vector<core::PhaseShare> out;
   size_t plain = 0;
   for (const auto& entry : t) {
@@ -61,7 +64,8 @@ std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t, cons
       out.push_back({phase, parseValue(entry.substr(eq + 1), entry)});
     } else {
       if (plain >= order.size())
-        throw UsageError("--t " + entry + ": a plain value needs a phase: give --order with one phase per value, "
+        throw UsageError("--t " + entry +
+                         ": a plain value needs a phase: give --order with one phase per value, "
                          "or write phase=value");
       out.push_back({order[plain++], parseValue(entry, entry)});
     }
@@ -101,8 +105,10 @@ core::ProportioningInput proportioningInput(const ProportionCommandOptions& o) {
 void setupProportionCommand(CLI::App& parent) {
   auto o = std::make_shared<ProportionCommandOptions>();
   auto* cmd = parent.add_subcommand(
-      "proportion", "Proportion a mix to a target plastic viscosity by the thesis's Ch. 7 method (ten steps)");
-  cmd->add_option("--target-viscosity", o->target_viscosity_pa_s, "Target plastic viscosity without fibres, Pa s")
+      "proportion",
+      "Proportion a mix to a target plastic viscosity by the thesis's Ch. 7 method (ten steps)");
+  cmd->add_option("--target-viscosity", o->target_viscosity_pa_s,
+                  "Target plastic viscosity without fibres, Pa s")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--paste-viscosity", o->paste_viscosity_pa_s,
@@ -114,14 +120,17 @@ void setupProportionCommand(CLI::App& parent) {
   cmd->add_option("--water", o->water_kg_m3, "Step 1: water of the reference mix, kg/m3")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--superplasticiser", o->superplasticiser_kg_m3, "Step 1: SP of the reference mix, kg/m3")
+  cmd->add_option("--superplasticiser", o->superplasticiser_kg_m3,
+                  "Step 1: SP of the reference mix, kg/m3")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--t", o->t,
-                  "Step 2: t_i per phase, product 1: phase=value,... or values in the order of --order "
-                  "(fractions such as 1/0.87 allowed; default: the worked example's)")
+  cmd->add_option(
+         "--t", o->t,
+         "Step 2: t_i per phase, product 1: phase=value,... or values in the order of --order "
+         "(fractions such as 1/0.87 allowed; default: the worked example's)")
       ->delimiter(',');
-  cmd->add_option("--order", o->order, "Steps 3-4: solid phases in the order they are added, finest first")
+  cmd->add_option("--order", o->order,
+                  "Steps 3-4: solid phases in the order they are added, finest first")
       ->delimiter(',');
   cmd->add_option("--water-binder", o->water_to_binder, "Step 5: water/binder by mass")
       ->capture_default_str()
@@ -129,7 +138,8 @@ void setupProportionCommand(CLI::App& parent) {
   cmd->add_option("--sp-water", o->superplasticiser_to_water, "Step 6: SP/water by mass")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--fibres", o->fibres_volume_fraction, "Steel fibres, volume fraction (e.g. 0.005)")
+  cmd->add_option("--fibres", o->fibres_volume_fraction,
+                  "Steel fibres, volume fraction (e.g. 0.005)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.1));
   cmd->add_option("--fibre-length-mm", o->fibre_length_mm, "Fibre length, mm")
@@ -138,7 +148,8 @@ void setupProportionCommand(CLI::App& parent) {
   cmd->add_option("--fibre-diameter-mm", o->fibre_diameter_mm, "Fibre diameter, mm")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--tolerance", o->tolerance_pct, "Step 9: tolerance on the viscosity, % of the target")
+  cmd->add_option("--tolerance", o->tolerance_pct,
+                  "Step 9: tolerance on the viscosity, % of the target")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 50.0));
   cmd->add_flag("--json", o->json, "JSON output");
@@ -158,7 +169,8 @@ void runProportion(const ProportionCommandOptions& o) {
 
   ordered_json inputs;
   inputs["target_viscosity_pa_s"] = o.target_viscosity_pa_s;
-  inputs["paste_viscosity_pa_s"] = o.paste_viscosity_pa_s ? ordered_json(*o.paste_viscosity_pa_s) : ordered_json();
+  inputs["paste_viscosity_pa_s"] =
+      o.paste_viscosity_pa_s ? ordered_json(*o.paste_viscosity_pa_s) : ordered_json();
   inputs["cement_kg_m3"] = o.cement_kg_m3;
   inputs["water_kg_m3"] = o.water_kg_m3;
   inputs["superplasticiser_kg_m3"] = o.superplasticiser_kg_m3;
@@ -175,7 +187,8 @@ void runProportion(const ProportionCommandOptions& o) {
 
   core::Recipe final_recipe = r.recipe;
   if (final_recipe.id.empty()) final_recipe.id = "proportioned";
-  if (final_recipe.name.empty()) final_recipe.name = "Proportioned to " + fixed(o.target_viscosity_pa_s, 2) + " Pa s";
+  if (final_recipe.name.empty())
+    final_recipe.name = "Proportioned to " + fixed(o.target_viscosity_pa_s, 2) + " Pa s";
   const ordered_json target = {{"plastic_viscosity_without_fibres_pa_s", o.target_viscosity_pa_s},
                                {"tolerance_pct", o.tolerance_pct}};
 
@@ -224,7 +237,8 @@ void runProportion(const ProportionCommandOptions& o) {
     std::vector<std::string> header = {"trial"};
     if (!r.trials.empty())
       for (const auto& [n, m] : r.trials.front().kg_per_m3) header.push_back(n + " kg");
-    for (const char* h : {"V m3", "eta_p Pa s", "eta_NF Pa s", "eta Pa s", "error %"}) header.push_back(h);
+    for (const char* h : {"V m3", "eta_p Pa s", "eta_NF Pa s", "eta Pa s", "error %"})
+      header.push_back(h);
     TextTable tt(header);
     for (const auto& t : r.trials) {
       std::vector<std::string> row = {std::to_string(t.trial)};
@@ -238,21 +252,23 @@ void runProportion(const ProportionCommandOptions& o) {
     }
     std::cout << tt.str() << "\n";
     std::cout << (r.converged ? "" : "NOT converged: ") << r.info << "\n";
-    auto show = [](const std::optional<double>& v) { return v ? fixed(*v, 2) + " s" : std::string("-"); };
+    auto show = [](const std::optional<double>& v) {
+      return v ? fixed(*v, 2) + " s" : std::string("-");
+    };
     std::cout << "predicted (table " << pred.table << (pred.extrapolated ? ", extrapolated" : "")
-              << "): t500 " << show(pred.t500_s) << ", L-box t200 " << show(pred.t200_s) << ", t400 "
-              << show(pred.t400_s) << ", level-off " << show(pred.level_off_s) << "\n";
+              << "): t500 " << show(pred.t500_s) << ", L-box t200 " << show(pred.t200_s)
+              << ", t400 " << show(pred.t400_s) << ", level-off " << show(pred.level_off_s) << "\n";
     std::string cls;
     for (const auto& [f, c] : classes.asMap()) cls += (cls.empty() ? "" : ", ") + c;
     std::cout << "EN 206 classes: " << (cls.empty() ? "-" : cls) << "\n";
   }
   if (pred.extrapolated)
-    printWarning("the viscosity " + fixed(final_eta, 2) + " Pa s lies outside table " + pred.table + " (" +
-                 fixed(pred.table_min_viscosity_pa_s, 1) + "-" + fixed(pred.table_max_viscosity_pa_s, 1) +
-                 " Pa s): flow times extrapolated");
+    printWarning("the viscosity " + fixed(final_eta, 2) + " Pa s lies outside table " + pred.table +
+                 " (" + fixed(pred.table_min_viscosity_pa_s, 1) + "-" +
+                 fixed(pred.table_max_viscosity_pa_s, 1) + " Pa s): flow times extrapolated");
   if (!r.converged)
-    throw CommandFailed("proportioning did not reach " + fixed(o.target_viscosity_pa_s, 2) + " Pa s within " +
-                            fixed(o.tolerance_pct, 2) + " %: " + r.info,
+    throw CommandFailed("proportioning did not reach " + fixed(o.target_viscosity_pa_s, 2) +
+                            " Pa s within " + fixed(o.tolerance_pct, 2) + " %: " + r.info,
                         kExitInfeasible);
 }
 

@@ -48,7 +48,8 @@ struct ProportionCommandOptions {
 };
 
 /// Parses --t entries against --order (see above). Throws UsageError.
-std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t, const std::vector<std::string>& order);
+std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t,
+                                         const std::vector<std::string>& order);
 
 /// The core input the options describe.
 core::ProportioningInput proportioningInput(const ProportionCommandOptions& options);

@@ -19,8 +19,8 @@ std::string dbPath() {
 }
 
 void runCommand(benchmark::State& state, const std::string& args) {
-  const std::string cmd = "SCCMIX_DATA_DIR='" SCCMIX_DATA_DIR "' SCCMIX_DB='" + dbPath() + "' '" SCCMIX_EXE "' " +
-                          args + " > /dev/null";
+  const std::string cmd = "SCCMIX_DATA_DIR='" SCCMIX_DATA_DIR "' SCCMIX_DB='" + dbPath() +
+                          "' '" SCCMIX_EXE "' " + args + " > /dev/null";
   for (auto _ : state) {
     const int status = std::system(cmd.c_str());
     if (status != 0) {

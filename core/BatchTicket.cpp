@@ -19,7 +19,8 @@ BatchTicket makeBatchTicket(const Recipe& recipe, const BatchOptions& o) {
   for (const auto& c : recipe.constituents) volume += c.volumeM3();
   if (recipe.fibres) volume += recipe.fibres->volume_fraction;
   volume += recipe.air_content;
-  if (!(volume > 0)) throw InputError("recipe " + recipe.id + " volume_m3", formatNumber(volume), "must be > 0");
+  if (!(volume > 0))
+    throw InputError("recipe " + recipe.id + " volume_m3", formatNumber(volume), "must be > 0");
   t.recipe_volume_m3 = volume;
   t.yield_corrected = o.yield_correction;
   t.scale = o.yield_correction ? o.batch_volume_m3 / volume : o.batch_volume_m3;

@@ -25,7 +25,7 @@ struct BatchLine {
   std::string ingredient;  ///< constituent name as in the recipe, "steel_fibre" for fibres
   std::string unit;        ///< "kg"
   double amount = 0;
-  double kg_per_m3 = 0;    ///< the recipe's figure
+  double kg_per_m3 = 0;  ///< the recipe's figure
 };
 
 struct BatchTicket {

@@ -40,7 +40,8 @@ inline const std::string& tempDir() {
     pid_t pid = ::getpid();
     ~Owner() {
       const char* keep = std::getenv("SCCMIX_KEEP_TEST_DIR");
-      if (pid == ::getpid() && !(keep && *keep == '1') && dir.rfind("/sccmix_test_") != std::string::npos) {
+      if (pid == ::getpid() && !(keep && *keep == '1') &&
+          dir.rfind("/sccmix_test_") != std::string::npos) {
         std::error_code ec;
         std::filesystem::remove_all(dir, ec);
       }
@@ -57,7 +58,9 @@ inline const std::string& tempDir() {
 }
 
 /// The database every run uses unless told otherwise.
-inline std::string defaultTestDb() { return tempDir() + "/cli.db"; }
+inline std::string defaultTestDb() {
+  return tempDir() + "/cli.db";
+}
 
 /// Quotes a word for /bin/sh.
 inline std::string shellQuote(const std::string& s) {
@@ -83,15 +86,16 @@ inline std::string readWholeFile(const std::string& path) {
 inline CliResult runSccmixWith(const std::vector<std::string>& args, const std::string& db,
                                const std::string& stdin_text = "") {
   static int counter = 0;
-  const std::string stem = tempDir() + "/run" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const std::string stem =
+      tempDir() + "/run" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const std::string err_path = stem + ".err";
   const std::string in_path = stem + ".in";
   {
     std::ofstream in(in_path, std::ios::binary);
     in << stdin_text;
   }
-  std::string cmd = "SCCMIX_DATA_DIR=" + shellQuote(SCCMIX_DATA_DIR) + " SCCMIX_DB=" + shellQuote(db) + " " +
-                    shellQuote(SCCMIX_EXE);
+  std::string cmd = "SCCMIX_DATA_DIR=" + shellQuote(SCCMIX_DATA_DIR) +
+                    " SCCMIX_DB=" + shellQuote(db) + " " + shellQuote(SCCMIX_EXE);
   for (const auto& a : args) cmd += " " + shellQuote(a);
   cmd += " <" + shellQuote(in_path) + " 2>" + shellQuote(err_path);
 
@@ -118,7 +122,9 @@ inline CliResult runSccmixWith(const std::vector<std::string>& args, const std::
 }
 
 /// Runs `sccmix args...` on the source data with the per-process test database.
-inline CliResult runSccmix(const std::vector<std::string>& args) { return runSccmixWith(args, defaultTestDb()); }
+inline CliResult runSccmix(const std::vector<std::string>& args) {
+  return runSccmixWith(args, defaultTestDb());
+}
 
 }  // namespace sccmix_test
 

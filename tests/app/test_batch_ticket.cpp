@@ -11,7 +11,8 @@ namespace {
 core::Recipe twoThingRecipe(double cement_kg, double water_kg) {
   core::Recipe r;
   r.id = "t";
-  r.constituents.push_back({"cement", "cement", core::MaterialKind::Binder, "", 0, cement_kg, 3000});
+  r.constituents.push_back(
+      {"cement", "cement", core::MaterialKind::Binder, "", 0, cement_kg, 3000});
   r.constituents.push_back({"water", "water", core::MaterialKind::Water, "", 0, water_kg, 1000});
   return r;
 }

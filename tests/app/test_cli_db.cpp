@@ -58,7 +58,9 @@ TEST(CliDb, ImportShowExport) {
   auto r = runSccmixWith({"db", "import", "mix4", "--json"}, db);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(json::parse(r.out)["id"], "recipe:1");
-  r = runSccmixWith({"db", "import", std::string(SCCMIX_DATA_DIR) + "/mixes/mix8.json", "--name", "fibre mix"}, db);
+  r = runSccmixWith(
+      {"db", "import", std::string(SCCMIX_DATA_DIR) + "/mixes/mix8.json", "--name", "fibre mix"},
+      db);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("recipe:2"), std::string::npos) << r.out;
 

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "CliRunner.h"
@@ -41,22 +40,25 @@ TEST(CliDesign, Grade60FourDistinctMixesOfOneCubicMetre) {
   ASSERT_EQ(j["mixes"].size(), 4u);
   const double target = j["target_viscosity_pa_s"].get<double>();
   for (const auto& m : j["mixes"]) {
-    for (const char* key : {"kg_per_m3", "volume_m3", "water_to_binder", "water_to_cement",
-                            "superplasticiser_to_water", "paste_to_solids", "plastic_viscosity_without_fibres_pa_s",
-                            "plastic_viscosity_pa_s", "target_viscosity_pa_s", "error_pct", "predicted", "classes",
-                            "schema", "paste_viscosity_pa_s"})
+    for (const char* key :
+         {"kg_per_m3", "volume_m3", "water_to_binder", "water_to_cement",
+          "superplasticiser_to_water", "paste_to_solids", "plastic_viscosity_without_fibres_pa_s",
+          "plastic_viscosity_pa_s", "target_viscosity_pa_s", "error_pct", "predicted", "classes",
+          "schema", "paste_viscosity_pa_s"})
       EXPECT_TRUE(m.contains(key)) << key;
     for (const char* key : {"t500_s", "t200_s", "t400_s", "level_off_s", "table"})
       EXPECT_TRUE(m["predicted"].contains(key)) << key;
     EXPECT_EQ(m["predicted"]["table"], "thesis_mix4");
     EXPECT_NEAR(m["volume_m3"].get<double>(), 1.000, 1e-4);
     EXPECT_NEAR(m["water_to_binder"].get<double>(), 0.50, 1e-6);
-    EXPECT_LE(std::abs(m["plastic_viscosity_without_fibres_pa_s"].get<double>() - target), 0.05 * target);
+    EXPECT_LE(std::abs(m["plastic_viscosity_without_fibres_pa_s"].get<double>() - target),
+              0.05 * target);
     EXPECT_LE(std::abs(m["error_pct"].get<double>()), 5.0);
     EXPECT_TRUE(m["classes"].contains("VS"));
   }
   for (size_t a = 0; a < 4; ++a)
-    for (size_t b = a + 1; b < 4; ++b) EXPECT_GE(distance(j["mixes"][a], j["mixes"][b]), 0.05 - 1e-9) << a << b;
+    for (size_t b = a + 1; b < 4; ++b)
+      EXPECT_GE(distance(j["mixes"][a], j["mixes"][b]), 0.05 - 1e-9) << a << b;
   // stored in the database
   EXPECT_EQ(j["design_id"], "design:1");
   const CliResult l = runSccmixWith({"db", "list", "designs", "--json"}, db);
@@ -74,7 +76,8 @@ TEST(CliDesign, EveryMixIsARecipeWithTheSameViscosity) {
   const std::string db = freshDb("design_visc");
   const std::string dir = sccmix_test::tempDir() + "/design_out";
   fs::remove_all(dir);
-  const CliResult r = runSccmixWith({"design", "--grade", "100f", "--count", "2", "--json", "--out", dir}, db);
+  const CliResult r =
+      runSccmixWith({"design", "--grade", "100f", "--count", "2", "--json", "--out", dir}, db);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   ASSERT_EQ(j["mixes"].size(), 2u);
@@ -88,8 +91,10 @@ TEST(CliDesign, EveryMixIsARecipeWithTheSameViscosity) {
     const json vj = json::parse(v.out);
     EXPECT_NEAR(vj["plastic_viscosity_without_fibres_pa_s"].get<double>(),
                 m["plastic_viscosity_without_fibres_pa_s"].get<double>(), 1e-9);
-    EXPECT_NEAR(vj["plastic_viscosity_pa_s"].get<double>(), m["plastic_viscosity_pa_s"].get<double>(), 1e-9);
-    EXPECT_GT(vj["plastic_viscosity_pa_s"].get<double>(), 2 * vj["plastic_viscosity_without_fibres_pa_s"].get<double>());
+    EXPECT_NEAR(vj["plastic_viscosity_pa_s"].get<double>(),
+                m["plastic_viscosity_pa_s"].get<double>(), 1e-9);
+    EXPECT_GT(vj["plastic_viscosity_pa_s"].get<double>(),
+              2 * vj["plastic_viscosity_without_fibres_pa_s"].get<double>());
     // and the stored copy exports to the same
     const CliResult e = runSccmixWith({"export", "design:1:" + std::to_string(k)}, db);
     ASSERT_EQ(e.exit_code, 0) << e.err;
@@ -99,14 +104,17 @@ TEST(CliDesign, EveryMixIsARecipeWithTheSameViscosity) {
 }
 
 TEST(CliDesign, ObjectivesAndAir) {
-  const CliResult a = runSccmix({"design", "--grade", "80", "--count", "1", "--objective", "min-cement", "--json"});
-  const CliResult b = runSccmix({"design", "--grade", "80", "--count", "1", "--objective", "closest", "--json"});
+  const CliResult a =
+      runSccmix({"design", "--grade", "80", "--count", "1", "--objective", "min-cement", "--json"});
+  const CliResult b =
+      runSccmix({"design", "--grade", "80", "--count", "1", "--objective", "closest", "--json"});
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   const double ca = json::parse(a.out)["mixes"][0]["kg_per_m3"]["cement"].get<double>();
   const double cb = json::parse(b.out)["mixes"][0]["kg_per_m3"]["cement"].get<double>();
   EXPECT_LE(ca, cb + 1e-6);
-  const CliResult c = runSccmix({"design", "--grade", "60", "--count", "1", "--air", "2", "--json"});
+  const CliResult c =
+      runSccmix({"design", "--grade", "60", "--count", "1", "--air", "2", "--json"});
   ASSERT_EQ(c.exit_code, 0) << c.err;
   const json m = json::parse(c.out)["mixes"][0];
   EXPECT_NEAR(m["air_content"].get<double>(), 0.02, 1e-12);

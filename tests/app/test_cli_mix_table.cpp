@@ -3,9 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "CliRunner.h"
 
@@ -33,14 +32,16 @@ TEST(CliMixTable, FiveGradesJson) {
 TEST(CliMixTable, TextHasEveryRowOfTheThesisTables) {
   const CliResult r = runSccmix({"mix-table", "--grades", "60", "--count", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* row : {"cement (kg/m3)", "SP/w", "w/b", "w/c", "eta without fibres", "eta with fibres",
-                          "error (%)", "t500 (s)", "L-box t200 (s)", "L-box t400 (s)", "L-box level-off (s)",
-                          "EN 206 classes", "correlation table thesis_mix4"})
+  for (const char* row :
+       {"cement (kg/m3)", "SP/w", "w/b", "w/c", "eta without fibres", "eta with fibres",
+        "error (%)", "t500 (s)", "L-box t200 (s)", "L-box t400 (s)", "L-box level-off (s)",
+        "EN 206 classes", "correlation table thesis_mix4"})
     EXPECT_NE(r.out.find(row), std::string::npos) << row;
 }
 
 TEST(CliMixTable, CsvOneRowPerMix) {
-  const CliResult r = runSccmix({"mix-table", "--grades", "60,80", "--count", "3", "--format", "csv"});
+  const CliResult r =
+      runSccmix({"mix-table", "--grades", "60,80", "--count", "3", "--format", "csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(r.out);
   std::string line;
@@ -58,7 +59,8 @@ TEST(CliMixTable, CsvOneRowPerMix) {
 }
 
 TEST(CliMixTable, Markdown) {
-  const CliResult r = runSccmix({"mix-table", "--grades", "80", "--count", "2", "--format", "markdown"});
+  const CliResult r =
+      runSccmix({"mix-table", "--grades", "80", "--count", "2", "--format", "markdown"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("### Grade 80"), std::string::npos);
   EXPECT_NE(r.out.find("| quantity | mix 1 | mix 2 |"), std::string::npos) << r.out;
@@ -80,7 +82,7 @@ TEST(CliMixTable, PredictionsComeFromTheDatabaseDefaultTable) {
   const json m = json::parse(r.out)["grades"][0]["mixes"][0];
   EXPECT_EQ(m["predicted"]["table"], "slow");
   EXPECT_NEAR(m["predicted"]["t500_s"].get<double>(), 4.4, 0.01);  // 10 Pa s
-  EXPECT_TRUE(m["predicted"]["t200_s"].is_null());                  // the table has no L-box column
+  EXPECT_TRUE(m["predicted"]["t200_s"].is_null());                 // the table has no L-box column
 }
 
 TEST(CliMixTable, UnknownGradeFailsBeforeAnyWork) {

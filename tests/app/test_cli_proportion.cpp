@@ -4,11 +4,10 @@
 
 #include <cmath>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
-#include "CliRunner.h"
 #include "AppContext.h"
+#include "CliRunner.h"
 #include "ProportionCommand.h"
 
 using nlohmann::json;
@@ -16,20 +15,31 @@ using nlohmann::json;
 namespace {
 
 constexpr double kRel = 0.005;
-#define EXPECT_REL(actual, expected) EXPECT_NEAR((actual), (expected), kRel * std::abs(expected)) << #actual
+#define EXPECT_REL(actual, expected) \
+  EXPECT_NEAR((actual), (expected), kRel* std::abs(expected)) << #actual
 
 json workedExample(std::vector<std::string> extra = {}) {
-  std::vector<std::string> args = {"proportion",
-                                   "--target-viscosity", "10",
-                                   "--paste-viscosity", "0.40",
-                                   "--cement", "500",
-                                   "--water", "138",
-                                   "--superplasticiser", "19.32",
-                                   "--t", "micro_silica=1.5,limestone_powder=1/1.5,sand=0.87,coarse_aggregate=1/0.87",
-                                   "--order", "micro_silica,limestone_powder,coarse_aggregate,sand",
-                                   "--water-binder", "0.24",
-                                   "--sp-water", "0.14",
-                                   "--json"};
+  std::vector<std::string> args = {
+      "proportion",
+      "--target-viscosity",
+      "10",
+      "--paste-viscosity",
+      "0.40",
+      "--cement",
+      "500",
+      "--water",
+      "138",
+      "--superplasticiser",
+      "19.32",
+      "--t",
+      "micro_silica=1.5,limestone_powder=1/1.5,sand=0.87,coarse_aggregate=1/0.87",
+      "--order",
+      "micro_silica,limestone_powder,coarse_aggregate,sand",
+      "--water-binder",
+      "0.24",
+      "--sp-water",
+      "0.14",
+      "--json"};
   args.insert(args.end(), extra.begin(), extra.end());
   const CliResult r = runSccmix(args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -48,8 +58,9 @@ TEST(CliProportion, WorkedExampleUXPhiAndFirstTrial) {
   EXPECT_REL(j["phi"]["sand"].get<double>(), 0.3013);
   EXPECT_REL(j["phi"]["coarse_aggregate"].get<double>(), 0.1953);
   const json& t1 = j["trials"][0];
-  for (const char* key : {"kg_per_m3", "paste_viscosity_pa_s", "plastic_viscosity_without_fibres_pa_s",
-                          "plastic_viscosity_pa_s", "error_pct"})
+  for (const char* key :
+       {"kg_per_m3", "paste_viscosity_pa_s", "plastic_viscosity_without_fibres_pa_s",
+        "plastic_viscosity_pa_s", "error_pct"})
     EXPECT_TRUE(t1.contains(key)) << key;
   const json& kg = t1["kg_per_m3"];
   EXPECT_REL(kg["micro_silica"].get<double>(), 48.20);
@@ -75,8 +86,9 @@ TEST(CliProportion, WorkedExampleUXPhiAndFirstTrial) {
 
 TEST(CliProportion, PlainTValuesFollowTheOrder) {
   // The same t as above, written as plain values in the order of --order.
-  const CliResult r = runSccmix({"proportion", "--paste-viscosity", "0.40", "--t", "1.5,1/1.5,1/0.87,0.87",
-                                 "--order", "micro_silica,limestone_powder,coarse_aggregate,sand", "--json"});
+  const CliResult r =
+      runSccmix({"proportion", "--paste-viscosity", "0.40", "--t", "1.5,1/1.5,1/0.87,0.87",
+                 "--order", "micro_silica,limestone_powder,coarse_aggregate,sand", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_REL(j["phi"]["sand"].get<double>(), 0.3013);
@@ -86,8 +98,8 @@ TEST(CliProportion, PlainTValuesFollowTheOrder) {
 TEST(CliProportion, FibresGoThroughTheFibreStep) {
   const json j = workedExample({"--fibres", "0.005"});
   const json& t = j["trials"][0];
-  const double ratio =
-      t["plastic_viscosity_pa_s"].get<double>() / t["plastic_viscosity_without_fibres_pa_s"].get<double>();
+  const double ratio = t["plastic_viscosity_pa_s"].get<double>() /
+                       t["plastic_viscosity_without_fibres_pa_s"].get<double>();
   EXPECT_NEAR(ratio, 4.3150, 0.002);  // [4.5] for l/d = 30/0.55 at 0.5 %
   EXPECT_EQ(j["recipe"]["fibres"]["length_mm"], 30.0);
   EXPECT_EQ(j["recipe"]["fibres"]["diameter_mm"], 0.55);
@@ -102,8 +114,8 @@ TEST(CliProportion, RecipeRunsThroughViscosityWithTheSameResult) {
   }
   // The stepwise model depends on the order of the phases: give the same one
   // (recipe v1 has no order key; the default order adds sand before CA).
-  const CliResult v =
-      runSccmix({"viscosity", file, "--order", "micro_silica,limestone_powder,coarse_aggregate,sand", "--json"});
+  const CliResult v = runSccmix({"viscosity", file, "--order",
+                                 "micro_silica,limestone_powder,coarse_aggregate,sand", "--json"});
   ASSERT_EQ(v.exit_code, 0) << v.err;
   EXPECT_NEAR(json::parse(v.out)["plastic_viscosity_without_fibres_pa_s"].get<double>(),
               j["trials"].back()["plastic_viscosity_without_fibres_pa_s"].get<double>(), 1e-6);
@@ -121,7 +133,8 @@ TEST(CliProportion, TList) {
 
 TEST(CliProportion, BadInputs) {
   // product of t away from 1: an input error naming t
-  CliResult r = runSccmix({"proportion", "--t", "micro_silica=1,limestone_powder=1,sand=1,coarse_aggregate=2"});
+  CliResult r = runSccmix(
+      {"proportion", "--t", "micro_silica=1,limestone_powder=1,sand=1,coarse_aggregate=2"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("t"), std::string::npos) << r.err;
   r = runSccmix({"proportion", "--target-viscosity", "-3"});

@@ -29,7 +29,8 @@ app::RecipeRecord sampleRecipe(const std::string& name) {
   app::RecipeRecord r;
   r.name = name;
   r.source = "test";
-  r.json = R"({"schema":"sccmix.recipe/1","id":")" + name + R"(","kg_per_m3":{"cement":500,"water":180}})";
+  r.json = R"({"schema":"sccmix.recipe/1","id":")" + name +
+           R"(","kg_per_m3":{"cement":500,"water":180}})";
   return r;
 }
 
@@ -52,7 +53,8 @@ TEST(Database, CreatesLatestSchemaInWalMode) {
   EXPECT_EQ(fk.columnInt(0), 1);
   for (const char* t : {"materials", "recipes", "designs", "design_mixes", "simulation_runs",
                         "correlation_tables", "settings"})
-    EXPECT_EQ(countRows(db, "sqlite_master", std::string("type='table' AND name='") + t + "'"), 1) << t;
+    EXPECT_EQ(countRows(db, "sqlite_master", std::string("type='table' AND name='") + t + "'"), 1)
+        << t;
 }
 
 TEST(Database, MigratesAnOlderSchemaInOrder) {
@@ -82,7 +84,8 @@ TEST(Database, RefusesANewerSchema) {
     Database db(path);
     FAIL() << "opened a newer schema";
   } catch (const app::DatabaseError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open database " + path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot open database " + path), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("999"), std::string::npos) << e.what();
   }
 }
@@ -92,7 +95,8 @@ TEST(Database, OpenErrorNamesThePath) {
     Database db("/nonexistent-dir/x.db");
     FAIL();
   } catch (const app::FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open database /nonexistent-dir/x.db"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("cannot open database /nonexistent-dir/x.db"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -101,7 +105,8 @@ TEST(Database, NotADatabaseIsAFileError) {
   const std::string path = freshDbPath("garbage");
   {
     std::ofstream out(path);
-    out << "this is not an SQLite database, just text long enough to have a header................\n";
+    out << "this is not an SQLite database, just text long enough to have a "
+           "header................\n";
   }
   EXPECT_THROW(Database db(path), app::DatabaseError);
 }

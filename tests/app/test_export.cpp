@@ -71,17 +71,20 @@ TEST(Export, CliExportThenImportThenViscosityAgree) {
   ASSERT_EQ(b.exit_code, 0) << b.err;
   const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
   EXPECT_NEAR(ja["plastic_viscosity_pa_s"].get<double>(), 41.80, 0.05);
-  EXPECT_DOUBLE_EQ(ja["plastic_viscosity_pa_s"].get<double>(), jb["plastic_viscosity_pa_s"].get<double>());
+  EXPECT_DOUBLE_EQ(ja["plastic_viscosity_pa_s"].get<double>(),
+                   jb["plastic_viscosity_pa_s"].get<double>());
   EXPECT_DOUBLE_EQ(ja["plastic_viscosity_without_fibres_pa_s"].get<double>(),
                    jb["plastic_viscosity_without_fibres_pa_s"].get<double>());
 }
 
 TEST(Export, CsvBatchTicketForAnLBoxTrial) {
-  const auto r = runSccmix({"export", "mix4", "--format", "csv", "--batch-volume", "0.014", "--nominal"});
+  const auto r =
+      runSccmix({"export", "mix4", "--format", "csv", "--batch-volume", "0.014", "--nominal"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("ingredient,unit,amount\n", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("cement,kg,7.000\n"), std::string::npos) << r.out;  // 500 x 0.014
-  EXPECT_NE(r.out.find("superplasticiser,kg,0.270\n"), std::string::npos) << r.out;  // 19.32 x 0.014
+  EXPECT_NE(r.out.find("superplasticiser,kg,0.270\n"), std::string::npos)
+      << r.out;  // 19.32 x 0.014
 }
 
 TEST(Export, JsonBatchIsYieldCorrected) {
