@@ -354,3 +354,34 @@ TEST(DatabaseCrash, ExitAfterCommitKeepsAllOfTheBatch) {
   EXPECT_EQ(o.batch_rows, kBatch);
   EXPECT_EQ(o.prior_rows, 1);
 }
+
+TEST(DatabaseConcurrency, TwoWritersAtOnceLoseNothing) {
+  // Two processes write at the same time, one transaction per row: the busy
+  // timeout and BEGIN IMMEDIATE serialise them, nothing is lost.
+  const std::string path = freshDbPath("two_writers");
+  { Database db(path); }
+  constexpr int kRows = 150;
+  pid_t pids[2];
+  for (int w = 0; w < 2; ++w) {
+    pids[w] = ::fork();
+    if (pids[w] == 0) {
+      try {
+        Database db(path);
+        for (int i = 0; i < kRows; ++i)
+          db.addRecipe(sampleRecipe("w" + std::to_string(w) + "_" + std::to_string(i)));
+        ::_exit(0);
+      } catch (...) {
+        ::_exit(2);
+      }
+    }
+  }
+  for (pid_t pid : pids) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  }
+  Database db(path);
+  EXPECT_EQ(db.integrityCheck(), "ok");
+  EXPECT_EQ(countRows(db, "recipes", "name LIKE 'w0_%'"), kRows);
+  EXPECT_EQ(countRows(db, "recipes", "name LIKE 'w1_%'"), kRows);
+}
