@@ -140,3 +140,49 @@ TEST(CliDb, ErrorsAndExitCodes) {
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("cannot open database /nonexistent-dir/x.db"), std::string::npos) << r.err;
 }
+
+TEST(CliDb, SimulationRunsStoredByTheEngineAreListedAndShown) {
+  const std::string db = freshDb("cli_db_runs");
+  {
+    app::Database d(db);
+    app::SimulationRunRecord run;
+    run.scene = "slump";
+    run.recipe_json = R"({"id":"mix4"})";
+    run.parameters_json = R"({"particles":23581,"tau_y_pa":200})";
+    run.results_json = R"({"t500_s":2.25,"stopped":false})";
+    run.wall_time_s = 55.5;
+    d.storeSimulationRun(run);
+  }
+  auto r = runSccmixWith({"db", "list", "runs", "--json"}, db);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto runs = json::parse(r.out)["runs"];
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0]["id"], "run:1");
+  EXPECT_EQ(runs[0]["scene"], "slump");
+  r = runSccmixWith({"db", "show", "run:1"}, db);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j["results"]["t500_s"].get<double>(), 2.25);
+  EXPECT_EQ(j["parameters"]["particles"], 23581);
+  EXPECT_DOUBLE_EQ(j["wall_time_s"].get<double>(), 55.5);
+  // a run is not a recipe
+  r = runSccmixWith({"export", "run:1"}, db);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+TEST(CliDb, DesignMixExportCarriesItsProvenance) {
+  const std::string db = freshDb("cli_db_prov");
+  auto r = runSccmixWith({"design", "--grade", "80", "--count", "2", "--json"}, db);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = runSccmixWith({"export", "design:1:2"}, db);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = json::parse(r.out);
+  EXPECT_EQ(j["provenance"]["method"], "design-search:closest");
+  EXPECT_EQ(j["provenance"]["inputs"]["grade"], "80");
+  EXPECT_DOUBLE_EQ(j["provenance"]["target"]["plastic_viscosity_without_fibres_pa_s"].get<double>(),
+                   10.0);
+  EXPECT_EQ(j["provenance"]["source"], db + ": recipe:2");
+  r = runSccmixWith({"export", "design:1:3"}, db);  // only two mixes
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("has 2 mixes"), std::string::npos) << r.err;
+}
