@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "JsonFile.h"
+#include "core/Correlation.h"
 
 namespace app {
 
@@ -607,16 +608,29 @@ std::unique_ptr<Database> openProjectDatabase(const AppContext& ctx) {
   if (!db->setting("seeded")) {
     Database::Transaction tx(*db);
     const fs::path table = fs::path(ctx.dataDir()) / "tables" / "thesis_mix4.json";
+    // The file of data/ if present, else the same numbers built into core.
+    nlohmann::json j;
     if (fs::exists(table)) {
-      const nlohmann::json j = readJsonFile(table.string(), "correlation table");
-      CorrelationTableRecord rec;
-      rec.name = j.value("name", std::string("thesis_mix4"));
-      rec.source = j.value("source", table.string());
-      rec.json = j.dump();
-      db->seedCorrelationTable(rec);
-      if (!db->setting("default_correlation_table"))
-        db->setSetting("default_correlation_table", rec.name);
+      j = readJsonFile(table.string(), "correlation table");
+    } else {
+      const core::CorrelationTable t = core::thesisMix4Table();
+      j = {{"name", t.name},
+           {"source", t.source + " (built in: " + table.string() + " not found)"},
+           {"density_kg_m3", t.density_kg_m3},
+           {"yield_stress_pa", t.yield_stress_pa},
+           {"plastic_viscosity_pa_s", t.plastic_viscosity_pa_s},
+           {"t500_s", t.t500_s},
+           {"lbox_t200_s", t.t200_s},
+           {"lbox_t400_s", t.t400_s},
+           {"lbox_level_off_s", t.level_off_s}};
     }
+    CorrelationTableRecord rec;
+    rec.name = j.value("name", std::string("thesis_mix4"));
+    rec.source = j.value("source", table.string());
+    rec.json = j.dump();
+    db->seedCorrelationTable(rec);
+    if (!db->setting("default_correlation_table"))
+      db->setSetting("default_correlation_table", rec.name);
     const fs::path mats = fs::path(ctx.dataDir()) / "materials.json";
     const nlohmann::json mj = readJsonFile(mats.string(), "material library");
     if (mj.contains("materials") && mj.at("materials").is_object())

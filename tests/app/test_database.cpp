@@ -385,3 +385,22 @@ TEST(DatabaseConcurrency, TwoWritersAtOnceLoseNothing) {
   EXPECT_EQ(countRows(db, "recipes", "name LIKE 'w0_%'"), kRows);
   EXPECT_EQ(countRows(db, "recipes", "name LIKE 'w1_%'"), kRows);
 }
+
+TEST(Database, SeedsTheBuiltInTableWhenTheDataFileIsMissing) {
+  // A data dir with only materials.json: the thesis table comes from core.
+  const std::string dir = sccmix_test::tempDir() + "/data_no_tables";
+  fs::create_directories(dir);
+  fs::copy_file(std::string(SCCMIX_DATA_DIR) + "/materials.json", dir + "/materials.json",
+                fs::copy_options::overwrite_existing);
+  app::GlobalOptions g;
+  g.data_dir = dir;
+  g.db_path = freshDbPath("builtin_table");
+  app::AppContext ctx(g);
+  auto db = app::openProjectDatabase(ctx);
+  const auto t = db->defaultCorrelationTable();
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->name, "thesis_mix4");
+  const auto j = nlohmann::json::parse(t->json);
+  ASSERT_EQ(j["t500_s"].size(), 5u);
+  EXPECT_DOUBLE_EQ(j["t500_s"][2].get<double>(), 2.2);  // at 10 Pa s
+}
