@@ -35,7 +35,8 @@ struct BatchTicket {
   double scale = 0;             ///< amount = kg_per_m3 x scale
   double yield_m3 = 0;          ///< volume the batch makes: recipe_volume_m3 x scale
   bool yield_corrected = true;
-  std::vector<BatchLine> lines;  ///< constituents in recipe order, then fibres
+  std::vector<BatchLine> lines;  ///< in batching order: binder, CRMs, fillers, fine and coarse
+                                 ///< aggregate, water, admixtures, then fibres
   double total_mass_kg = 0;
 };
 

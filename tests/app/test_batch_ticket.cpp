@@ -81,3 +81,21 @@ TEST(BatchTicket, BadVolumesAreInputErrors) {
     }
   }
 }
+
+TEST(BatchTicket, LinesAreInBatchingOrder) {
+  core::Recipe r;
+  r.id = "o";
+  r.constituents.push_back({"water", "water", core::MaterialKind::Water, "", 0, 150, 1000});
+  r.constituents.push_back(
+      {"sand", "sand", core::MaterialKind::FineAggregate, "sand", 3, 800, 2650});
+  r.constituents.push_back(
+      {"superplasticiser", "superplasticiser", core::MaterialKind::Admixture, "", 0, 3, 1070});
+  r.constituents.push_back({"cement", "cement", core::MaterialKind::Binder, "", 0, 400, 3150});
+  core::BatchOptions o;
+  const auto t = core::makeBatchTicket(r, o);
+  ASSERT_EQ(t.lines.size(), 4u);
+  EXPECT_EQ(t.lines[0].ingredient, "cement");
+  EXPECT_EQ(t.lines[1].ingredient, "sand");
+  EXPECT_EQ(t.lines[2].ingredient, "water");
+  EXPECT_EQ(t.lines[3].ingredient, "superplasticiser");
+}
