@@ -91,3 +91,29 @@ TEST(CliMixTable, UnknownGradeFailsBeforeAnyWork) {
   EXPECT_NE(r.err.find("77"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
+
+TEST(CliMixTable, AnInfeasibleGradeIsReportedAndExitsFour) {
+  // A copy of data/ whose grade 60 asks for 40 Pa s: out of reach.
+  namespace fs = std::filesystem;
+  const std::string dir = sccmix_test::tempDir() + "/data_infeasible";
+  fs::remove_all(dir);
+  fs::copy(SCCMIX_DATA_DIR, dir, fs::copy_options::recursive);
+  json grades;
+  {
+    std::ifstream in(dir + "/grades.json");
+    grades = json::parse(in);
+  }
+  for (auto& g : grades["grades"])
+    if (g["id"] == "60") g["target_viscosity_pa_s"] = 40;
+  {
+    std::ofstream out(dir + "/grades.json");
+    out << grades.dump(1);
+  }
+  const CliResult r =
+      runSccmix({"--data-dir", dir, "mix-table", "--grades", "45,60", "--count", "2"});
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.out.find("Grade 45"), std::string::npos);  // the feasible grade is still shown
+  EXPECT_NE(r.out.find("infeasible"), std::string::npos) << r.out;  // and the other one says so
+  EXPECT_NE(r.err.find("grade 60"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("binding constraint plastic_viscosity"), std::string::npos) << r.err;
+}
