@@ -103,6 +103,14 @@ LoadedRecipe parseRecipe(const json& j, const core::MaterialLibrary& materials,
     r.fibres = fib;
   }
 
+  if (j.contains("viscosity_order") && !j.at("viscosity_order").is_null()) {
+    const json& o = j.at("viscosity_order");
+    if (!o.is_array()) throw InputError("viscosity_order", o.dump(), "must be a list of solid phases, finest first");
+    for (const auto& p : o) {
+      if (!p.is_string()) throw InputError("viscosity_order", p.dump(), "must be a list of phase names");
+      r.viscosity_order.push_back(p.get<std::string>());
+    }
+  }
   r.paste_viscosity_pa_s = optionalNumber(j, "paste_viscosity_pa_s", "Pa s");
   r.yield_stress_pa = optionalNumber(j, "yield_stress_pa", "Pa");
   r.cube_strength_mpa = optionalNumber(j, "cube_strength_mpa", "MPa");
@@ -162,6 +170,7 @@ json recipeToJson(const core::Recipe& r) {
                    {"diameter_mm", r.fibres->diameter_m * 1e3},
                    {"density_kg_m3", r.fibres->density_kg_m3}};
   }
+  if (!r.viscosity_order.empty()) j["viscosity_order"] = r.viscosity_order;
   if (r.paste_viscosity_pa_s) j["paste_viscosity_pa_s"] = *r.paste_viscosity_pa_s;
   if (r.yield_stress_pa) j["yield_stress_pa"] = *r.yield_stress_pa;
   if (r.air_content > 0) j["air_content"] = r.air_content;

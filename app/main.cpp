@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
                "mix design, and 3D SPH simulation of the slump-flow, L-box and J-ring tests"};
   cli.set_version_flag("--version", std::string("sccmix ") + SCCMIX_VERSION);
   cli.require_subcommand(1);
+  // Global options (--db, --data-dir, -q) may also follow the subcommand.
+  cli.fallthrough();
   app::GlobalOptions global;
   cli.add_option("--data-dir", global.data_dir,
                  "Directory with materials.json, mixes/, grades.json ... (default: "

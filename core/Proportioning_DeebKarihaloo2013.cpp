@@ -170,6 +170,7 @@ ProportioningTrial Proportioning_DeebKarihaloo2013::trial(double cement, int num
   Recipe& r = tr.recipe;
   r.id = "proportioning_trial_" + std::to_string(number);
   r.name = "Deeb-Karihaloo proportioning, trial " + std::to_string(number);
+  r.viscosity_order = order_;  // the addition order of steps 3-4, so the viscosity reproduces
   for (const auto& [name, mass] : tr.kg_per_m3) {
     const Material& m = lib_.get(name, "kg_per_m3." + name);
     r.constituents.push_back({name, m.name, m.kind, m.phase, m.phase_order, mass, m.density_kg_m3});

@@ -40,6 +40,10 @@ struct Recipe {
   std::optional<double> yield_stress_pa;
   double air_content = 0;  ///< entrapped air, volume fraction of 1 m3
   std::optional<double> cube_strength_mpa;
+  /// Order in which the viscosity model adds the solid phases (finest first);
+  /// empty: the materials' phase_order. A proportioned recipe carries the
+  /// order it was designed with, so that its viscosity reproduces.
+  std::vector<std::string> viscosity_order;
 
   /// Total mass of the constituents of one kind (kg/m3).
   double massOfKind(MaterialKind kind) const;

@@ -14,8 +14,9 @@ namespace core {
 
 struct ViscosityOptions {
   SuspensionParameters suspension;
-  /// Phases in the order they are added (finest first); empty: by the
-  /// materials' phase_order. Must name every solid phase of the recipe once.
+  /// Phases in the order they are added (finest first); empty: the recipe's
+  /// viscosity_order, else the materials' phase_order. Must name every solid
+  /// phase of the recipe once.
   std::vector<std::string> order;
   std::optional<double> paste_viscosity_pa_s;  ///< overrides the recipe's
   const PasteViscosityModel* paste_model = nullptr;  ///< used when no value is given

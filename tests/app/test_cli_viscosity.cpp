@@ -228,3 +228,25 @@ TEST(RecipeReader, PerRecipeDensityOverride) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliGlobalOptions, DbAfterTheSubcommand) {
+  const std::string db = sccmix_test::tempDir() + "/after.db";
+  const CliResult r = runSccmixWith({"db", "list", "--db", db}, sccmix_test::defaultTestDb());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(db), std::string::npos) << r.out;
+}
+
+TEST(CliProportion, ProportionedRecipeCarriesItsOrderAndReproducesItsViscosity) {
+  const CliResult p = runSccmix({"proportion", "--paste-viscosity", "0.40", "--json"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const json j = json::parse(p.out);
+  ASSERT_TRUE(j["recipe"].contains("viscosity_order"));
+  const std::string path = writeTemp("proportioned.json", j["recipe"].dump());
+  const json v = parseOut(runSccmix({"viscosity", path, "--json", "-q"}));
+  EXPECT_NEAR(v["plastic_viscosity_without_fibres_pa_s"].get<double>(),
+              j["trials"].back()["plastic_viscosity_without_fibres_pa_s"].get<double>(), 1e-9);
+}
+
+}  // namespace
