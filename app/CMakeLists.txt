@@ -16,6 +16,7 @@ add_library(sccmix_app_lib STATIC
   ProportionCommand.cpp
   DesignCommand.cpp
   MixTableCommand.cpp
+  SimulateCommand.cpp
 )
 target_include_directories(sccmix_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sccmix_app_lib PUBLIC

@@ -13,5 +13,6 @@ void setupExportCommand(CLI::App& parent);     // export
 void setupProportionCommand(CLI::App& parent); // proportion
 void setupDesignCommand(CLI::App& parent);     // design
 void setupMixTableCommand(CLI::App& parent);   // mix-table
+void setupSimulateCommand(CLI::App& parent);   // simulate slump
 
 }  // namespace app

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   app::setupProportionCommand(cli);
   app::setupDesignCommand(cli);
   app::setupMixTableCommand(cli);
+  app::setupSimulateCommand(cli);
 
   try {
     cli.parse(argc, argv);

@@ -32,27 +32,61 @@ inline double deterministicDot(const std::vector<double>& a, const std::vector<d
   return s;
 }
 
-/// Preconditioned CG for a symmetric positive definite operator given as
-/// apply(x, y): y = A x and precond(r, z): z = M^-1 r. Reports like Eigen's solvers:
-/// info() (Eigen::Success or Eigen::NoConvergence), iterations(), error() (relative
-/// residual |b - A x| / |b|). Non-convergence is a result, not an exception.
+/// Preconditioned CG for a symmetric positive definite operator on `rows` rows of `dim`
+/// unknowns each. applyRows(x, y, r0, r1): y = A x for rows [r0, r1); precondRows(r, z,
+/// r0, r1): z = M^-1 r for those rows. Rows are processed in fixed blocks, fused with the
+/// dot products (3 parallel regions per iteration), and the dot products are summed block
+/// by block in a fixed order, so the result does not depend on the number of threads.
+/// Reports like Eigen's solvers: info() (Eigen::Success or Eigen::NoConvergence),
+/// iterations(), error() (relative residual |b - A x| / |b|). Non-convergence is a result,
+/// not an exception.
 class ConjugateGradient {
  public:
   void setTolerance(double tol) { tol_ = tol; }
   void setMaxIterations(int n) { maxIter_ = n; }
 
-  template <class Apply, class Precond>
-  void solve(const Apply& apply, const Precond& precond, const std::vector<double>& b,
-             std::vector<double>& x) {
+  template <class ApplyRows, class PrecondRows>
+  void solve(const ApplyRows& applyRows, const PrecondRows& precondRows, int rows, int dim,
+             const std::vector<double>& b, std::vector<double>& x) {
+    constexpr int kBlock = 512;
     const std::size_t n = b.size();
+    const int nb = (rows + kBlock - 1) / kBlock;
     r_.resize(n);
     z_.resize(n);
     p_.resize(n);
     q_.resize(n);
-    apply(x, q_);
+    s1_.assign(static_cast<std::size_t>(nb), 0.0);
+    s2_.assign(static_cast<std::size_t>(nb), 0.0);
+    s3_.assign(static_cast<std::size_t>(nb), 0.0);
+    auto lo = [&](int blk) { return blk * kBlock; };
+    auto hi = [&](int blk) { return std::min(rows, (blk + 1) * kBlock); };
+    auto sum = [](const std::vector<double>& v) {
+      double t = 0;
+      for (double e : v) t += e;
+      return t;
+    };
+    const std::size_t D = static_cast<std::size_t>(dim);
+    // r = b - A x, z = M^-1 r, |b|^2, r.z, |r|^2
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < static_cast<long>(n); ++i) r_[static_cast<std::size_t>(i)] = b[static_cast<std::size_t>(i)] - q_[static_cast<std::size_t>(i)];
-    const double bnorm = std::sqrt(deterministicDot(b, b, blocks_));
+    for (int blk = 0; blk < nb; ++blk) {
+      applyRows(x, q_, lo(blk), hi(blk));
+      double bb = 0, rr = 0;
+      for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) {
+        r_[i] = b[i] - q_[i];
+        bb += b[i] * b[i];
+        rr += r_[i] * r_[i];
+      }
+      precondRows(r_, z_, lo(blk), hi(blk));
+      double rz = 0;
+      for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) {
+        rz += r_[i] * z_[i];
+        p_[i] = z_[i];
+      }
+      s1_[static_cast<std::size_t>(blk)] = bb;
+      s2_[static_cast<std::size_t>(blk)] = rr;
+      s3_[static_cast<std::size_t>(blk)] = rz;
+    }
+    const double bnorm = std::sqrt(sum(s1_));
     iterations_ = 0;
     if (bnorm == 0.0) {
       std::fill(x.begin(), x.end(), 0.0);
@@ -60,39 +94,44 @@ class ConjugateGradient {
       info_ = Eigen::Success;
       return;
     }
-    double rnorm = std::sqrt(deterministicDot(r_, r_, blocks_));
-    error_ = rnorm / bnorm;
-    if (error_ <= tol_) {
-      info_ = Eigen::Success;
-      return;
-    }
-    precond(r_, z_);
-    p_ = z_;
-    double rz = deterministicDot(r_, z_, blocks_);
-    while (iterations_ < maxIter_) {
-      apply(p_, q_);
-      const double pq = deterministicDot(p_, q_, blocks_);
+    error_ = std::sqrt(sum(s2_)) / bnorm;
+    double rz = sum(s3_);
+    while (error_ > tol_ && iterations_ < maxIter_) {
+      // q = A p, p.q
+#pragma omp parallel for schedule(static)
+      for (int blk = 0; blk < nb; ++blk) {
+        applyRows(p_, q_, lo(blk), hi(blk));
+        double pq = 0;
+        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) pq += p_[i] * q_[i];
+        s1_[static_cast<std::size_t>(blk)] = pq;
+      }
+      const double pq = sum(s1_);
       if (!(pq > 0)) break;
       const double alpha = rz / pq;
+      // x += alpha p, r -= alpha q, z = M^-1 r, |r|^2, r.z
 #pragma omp parallel for schedule(static)
-      for (long i = 0; i < static_cast<long>(n); ++i) {
-        const std::size_t k = static_cast<std::size_t>(i);
-        x[k] += alpha * p_[k];
-        r_[k] -= alpha * q_[k];
+      for (int blk = 0; blk < nb; ++blk) {
+        double rr = 0;
+        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) {
+          x[i] += alpha * p_[i];
+          r_[i] -= alpha * q_[i];
+          rr += r_[i] * r_[i];
+        }
+        precondRows(r_, z_, lo(blk), hi(blk));
+        double rzb = 0;
+        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) rzb += r_[i] * z_[i];
+        s2_[static_cast<std::size_t>(blk)] = rr;
+        s3_[static_cast<std::size_t>(blk)] = rzb;
       }
       ++iterations_;
-      rnorm = std::sqrt(deterministicDot(r_, r_, blocks_));
-      error_ = rnorm / bnorm;
-      if (error_ <= tol_) break;
-      precond(r_, z_);
-      const double rzNew = deterministicDot(r_, z_, blocks_);
+      error_ = std::sqrt(sum(s2_)) / bnorm;
+      const double rzNew = sum(s3_);
       const double beta = rzNew / rz;
       rz = rzNew;
+      if (error_ <= tol_) break;
 #pragma omp parallel for schedule(static)
-      for (long i = 0; i < static_cast<long>(n); ++i) {
-        const std::size_t k = static_cast<std::size_t>(i);
-        p_[k] = z_[k] + beta * p_[k];
-      }
+      for (int blk = 0; blk < nb; ++blk)
+        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) p_[i] = z_[i] + beta * p_[i];
     }
     info_ = error_ <= tol_ ? Eigen::Success : Eigen::NoConvergence;
   }
@@ -107,7 +146,7 @@ class ConjugateGradient {
   int iterations_ = 0;
   double error_ = 0;
   Eigen::ComputationInfo info_ = Eigen::Success;
-  std::vector<double> r_, z_, p_, q_, blocks_;
+  std::vector<double> r_, z_, p_, q_, s1_, s2_, s3_;
 };
 
 }  // namespace sccmix::sim

@@ -89,9 +89,8 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
       ++e;
     }
   }
-  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a) {
+  auto apply = [&](const std::vector<double>& x, std::vector<double>& y, int r0, int r1) {
+    for (int a = r0; a < r1; ++a) {
       const std::size_t ia = static_cast<std::size_t>(a);
       double s = diag_[ia] * x[ia];
       const int e1 = rowStart_[ia + 1];
@@ -100,16 +99,15 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
       y[ia] = s;
     }
   };
-  auto precond = [&](const std::vector<double>& r, std::vector<double>& z) {
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a) {
+  auto precond = [&](const std::vector<double>& r, std::vector<double>& z, int r0, int r1) {
+    for (int a = r0; a < r1; ++a) {
       const std::size_t ia = static_cast<std::size_t>(a);
       z[ia] = dirichlet_[ia] ? 0.0 : r[ia] / diag_[ia];
     }
   };
   cg_.setTolerance(settings.tolerance);
   cg_.setMaxIterations(settings.max_iterations);
-  cg_.solve(apply, precond, rhs_, x_);
+  cg_.solve(apply, precond, n, 1, rhs_, x_);
   p.assign(x_.begin(), x_.end());
 }
 

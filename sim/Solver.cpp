@@ -176,12 +176,37 @@ void Solver::step() {
   meanInteriorS_ = sCount ? sSum / static_cast<double>(sCount) : 0.0;
   const auto t2 = Clock::now();
 
+  // --- incremental projection: the predictor carries -grad P_n / rho (fluid neighbours,
+  // corrected), the PPE solves for the increment dP = P_(n+1) - P_n.
+  d_.accel.resize(static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a)
+    if (d_.surface[static_cast<std::size_t>(a)]) P_.p[static_cast<std::size_t>(a)] = 0.0;
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    Vec3 A1 = Vec3::Zero();
+    double A0 = 0;
+    if (params_.incremental_projection) {
+      const Pair* p = d_.nl.begin(a);
+      for (int k = 0; k < d_.nl.countFluid[ia]; ++k) {
+        const double dp = P_.p[static_cast<std::size_t>(p[k].j)] - P_.p[ia];
+        A1 += V * dp * Vec3(p[k].gx, p[k].gy, p[k].gz);
+        A0 += V * dp * static_cast<double>(p[k].W);
+      }
+      d_.accel[ia] = -Correction_BonetLok1999::gradient(d_.corrFluid, a, A1, A0) / rho;
+    } else {
+      d_.accel[ia] = Vec3::Zero();
+    }
+  }
+
   // --- predictor [5.23] (implicit viscosity)
   viscosity_->predict(d_, eta, P_.v, vStar_);
   const auto t3 = Clock::now();
 
   // --- pressure Poisson equation [5.29]
-  pressure_.solve(d_, vStar_, P_.p);
+  dP_.assign(static_cast<std::size_t>(n), 0.0);
+  if (!params_.incremental_projection) dP_ = P_.p;  // warm start from the last pressure
+  pressure_.solve(d_, vStar_, dP_);
   const auto t4 = Clock::now();
 
   // --- corrector [5.26]: v = v* - dt grad P / rho (corrected gradient, walls with P_w = P_a + dP_aw)
@@ -191,13 +216,13 @@ void Solver::step() {
     const Pair* p = d_.nl.begin(a);
     Vec3 A1 = Vec3::Zero();
     double A0 = 0;
-    const double pa = P_.p[ia];
+    const double pa = dP_[ia];
     const int nf = d_.nl.countFluid[ia];
     // free-surface particles: fluid neighbours only (walls act on them kinematically below)
     const bool surf = d_.surface[ia] != 0;
     const int nk = surf ? nf : d_.nl.count[ia];
     for (int k = 0; k < nk; ++k) {
-      const double dp = k < nf ? P_.p[static_cast<std::size_t>(p[k].j)] - pa
+      const double dp = k < nf ? dP_[static_cast<std::size_t>(p[k].j)] - pa
                                : wallPressureJump(d_, vStar_[ia], p[k]);
       A1 += V * dp * Vec3(p[k].gx, p[k].gy, p[k].gz);
       A0 += V * dp * static_cast<double>(p[k].W);
@@ -215,6 +240,10 @@ void Solver::step() {
       }
     }
     P_.v[ia] = v;
+  }
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    P_.p[ia] = params_.incremental_projection && !d_.surface[ia] ? P_.p[ia] + dP_[ia] : dP_[ia];
   }
 
   // --- shifting and position update [5.30]

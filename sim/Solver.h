@@ -8,6 +8,8 @@
 //   Shao S., Lo E.Y.M. (2003) Adv. Water Resour. 26, 787-800.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +47,9 @@ struct SolverParams {
   double contact_fraction = 1.0;       ///< wall contact (friction) within this * r0
   double clamp_fraction = 0.25;        ///< safeguard: no particle closer than this * r0 to a wall
   int reorder_every = 20;              ///< steps between reorderings of the particles by cell
+  /// Incremental pressure projection (predictor with -grad P_n / rho, PPE for the
+  /// increment; Goda 1979 / Van Kan 1986): removes the splitting error at rest.
+  bool incremental_projection = true;
   PressureSettings pressure;
   ViscositySettings viscous;
   Domain domain;
@@ -107,7 +112,15 @@ class Solver {
   double time_ = 0.0, dt_ = 0.0;
   double meanInteriorS_ = 0.0;
   std::vector<Vec3> vStar_, dr_;
+  std::vector<double> dP_;
 };
+
+/// Layers of wall dummies needed: a particle kept clamp_fraction r0 off the wall must find
+/// the wall filled to one kernel support (2h) below it.
+inline int wallLayersNeeded(const SolverParams& p) {
+  const double need = 2.0 * p.h_over_spacing - p.clamp_fraction - 0.5;
+  return std::max(1, static_cast<int>(std::ceil(need - 1e-9)));
+}
 
 /// Kernel sum of a full simple-cubic lattice neighbourhood (self included).
 double latticeKernelSum(const Kernel_CubicSpline& kernel, double spacing_m);

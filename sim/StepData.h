@@ -20,6 +20,8 @@ struct StepData {
   double spacing_m = 0;
   double kernelSumRef = 1.0;  ///< S of a full lattice neighbourhood (reference kernel sum)
   Vec3 gravity = Vec3(0, 0, -9.81);
+  /// Extra per-particle acceleration of the predictor (incremental projection: -grad P_n / rho).
+  std::vector<Vec3> accel;
   std::vector<Vec3> xAll;     ///< positions: fluid, then dummies
   std::vector<Vec3> vAll;     ///< velocities: fluid (current), then dummies (wall velocity)
   WallDummies dummies;

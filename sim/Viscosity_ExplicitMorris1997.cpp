@@ -49,7 +49,7 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
       Vec3 r = Vec3::Zero();
       detail::wallTerms(d, a, eta[ia], fs, D, r);
       f += r - D * v_[ia];
-      acc_[ia] = f / rho + d.gravity;
+      acc_[ia] = f / rho + d.gravity + (d.accel.empty() ? Vec3::Zero() : d.accel[ia]);
     }
     for (int a = 0; a < n; ++a) v_[static_cast<std::size_t>(a)] += h * acc_[static_cast<std::size_t>(a)];
   }

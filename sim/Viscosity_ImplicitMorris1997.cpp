@@ -31,7 +31,8 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
     int* ca = col_.data() + rowStart_[ia];
     const int nf = d.nl.countFluid[ia];
     Mat3 D = rhoDt * Mat3::Identity();
-    Vec3 rhs = rhoDt * vIn[ia] + d.density_kg_m3 * d.gravity;
+    const Vec3 acc = d.accel.empty() ? d.gravity : Vec3(d.gravity + d.accel[ia]);
+    Vec3 rhs = rhoDt * vIn[ia] + d.density_kg_m3 * acc;
     double sum = 0;
     for (int k = 0; k < nf; ++k) {
       const double eb = eta[static_cast<std::size_t>(p[k].j)];
@@ -47,12 +48,11 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
     for (int c = 0; c < 3; ++c) {
       rhs_[3 * ia + static_cast<std::size_t>(c)] = rhs[c];
       // warm start: v_n + g dt
-      x_[3 * ia + static_cast<std::size_t>(c)] = vIn[ia][c] + d.gravity[c] * d.dt_s;
+      x_[3 * ia + static_cast<std::size_t>(c)] = vIn[ia][c] + acc[c] * d.dt_s;
     }
   }
-  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a) {
+  auto apply = [&](const std::vector<double>& x, std::vector<double>& y, int r0, int r1) {
+    for (int a = r0; a < r1; ++a) {
       const std::size_t ia = static_cast<std::size_t>(a);
       const float* ka = k_.data() + rowStart_[ia];
       const int* ca = col_.data() + rowStart_[ia];
@@ -72,9 +72,8 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
       y[3 * ia + 2] = s[2] - s2;
     }
   };
-  auto precond = [&](const std::vector<double>& r, std::vector<double>& z) {
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a) {
+  auto precond = [&](const std::vector<double>& r, std::vector<double>& z, int r0, int r1) {
+    for (int a = r0; a < r1; ++a) {
       const std::size_t ia = static_cast<std::size_t>(a);
       const Vec3 ra(r[3 * ia], r[3 * ia + 1], r[3 * ia + 2]);
       const Vec3 za = Dinv_[ia] * ra;
@@ -85,7 +84,7 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
   };
   cg_.setTolerance(settings.tolerance);
   cg_.setMaxIterations(settings.max_iterations);
-  cg_.solve(apply, precond, rhs_, x_);
+  cg_.solve(apply, precond, n, 3, rhs_, x_);
   info_ = cg_.info();
   iterations_ = cg_.iterations();
   error_ = cg_.error();

@@ -58,7 +58,7 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
   sp.yield_stress_pa = prm.yield_stress_pa;
   sp.spacing_m = g.spacing_m;
   const double r0 = g.spacing_m;
-  const int layers = static_cast<int>(std::ceil(2.0 * sp.h_over_spacing));
+  const int layers = wallLayersNeeded(sp);
   std::vector<std::unique_ptr<Wall>> walls;
   auto plate = std::make_unique<Wall_Plate>(0.0, r0, layers);
   plate->setContact({prm.plate_no_slip_fraction, prm.wall_friction_n_s_m});

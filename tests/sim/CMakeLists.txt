@@ -5,6 +5,7 @@ set(SCCMIX_SIM_TESTS
   HydrostaticTest
   DamBreakTest
   PoiseuilleTest
+  SpreadTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -29,6 +29,6 @@ inline Particles latticeBlock(const Vec3& lo, const Vec3& hi, double s) {
   return P;
 }
 
-inline int wallLayers(const SolverParams& p) { return static_cast<int>(std::ceil(2.0 * p.h_over_spacing)); }
+inline int wallLayers(const SolverParams& p) { return wallLayersNeeded(p); }
 
 }  // namespace sccmix::sim::scenes

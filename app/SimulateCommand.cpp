@@ -1,0 +1,222 @@
+#include "SimulateCommand.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "AppContext.h"
+#include "ExitCodes.h"
+#include "RecipeFile.h"
+#include "Warnings.h"
+#include "core/Recipe.h"
+#include "core/Viscosity.h"
+#include "sim/RousselCoussot2005.h"
+#include "sim/io/VtkWriter.h"
+#include "sim/scenes/SlumpTest.h"
+
+namespace app {
+
+namespace {
+std::atomic<bool> gInterrupted{false};
+extern "C" void onSigint(int) { gInterrupted = true; }
+
+nlohmann::json readSimDefaults(const std::string& dataDir) {
+  const std::filesystem::path p = std::filesystem::path(dataDir) / "sim" / "defaults.json";
+  std::ifstream in(p);
+  if (!in) return nlohmann::json::object();
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw FileError(p.string() + ": " + e.what());
+  }
+}
+
+std::string jsonOrNull(const std::optional<double>& v, double scale = 1.0) {
+  if (!v) return "null";
+  std::ostringstream s;
+  s << *v * scale;
+  return s.str();
+}
+}  // namespace
+
+void setupSimulateCommand(CLI::App& parent) {
+  auto* sim = parent.add_subcommand("simulate", "3D incompressible SPH simulation of the flow tests");
+  sim->require_subcommand(1);
+  auto opt = std::make_shared<SimulateSlumpOptions>();
+  auto* cmd = sim->add_subcommand("slump", "Slump-flow test (EN 12350-8): t500, spread, stop");
+  cmd->add_option("RECIPE", opt->recipe, "Reference mix id (mix1 ... mix8) or recipe file")->required();
+  auto* np = cmd->add_option("--particles", opt->particles, "Number of particles (default 23581)")
+                 ->check(CLI::Range(200, 5000000));
+  cmd->add_option("--spacing-mm", opt->spacing_mm, "Particle spacing in mm (instead of --particles)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(np);
+  cmd->add_option("--until", opt->until_s, "Simulated time in s (default: until the flow stops, at most 30 s)")
+      ->check(CLI::PositiveNumber);
+  auto* ty = cmd->add_option("--tau-y", opt->tau_y_pa, "Yield stress in Pa")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--spread-mm", opt->spread_mm,
+                  "Measured spread in mm: the yield stress from Roussel & Coussot's relation")
+      ->check(CLI::Range(250.0, 1500.0))
+      ->excludes(ty);
+  cmd->add_flag("--recipe-tau-y", opt->recipe_tau_y, "Use the recipe's yield stress (the thesis's 200 Pa for the reference mixes)");
+  cmd->add_option("--friction", opt->friction_n_s_m, "Wall friction coefficient in N s/m (default 0.55)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--inverted", opt->inverted, "Inverted cone (100 mm opening on the plate)");
+  cmd->add_option("--seed", opt->seed, "Seed of the random particle generation")->capture_default_str();
+  cmd->add_option("--generation", opt->generation, "Particle generation: lattice or random (as in the thesis)")
+      ->check(CLI::IsMember({"lattice", "random"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", opt->json, "JSON output");
+  cmd->add_option("--csv", opt->csv, "Write the spread history to this CSV file");
+  auto* vtk = cmd->add_option("--vtk", opt->vtk_dir, "Write VTK snapshots (.vtp + .pvd) to this directory");
+  cmd->add_option("--every", opt->every, "Steps between VTK snapshots")->check(CLI::PositiveNumber)->needs(vtk)->capture_default_str();
+  cmd->callback([opt] { runSimulateSlump(*opt); });
+}
+
+void runSimulateSlump(const SimulateSlumpOptions& o) {
+  const AppContext& ctx = context();
+  const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
+  printWarnings(loaded.warnings);
+  const core::RecipeSummary summary = core::computeRecipeSummary(loaded.recipe);
+  core::ViscosityOptions vo;
+  vo.paste_model = ctx.pasteModel();
+  const core::ViscosityResult visc = core::estimateViscosity(loaded.recipe, vo);
+  const nlohmann::json defaults = readSimDefaults(ctx.dataDir());
+
+  sccmix::sim::SlumpParams p;
+  p.density_kg_m3 = summary.fresh_density_kg_m3;
+  p.plastic_viscosity_pa_s = visc.plastic_viscosity_pa_s;
+  p.inverted = o.inverted;
+  p.seed = o.seed;
+  p.generation = o.generation;
+  p.particles = o.particles.value_or(defaults.value("particles", 23581));
+  if (o.spacing_mm) p.spacing_m = *o.spacing_mm * 1e-3;
+  p.wall_friction_n_s_m = o.friction_n_s_m.value_or(defaults.value("wall_friction_n_s_m", 0.55));
+  p.lift_speed_m_s = defaults.value("lift_speed_m_s", 0.15);
+  p.max_time_s = defaults.value("max_time_s", 30.0);
+  p.stop_front_speed_m_s = 1e-3 * defaults.value("stop_front_speed_mm_s", 1.0);
+  p.stop_window_s = defaults.value("stop_window_s", 0.5);
+  if (o.until_s) p.until_s = *o.until_s;
+  const double coneVolume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
+  std::string tauSource;
+  if (o.tau_y_pa) {
+    p.yield_stress_pa = *o.tau_y_pa;
+    tauSource = "option";
+  } else if (o.spread_mm) {
+    p.yield_stress_pa = sccmix::sim::rousselCoussotYieldStress_pa(p.density_kg_m3, coneVolume, 0.5e-3 * *o.spread_mm);
+    tauSource = "roussel-coussot";
+  } else if (o.recipe_tau_y && loaded.recipe.yield_stress_pa) {
+    p.yield_stress_pa = *loaded.recipe.yield_stress_pa;
+    tauSource = "recipe";
+  } else {
+    p.yield_stress_pa = defaults.value("yield_stress_pa", 12.0);
+    tauSource = "default";
+  }
+
+  // progress on stderr: a bar on a terminal, plain lines otherwise; Ctrl-C stops cleanly
+  gInterrupted = false;
+  auto previous = std::signal(SIGINT, onSigint);
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const bool quiet = ctx.options().quiet;
+  double lastLine = -1;
+  auto progress = [&](const sccmix::sim::SlumpProgress& g) {
+    if (!quiet) {
+      const double frac = g.end_time_s > 0 ? std::min(1.0, g.time_s / g.end_time_s) : 0.0;
+      const double sps = g.wall_time_s > 0 ? static_cast<double>(g.steps) / g.wall_time_s : 0.0;
+      const double eta = frac > 0 ? g.wall_time_s * (1 - frac) / frac : 0.0;
+      if (tty) {
+        const int w = 30, fill = static_cast<int>(frac * w);
+        std::fprintf(stderr, "\r[%.*s%*s] t %6.3f s  spread %5.0f mm  %5.1f steps/s  ETA %4.0f s ", fill,
+                     "##############################", w - fill, "", g.time_s, 1e3 * g.spread_m, sps, eta);
+      } else if (g.time_s - lastLine >= 0.1) {
+        lastLine = g.time_s;
+        std::fprintf(stderr, "t %.3f s, steps %ld, spread %.0f mm, %.1f steps/s, ETA %.0f s\n", g.time_s, g.steps,
+                     1e3 * g.spread_m, sps, eta);
+      }
+    }
+    return !gInterrupted.load();
+  };
+  std::vector<std::pair<double, std::string>> frames;
+  sccmix::sim::SnapshotCallback snapshot;
+  if (!o.vtk_dir.empty()) {
+    std::filesystem::create_directories(o.vtk_dir);
+    snapshot = [&](const sccmix::sim::Solver& s, long step) {
+      if (step % o.every != 0) return;
+      char name[64];
+      std::snprintf(name, sizeof name, "slump_%06ld.vtp", step);
+      std::ofstream f(std::filesystem::path(o.vtk_dir) / name);
+      if (!f) throw FileError("cannot write " + (std::filesystem::path(o.vtk_dir) / name).string());
+      sccmix::sim::writeVtp(f, s.particles());
+      frames.emplace_back(s.time_s(), name);
+    };
+  }
+  sccmix::sim::SlumpResult r;
+  try {
+    r = sccmix::sim::runSlumpTest(p, progress, snapshot);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+  if (tty && !quiet) std::fprintf(stderr, "\n");
+  if (!o.vtk_dir.empty()) {
+    std::ofstream f(std::filesystem::path(o.vtk_dir) / "slump.pvd");
+    sccmix::sim::writePvd(f, frames);
+  }
+  if (!o.csv.empty()) {
+    std::ofstream f(o.csv);
+    if (!f) throw FileError("cannot write " + o.csv);
+    f << "time_s,spread_mm,diameter_x_mm,diameter_y_mm,max_speed_m_s,volume_error_pct\n";
+    for (const auto& h : r.history)
+      f << h.time_s << ',' << 1e3 * h.spread_m << ',' << 1e3 * h.diameter_x_m << ',' << 1e3 * h.diameter_y_m << ','
+        << h.max_speed_m_s << ',' << 100 * h.volume_error << '\n';
+  }
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["recipe"] = loaded.recipe.id;
+    j["t500_s"] = r.t500_s ? nlohmann::json(*r.t500_s) : nlohmann::json(nullptr);
+    j["spread_mm"] = 1e3 * r.spread_m;
+    j["final_spread_mm"] = r.final_spread_m ? nlohmann::json(1e3 * *r.final_spread_m) : nlohmann::json(nullptr);
+    j["stopped"] = r.stopped;
+    j["stop_time_s"] = r.stop_time_s ? nlohmann::json(*r.stop_time_s) : nlohmann::json(nullptr);
+    j["simulated_time_s"] = r.simulated_time_s;
+    j["wall_time_s"] = r.wall_time_s;
+    j["particles"] = r.particles;
+    j["spacing_mm"] = 1e3 * r.spacing_m;
+    j["steps"] = r.steps;
+    j["volume_error_pct"] = r.volume_error_pct;
+    j["interrupted"] = r.interrupted;
+    j["density_kg_m3"] = p.density_kg_m3;
+    j["plastic_viscosity_pa_s"] = p.plastic_viscosity_pa_s;
+    j["yield_stress_pa"] = p.yield_stress_pa;
+    j["yield_stress_source"] = tauSource;
+    j["wall_friction_n_s_m"] = p.wall_friction_n_s_m;
+    j["inverted"] = p.inverted;
+    j["seed"] = p.seed;
+    j["generation"] = p.generation;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "Slump flow of " << loaded.recipe.name << " (" << r.particles << " particles, "
+              << r.steps << " steps, " << r.wall_time_s << " s wall time)\n";
+    std::cout << "  density " << p.density_kg_m3 << " kg/m3, plastic viscosity " << p.plastic_viscosity_pa_s
+              << " Pa s, yield stress " << p.yield_stress_pa << " Pa (" << tauSource << "), friction "
+              << p.wall_friction_n_s_m << " N s/m\n";
+    std::cout << "  t500 " << jsonOrNull(r.t500_s) << " s, spread " << 1e3 * r.spread_m << " mm at "
+              << r.simulated_time_s << " s, final spread " << jsonOrNull(r.final_spread_m, 1e3) << " mm"
+              << (r.stopped ? ", stopped at " + jsonOrNull(r.stop_time_s) + " s" : ", not stopped") << "\n";
+    std::cout << "  volume error " << r.volume_error_pct << " %\n";
+  }
+  if (r.interrupted) throw CommandFailed("interrupted; results so far were written", kExitInterrupted);
+}
+
+}  // namespace app

@@ -1,0 +1,67 @@
+// Final spread of a yield-stress fluid on a no-slip plate against Roussel & Coussot (2005),
+// volume drift, and reproducibility (same seed, same result).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim/RousselCoussot2005.h"
+#include "sim/scenes/SlumpTest.h"
+
+using namespace sccmix::sim;
+
+namespace {
+SlumpParams coarseSpread() {
+  SlumpParams p;
+  p.density_kg_m3 = 2400;
+  p.plastic_viscosity_pa_s = 5.0;
+  p.yield_stress_pa = 200.0;
+  p.plate_no_slip_fraction = 1.0;  // no-slip plate, as Roussel-Coussot assume
+  p.wall_friction_n_s_m = 0.0;
+  p.particles = 4000;
+  p.generation = "lattice";
+  p.lift_speed_m_s = 1.0;          // fast lift: the final spread does not depend on it
+  p.max_time_s = 4.0;
+  p.stop_window_s = 0.3;
+  return p;
+}
+}  // namespace
+
+TEST(Spread, RousselCoussotFinalSpreadAndVolume) {
+  const SlumpParams p = coarseSpread();
+  const SlumpResult r = runSlumpTest(p);
+  const double volume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
+  const double R = rousselCoussotRadius_m(p.density_kg_m3, volume, p.yield_stress_pa);
+  std::printf("spread: stopped %d at %.2f s, final %.1f mm, Roussel-Coussot %.1f mm, volume error %.2f %% (max %.2f %%), steps %ld\n",
+              r.stopped ? 1 : 0, r.stop_time_s.value_or(-1), 1e3 * r.final_spread_m.value_or(r.spread_m), 2e3 * R,
+              r.volume_error_pct, r.max_volume_error_pct, r.steps);
+  ASSERT_TRUE(r.stopped);
+  EXPECT_NEAR(*r.final_spread_m, 2 * R, 0.10 * 2 * R);
+  EXPECT_LT(r.max_volume_error_pct, 1.0);
+}
+
+TEST(Spread, SameSeedSameResult) {
+  SlumpParams p;
+  p.particles = 1500;
+  p.until_s = 0.08;
+  p.settle_s = 0.01;
+  p.seed = 42;
+  const SlumpResult a = runSlumpTest(p);
+  const SlumpResult b = runSlumpTest(p);
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (std::size_t i = 0; i < a.history.size(); ++i) {
+    EXPECT_EQ(a.history[i].spread_m, b.history[i].spread_m);
+    EXPECT_EQ(a.history[i].max_speed_m_s, b.history[i].max_speed_m_s);
+  }
+  EXPECT_EQ(a.steps, b.steps);
+  p.seed = 43;  // a different seed gives a different particle set
+  const SlumpResult c = runSlumpTest(p);
+  EXPECT_NE(a.history.back().max_speed_m_s, c.history.back().max_speed_m_s);
+}
+
+TEST(Spread, YieldStressFromSpreadInvertsRousselCoussot) {
+  const double R = rousselCoussotRadius_m(2454, 5.498e-3, 12.27);
+  EXPECT_NEAR(2 * R, 0.805, 0.002);
+  EXPECT_NEAR(rousselCoussotYieldStress_pa(2454, 5.498e-3, 0.4025), 12.27, 0.05);
+  EXPECT_NEAR(2 * rousselCoussotRadius_m(2454, 5.498e-3, 200), 0.46, 0.01);  // SPEC §8: about 460 mm
+}
