@@ -65,7 +65,7 @@ void NeighbourGrid::build(const std::vector<Vec3>& x, double cell_m, const Domai
   anyPeriodic_ = domain.periodic[0] || domain.periodic[1] || domain.periodic[2];
 }
 
-void NeighbourGrid::findNeighbours(const std::vector<Vec3>& x, int nQuery, int nFluid,
+void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kept by build)*/, int nQuery, int nFluid,
                                    const Kernel_CubicSpline& kernel, NeighbourLists& out) const {
   const double support = kernel.support();
   const float support2f = static_cast<float>(support * support) * 1.0001f;
