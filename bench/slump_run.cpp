@@ -97,11 +97,11 @@ int main(int argc, char** argv) {
               static_cast<double>(r.particles) * static_cast<double>(r.steps) / s.total_s, 1e3 * s.total_s / static_cast<double>(r.steps));
   std::printf("split: neighbours %.1f s, corrections+rheology %.1f s, viscosity %.1f s, pressure %.1f s, rest %.1f s (total %.1f s)\n",
               s.neighbour_s, s.correction_s, s.viscosity_s, s.pressure_s, s.rest_s, s.total_s);
-  std::printf("iterations/step: pressure %.1f, viscosity %.1f; nonconverged: pressure %ld, viscosity %ld; clamps %ld; "
+  std::printf("iterations/step: pressure %.1f, viscosity %.1f; nonconverged: pressure %ld, viscosity %ld; clamps %ld, limited %ld; "
               "neighbours %.1f; dummies %zu; surface %zu\n",
               static_cast<double>(s.pressure_iterations) / static_cast<double>(s.steps),
               static_cast<double>(s.viscosity_iterations) / static_cast<double>(s.steps), s.pressure_nonconverged,
-              s.viscosity_nonconverged, s.clamps, s.mean_neighbours, s.wall_dummies, s.surface_particles);
+              s.viscosity_nonconverged, s.clamps, s.limited, s.mean_neighbours, s.wall_dummies, s.surface_particles);
   const auto s17 = r.spreadAt(17.0);
   if (s17) std::printf("spread at 17 s: %.1f mm\n", 1e3 * *s17);
   return 0;

@@ -193,7 +193,14 @@ void Solver::step() {
         A1 += V * dp * Vec3(p[k].gx, p[k].gy, p[k].gz);
         A0 += V * dp * static_cast<double>(p[k].W);
       }
-      d_.accel[ia] = -Correction_BonetLok1999::gradient(d_.corrFluid, a, A1, A0) / rho;
+      Vec3 acc = -Correction_BonetLok1999::gradient(d_.corrFluid, a, A1, A0) / rho;
+      // same safeguard as the corrector: at most max_pressure_shift r0 per step
+      const double aMax = params_.max_pressure_shift * r0 / (dt * dt);
+      const double an = acc.norm();
+      if (an > aMax) acc *= aMax / an;
+      // isolated particles (incomplete, uncorrected neighbourhoods) take no old pressure
+      if (d_.surface[ia] && d_.nl.countFluid[ia] < 8) acc = Vec3::Zero();
+      d_.accel[ia] = acc;
     } else {
       d_.accel[ia] = Vec3::Zero();
     }
@@ -209,8 +216,9 @@ void Solver::step() {
   pressure_.solve(d_, vStar_, dP_);
   const auto t4 = Clock::now();
 
+  long limited = 0;
   // --- corrector [5.26]: v = v* - dt grad P / rho (corrected gradient, walls with P_w = P_a + dP_aw)
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) reduction(+ : limited)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     const Pair* p = d_.nl.begin(a);
@@ -228,7 +236,16 @@ void Solver::step() {
       A0 += V * dp * static_cast<double>(p[k].W);
     }
     const Vec3 gradP = Correction_BonetLok1999::gradient(surf ? d_.corrFluid : d_.corrAll, a, A1, A0);
-    Vec3 v = vStar_[ia] - dt / rho * gradP;
+    Vec3 dv = -dt / rho * gradP;
+    // safeguard: the pressure correction may not move a particle by more than
+    // max_pressure_shift r0 in one step (counted in SolverStats::limited)
+    const double dvMax = params_.max_pressure_shift * r0 / dt;
+    const double dvn = dv.norm();
+    if (dvn > dvMax) {
+      dv *= dvMax / dvn;
+      ++limited;
+    }
+    Vec3 v = vStar_[ia] + dv;
     // free-surface particles touching a wall get no PPE support: no inward normal velocity
     if (d_.surface[ia]) {
       const StepData::ContactInfo& c = d_.contact[ia];
@@ -294,6 +311,7 @@ void Solver::step() {
   if (pressure_.info() != Eigen::Success) ++stats_.pressure_nonconverged;
   if (viscosity_->info() != Eigen::Success) ++stats_.viscosity_nonconverged;
   stats_.clamps += clamps;
+  stats_.limited += limited;
   stats_.wall_dummies = d_.dummies.x.size();
   stats_.mean_neighbours = n ? static_cast<double>(d_.nl.totalPairs()) / n : 0.0;
   stats_.surface_particles = nsurf;

@@ -46,6 +46,7 @@ struct SolverParams {
   double surface_threshold = 0.8;      ///< S_a < threshold * S_ref -> free surface
   double contact_fraction = 1.0;       ///< wall contact (friction) within this * r0
   double clamp_fraction = 0.25;        ///< safeguard: no particle closer than this * r0 to a wall
+  double max_pressure_shift = 0.5;     ///< safeguard: |dt^2 grad P / rho| <= this * r0 per step
   int reorder_every = 20;              ///< steps between reorderings of the particles by cell
   /// Incremental pressure projection (predictor with -grad P_n / rho, PPE for the
   /// increment; Goda 1979 / Van Kan 1986): removes the splitting error at rest.
@@ -64,6 +65,7 @@ struct SolverStats {
   int last_pressure_iterations = 0, last_viscosity_iterations = 0;
   double last_pressure_error = 0, last_viscosity_error = 0;
   long clamps = 0;                ///< wall safeguard activations (particle-steps)
+  long limited = 0;               ///< pressure-correction safeguard activations (particle-steps)
   std::size_t wall_dummies = 0;   ///< dummy particles of the last step
   double mean_neighbours = 0;     ///< of the last step
   std::size_t surface_particles = 0;

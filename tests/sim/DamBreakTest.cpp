@@ -44,7 +44,10 @@ TEST(DamBreak, FrontFollowsMartinMoyce) {
   const double tScale = std::sqrt(a / (2 * g));
   double maxRel = 0;
   for (const MMPoint& m : kMartinMoyce) {
-    while (solver.time_s() < m.T * tScale) solver.step();
+    while (solver.time_s() < m.T * tScale) {
+      solver.step();
+      ASSERT_LT(solver.stats().steps, 1500) << "time step collapsed at t = " << solver.time_s() << " s";
+    }
     // front: 3rd farthest particle on the floor, plus half a spacing
     std::vector<double> xs;
     for (const Vec3& x : solver.particles().x)

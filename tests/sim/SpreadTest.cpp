@@ -18,10 +18,10 @@ SlumpParams coarseSpread() {
   p.yield_stress_pa = 200.0;
   p.plate_no_slip_fraction = 1.0;  // no-slip plate, as Roussel-Coussot assume
   p.wall_friction_n_s_m = 0.0;
-  p.particles = 4000;
+  p.particles = 2500;
   p.generation = "lattice";
   p.lift_speed_m_s = 1.0;          // fast lift: the final spread does not depend on it
-  p.max_time_s = 4.0;
+  p.max_time_s = 3.0;
   p.stop_window_s = 0.3;
   return p;
 }
