@@ -29,12 +29,15 @@ SlumpParams coarseSpread() {
 
 TEST(Spread, RousselCoussotFinalSpreadAndVolume) {
   const SlumpParams p = coarseSpread();
-  const SlumpResult r = runSlumpTest(p);
+  // step budget: a run that cannot stop within it fails instead of hanging CI
+  const SlumpResult r = runSlumpTest(p, [](const SlumpProgress& g) { return g.steps < 1500; });
   const double volume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
   const double R = rousselCoussotRadius_m(p.density_kg_m3, volume, p.yield_stress_pa);
   std::printf("spread: stopped %d at %.2f s, final %.1f mm, Roussel-Coussot %.1f mm, volume error %.2f %% (max %.2f %%), steps %ld\n",
               r.stopped ? 1 : 0, r.stop_time_s.value_or(-1), 1e3 * r.final_spread_m.value_or(r.spread_m), 2e3 * R,
               r.volume_error_pct, r.max_volume_error_pct, r.steps);
+  std::printf("spread: %.3f s simulated, spread %.1f mm, interrupted by the step budget %d\n", r.simulated_time_s,
+              1e3 * r.spread_m, r.interrupted ? 1 : 0);
   ASSERT_TRUE(r.stopped);
   EXPECT_NEAR(*r.final_spread_m, 2 * R, 0.10 * 2 * R);
   EXPECT_LT(r.max_volume_error_pct, 1.0);
