@@ -15,4 +15,7 @@ endforeach()
 add_executable(sccmix_sim_tests ${SCCMIX_SIM_TEST_SOURCES})
 target_link_libraries(sccmix_sim_tests PRIVATE sccmix::sim GTest::gtest_main sccmix::warnings sccmix::optimise)
 include(GoogleTest)
-gtest_discover_tests(sccmix_sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+# One OpenMP thread per test: ctest -j runs tests side by side, and the CG
+# barriers of an oversubscribed solver cost more than the second thread gains.
+gtest_discover_tests(sccmix_sim_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
