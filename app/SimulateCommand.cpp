@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "AppContext.h"
+#include "Database.h"
 #include "ExitCodes.h"
 #include "RecipeFile.h"
 #include "Warnings.h"
@@ -181,8 +182,8 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
       f << h.time_s << ',' << 1e3 * h.spread_m << ',' << 1e3 * h.diameter_x_m << ',' << 1e3 * h.diameter_y_m << ','
         << h.max_speed_m_s << ',' << 100 * h.volume_error << '\n';
   }
-  if (o.json) {
-    nlohmann::ordered_json j;
+  nlohmann::ordered_json j;
+  {
     j["recipe"] = loaded.recipe.id;
     j["t500_s"] = r.t500_s ? nlohmann::json(*r.t500_s) : nlohmann::json(nullptr);
     j["spread_mm"] = 1e3 * r.spread_m;
@@ -204,6 +205,22 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     j["inverted"] = p.inverted;
     j["seed"] = p.seed;
     j["generation"] = p.generation;
+  }
+  // Every run, finished or interrupted, goes into the project database.
+  {
+    SimulationRunRecord rec;
+    rec.scene = "slump";
+    rec.recipe_json = recipeToJson(loaded.recipe).dump();
+    nlohmann::ordered_json params;
+    for (const char* key : {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
+                            "wall_friction_n_s_m", "inverted", "seed", "generation", "particles", "spacing_mm"})
+      params[key] = j[key];
+    rec.parameters_json = params.dump();
+    rec.results_json = j.dump();
+    rec.wall_time_s = r.wall_time_s;
+    j["run_id"] = "run:" + std::to_string(openProjectDatabase(ctx)->storeSimulationRun(rec));
+  }
+  if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "Slump flow of " << loaded.recipe.name << " (" << r.particles << " particles, "

@@ -8,6 +8,7 @@ foreach(optional_source
     test_batch_ticket.cpp
     test_export.cpp
     test_cli_viscosity.cpp
+    test_cli_simulate.cpp
     test_cli_db.cpp
     test_cli_export.cpp
     test_cli_proportion.cpp
