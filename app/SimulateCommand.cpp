@@ -18,6 +18,7 @@
 #include "AppContext.h"
 #include "Database.h"
 #include "ExitCodes.h"
+#include "JsonFile.h"
 #include "RecipeFile.h"
 #include "Warnings.h"
 #include "core/Recipe.h"
@@ -34,13 +35,8 @@ extern "C" void onSigint(int) { gInterrupted = true; }
 
 nlohmann::json readSimDefaults(const std::string& dataDir) {
   const std::filesystem::path p = std::filesystem::path(dataDir) / "sim" / "defaults.json";
-  std::ifstream in(p);
-  if (!in) return nlohmann::json::object();
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw FileError(p.string() + ": " + e.what());
-  }
+  if (!std::filesystem::exists(p)) return nlohmann::json::object();
+  return readJsonFile(p.string(), "simulation defaults");
 }
 
 std::string jsonOrNull(const std::optional<double>& v, double scale = 1.0) {

@@ -168,6 +168,7 @@ void Solver::step() {
     P_.surface[static_cast<std::size_t>(a)] = d_.surface[static_cast<std::size_t>(a)];
     if (d_.surface[static_cast<std::size_t>(a)]) {
       ++nsurf;
+      P_.p[static_cast<std::size_t>(a)] = 0.0;  // P = 0 on the free surface
     } else {
       sSum += d_.corrAll.S[static_cast<std::size_t>(a)];
       ++sCount;
@@ -179,8 +180,6 @@ void Solver::step() {
   // --- incremental projection: the predictor carries -grad P_n / rho (fluid neighbours,
   // corrected), the PPE solves for the increment dP = P_(n+1) - P_n.
   d_.accel.resize(static_cast<std::size_t>(n));
-  for (int a = 0; a < n; ++a)
-    if (d_.surface[static_cast<std::size_t>(a)]) P_.p[static_cast<std::size_t>(a)] = 0.0;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
