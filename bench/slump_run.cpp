@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   };
   double lastDbg = -1;
   SnapshotCallback snap = [&](const Solver& sv, long) {
-    if (!debug || sv.time_s() - lastDbg < 0.1) return;
+    if (!debug || sv.time_s() - lastDbg < (sv.time_s() > 0.6 ? 0.005 : 0.1)) return;
     lastDbg = sv.time_s();
     const Particles& P = sv.particles();
     std::size_t im = 0;

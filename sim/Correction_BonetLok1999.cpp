@@ -1,6 +1,8 @@
 #include "sim/Correction_BonetLok1999.h"
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 namespace sccmix::sim {
@@ -11,18 +13,33 @@ struct Sums {
   Vec3 gS, w1;
   Mat3 G;
 };
+/// L = M^-1 [B.29] with the singular values of M floored at Correction_BonetLok1999::
+/// kMinSingularValue: a deficient neighbourhood (a thin sheet, a strand) makes M nearly
+/// singular in one direction, and the plain inverse would multiply gradients along that
+/// direction by up to 1/s_min (a vertical kick to the particles of a thin layer). Full
+/// neighbourhoods (s ~ 1), half spaces (s ~ 0.5) and corners are inverted exactly.
+Mat3 regularisedInverse(const Mat3& M, int m) {
+  if (m < 4 || !M.allFinite()) return Mat3::Identity();
+  const double smin = Correction_BonetLok1999::kMinSingularValue;
+  if (std::abs(M.determinant()) > 1e-6) {
+    const Mat3 L = M.inverse();
+    // fast path: well conditioned (|L|_2 <= |L|_F <= 1 / smin)
+    if (L.allFinite() && L.norm() <= 1.0 / smin) return L;
+  }
+  Eigen::JacobiSVD<Mat3> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vec3 sv = svd.singularValues();
+  if (!(sv[0] > 0)) return Mat3::Identity();
+  Vec3 inv;
+  for (int i = 0; i < 3; ++i) inv[i] = 1.0 / std::max(sv[i], smin);
+  return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
+}
+
 void finish(const Sums& u, int m, std::size_t a, CorrectionSet& out) {
   const Vec3 gamma = u.gS / u.S;
   const Mat3 M = (u.G - gamma * u.w1.transpose()) / u.S;
-  Mat3 L = Mat3::Identity();
-  const double det = M.determinant();
-  if (m >= 4 && std::abs(det) > 1e-3) {
-    L = M.inverse();
-    if (!L.allFinite() || L.norm() > 1e2) L = Mat3::Identity();
-  }
   out.S[a] = u.S;
   out.gamma[a] = gamma;
-  out.L[a] = L;
+  out.L[a] = regularisedInverse(M, m);
 }
 }  // namespace
 
@@ -81,15 +98,7 @@ void Correction_BonetLok1999::compute(const NeighbourLists& nl, int n, double vo
     }
     const Vec3 gamma = gS / S;
     const Mat3 M = (G - gamma * w1.transpose()) / S;
-    Mat3 L = Mat3::Identity();
-    // A deficient neighbourhood (isolated particle, a thin sheet) makes M singular;
-    // the correction is then dropped (L = I), as is usual for [B.29].
-    const double det = M.determinant();
-    if (m >= 4 && std::abs(det) > 1e-3) {
-      L = M.inverse();
-      // Guard against near-singular inverses that would blow up gradients.
-      if (!L.allFinite() || L.norm() > 1e2) L = Mat3::Identity();
-    }
+    const Mat3 L = regularisedInverse(M, m);
     out.S[static_cast<std::size_t>(a)] = S;
     out.gamma[static_cast<std::size_t>(a)] = gamma;
     out.L[static_cast<std::size_t>(a)] = L;

@@ -32,6 +32,9 @@ struct CorrectionSet {
 
 class Correction_BonetLok1999 {
  public:
+  /// Floor of the singular values of the moment matrix M before it is inverted into L
+  /// (so |L| <= 1 / kMinSingularValue in every direction; see regularisedInverse).
+  static constexpr double kMinSingularValue = 0.3;
   /// Computes the correction over the neighbours [0, countFluid) (fluidOnly) or all.
   /// volume_m3: volume of every particle (uniform); w0: W(0) (self contribution).
   static void compute(const NeighbourLists& nl, int n, double volume_m3, double w0, bool fluidOnly,

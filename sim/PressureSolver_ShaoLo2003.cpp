@@ -43,7 +43,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
     double wallTerm = 0;
     for (int k = nf; k < nall; ++k) {
       const double w = -2.0 * V * static_cast<double>(pr[k].F);
-      wallTerm += w * wallPressureJump(d, vStar[ia], pr[k]);
+      wallTerm += w * wallPressureJump(d, a, vStar[ia], pr[k]);
     }
     diag_[ia] = sum;
     // density deviation (two-sided): keeps the particle volumes from drifting

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 #include "sim/ConjugateGradient.h"
@@ -42,11 +43,18 @@ struct PressureSettings {
 ///   P_w = P_a + dP_aw,  dP_aw = -(rho/dt) ((v*_a - v_w) . n_w) ((x_a - x_w) . n_w),
 /// so that dP/dn = (rho/dt)(v* - v_w) . n and the corrected velocity has no normal
 /// component relative to the wall. For a resting column dP_aw = rho g depth_w.
-inline double wallPressureJump(const StepData& d, const Vec3& vStarA, const Pair& pr) {
+inline double wallPressureJump(const StepData& d, int a, const Vec3& vStarA, const Pair& pr) {
   const std::size_t w = static_cast<std::size_t>(pr.j - d.nF);
   const Vec3& n = d.dummies.n[w];
   const double dn = -(static_cast<double>(pr.rx) * n[0] + static_cast<double>(pr.ry) * n[1] + static_cast<double>(pr.rz) * n[2]);
-  return -(d.density_kg_m3 / d.dt_s) * (vStarA - d.dummies.v[w]).dot(n) * dn;
+  // Next to the free surface the condition is unilateral: the wall pushes (no penetration)
+  // but does not pull a particle that moves away from it, so fluid may separate from a
+  // wall where there is a free surface to separate into (a two-sided condition there
+  // produces runaway suction where a thin layer leaves a wall, e.g. behind a collapsing
+  // column). Inside the fluid the condition stays two-sided.
+  double vn = (vStarA - d.dummies.v[w]).dot(n);
+  if (!d.nearSurface.empty() && d.nearSurface[static_cast<std::size_t>(a)]) vn = std::min(0.0, vn);
+  return -(d.density_kg_m3 / d.dt_s) * vn * dn;
 }
 
 class PressureSolver_ShaoLo2003 {

@@ -175,6 +175,16 @@ void Solver::step() {
     }
   }
   meanInteriorS_ = sCount ? sSum / static_cast<double>(sCount) : 0.0;
+  // near the free surface: on it, or with a free-surface fluid neighbour
+  d_.nearSurface.assign(static_cast<std::size_t>(n), 0);
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    std::uint8_t near = d_.surface[ia];
+    const Pair* p = d_.nl.begin(a);
+    for (int k = 0; k < d_.nl.countFluid[ia] && !near; ++k) near = d_.surface[static_cast<std::size_t>(p[k].j)];
+    d_.nearSurface[ia] = near;
+  }
   const auto t2 = Clock::now();
 
   // --- incremental projection: the predictor carries -grad P_n / rho (fluid neighbours,
@@ -230,7 +240,7 @@ void Solver::step() {
     const int nk = surf ? nf : d_.nl.count[ia];
     for (int k = 0; k < nk; ++k) {
       const double dp = k < nf ? dP_[static_cast<std::size_t>(p[k].j)] - pa
-                               : wallPressureJump(d_, vStar_[ia], p[k]);
+                               : wallPressureJump(d_, a, vStar_[ia], p[k]);
       A1 += V * dp * Vec3(p[k].gx, p[k].gy, p[k].gz);
       A0 += V * dp * static_cast<double>(p[k].W);
     }
@@ -259,7 +269,7 @@ void Solver::step() {
   }
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
-    P_.p[ia] = params_.incremental_projection && !d_.surface[ia] ? P_.p[ia] + dP_[ia] : dP_[ia];
+    P_.p[ia] = params_.incremental_projection && !d_.surface[ia] ? P_.p[ia] + params_.pressure_accumulation * dP_[ia] : dP_[ia];
   }
 
   // --- shifting and position update [5.30]

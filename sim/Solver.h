@@ -51,6 +51,10 @@ struct SolverParams {
   /// Incremental pressure projection (predictor with -grad P_n / rho, PPE for the
   /// increment; Goda 1979 / Van Kan 1986): removes the splitting error at rest.
   bool incremental_projection = true;
+  /// omega of P_(n+1) = P_n + omega dP. The corrector always applies the full increment;
+  /// omega < 1 damps the modes of the pressure update whose gain would exceed 2 (next to
+  /// walls and corners, where the predictor's corrected gradient and the PPE Laplacian differ).
+  double pressure_accumulation = 0.5;
   PressureSettings pressure;
   ViscositySettings viscous;
   Domain domain;

@@ -30,6 +30,7 @@ struct StepData {
   CorrectionSet corrAll;      ///< Bonet-Lok over fluid and wall neighbours
   CorrectionSet corrFluid;    ///< Bonet-Lok over fluid neighbours only (pressure gradient)
   std::vector<std::uint8_t> surface;  ///< free-surface flag (Dirichlet P = 0)
+  std::vector<std::uint8_t> nearSurface;  ///< on the free surface or with a surface neighbour
   /// Contact of fluid particle a with a wall: up to two walls per particle.
   struct ContactInfo {
     int wall[2] = {-1, -1};

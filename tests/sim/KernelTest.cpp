@@ -76,7 +76,7 @@ TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
   CorrectionSet all, fluid;
   Correction_BonetLok1999::computeBoth(nl, n, V, k.W(0), all, fluid);
   const Vec3 c(1.5, -2.0, 0.7);
-  double maxErr = 0, maxRaw = 0;
+  double maxErr = 0, maxRaw = 0, maxEdge = 0;
   for (int a = 0; a < n; ++a) {
     const Pair* p = nl.begin(a);
     Vec3 A1 = Vec3::Zero();
@@ -87,10 +87,62 @@ TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
       A0 += V * df * p[q].W;
     }
     if (nl.count[static_cast<std::size_t>(a)] < 8) continue;
-    maxErr = std::max(maxErr, (Correction_BonetLok1999::gradient(all, a, A1, A0) - c).norm() / c.norm());
-    maxRaw = std::max(maxRaw, (A1 - c).norm() / c.norm());
+    const double err = (Correction_BonetLok1999::gradient(all, a, A1, A0) - c).norm() / c.norm();
+    // particles with a full neighbourhood (one support inside the cube): exact; next to
+    // the faces the moment matrix may be regularised (Correction_BonetLok1999::
+    // kMinSingularValue), which bounds, but no longer zeroes, the error
+    const Vec3& xa = x[static_cast<std::size_t>(a)];
+    const bool inside = xa.minCoeff() > k.support() && xa.maxCoeff() < 0.15 - k.support();
+    if (inside) {
+      maxErr = std::max(maxErr, err);
+      maxRaw = std::max(maxRaw, (A1 - c).norm() / c.norm());
+    } else {
+      maxEdge = std::max(maxEdge, err);
+    }
   }
   (void)s;
   EXPECT_LT(maxErr, 1e-5);  // float pair data
   EXPECT_GT(maxRaw, 0.1);   // the uncorrected gradient is not exact: the test can fail
+  EXPECT_LT(maxEdge, 1.0 / Correction_BonetLok1999::kMinSingularValue);
+}
+
+TEST(BonetLok, ThinSheetGradientStaysBounded) {
+  // a rough single layer of particles (a sheet): the moment matrix is nearly singular across it; the
+  // regularised correction must not amplify a small out-of-plane difference into a kick
+  const double s = 0.01;
+  std::vector<Vec3> x;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(-0.05, 0.05);
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      x.emplace_back(i * s, j * s, 0.2 * s * U(rng));  // a rough single layer
+  const double V = s * s * s;
+  Kernel_CubicSpline k(1.3 * s);
+  NeighbourGrid grid;
+  Domain dom;
+  grid.build(x, k.support(), dom);
+  NeighbourLists nl;
+  const int n = static_cast<int>(x.size());
+  grid.findNeighbours(x, n, n, k, nl);
+  CorrectionSet all, fluid;
+  Correction_BonetLok1999::computeBoth(nl, n, V, k.W(0), all, fluid);
+  const Vec3 c(1.0, 0.0, 0.0);  // in-plane linear field, no z variation, plus noise of 5 % of s
+  std::vector<double> f(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) f[i] = c.dot(x[i]) + 0.05 * s * U(rng) / 0.05;
+  double maxZ = 0, maxInPlane = 0;
+  for (int a = 0; a < n; ++a) {
+    const Pair* p = nl.begin(a);
+    Vec3 A1 = Vec3::Zero();
+    double A0 = 0;
+    for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q) {
+      const double df = f[static_cast<std::size_t>(p[q].j)] - f[static_cast<std::size_t>(a)];
+      A1 += V * df * Vec3(p[q].gx, p[q].gy, p[q].gz);
+      A0 += V * df * p[q].W;
+    }
+    const Vec3 g = Correction_BonetLok1999::gradient(all, a, A1, A0);
+    maxZ = std::max(maxZ, std::abs(g.z()));
+    maxInPlane = std::max(maxInPlane, g.head<2>().norm());
+  }
+  EXPECT_LT(maxZ, 1.0);  // noise of 5 % of s is not amplified into an out-of-plane kick
+  EXPECT_LT(maxInPlane, 1.0 / Correction_BonetLok1999::kMinSingularValue);
 }
