@@ -68,6 +68,9 @@ void setupSimulateCommand(CLI::App& parent) {
   cmd->add_flag("--recipe-tau-y", opt->recipe_tau_y, "Use the recipe's yield stress (the thesis's 200 Pa for the reference mixes)");
   cmd->add_option("--friction", opt->friction_n_s_m, "Wall friction coefficient in N s/m (default 0.55)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--friction-layer-mm", opt->friction_layer_mm,
+                  "Thickness of the wall-friction layer in mm (default 24.6, the thesis's wall support)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--inverted", opt->inverted, "Inverted cone (100 mm opening on the plate)");
   cmd->add_option("--seed", opt->seed, "Seed of the random particle generation")->capture_default_str();
   cmd->add_option("--generation", opt->generation, "Particle generation: lattice or random (as in the thesis)")
@@ -99,6 +102,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   p.particles = o.particles.value_or(defaults.value("particles", 23581));
   if (o.spacing_mm) p.spacing_m = *o.spacing_mm * 1e-3;
   p.wall_friction_n_s_m = o.friction_n_s_m.value_or(defaults.value("wall_friction_n_s_m", 0.55));
+  p.wall_friction_layer_m = 1e-3 * o.friction_layer_mm.value_or(defaults.value("wall_friction_layer_mm", 24.6));
   p.lift_speed_m_s = defaults.value("lift_speed_m_s", 0.15);
   p.max_time_s = defaults.value("max_time_s", 30.0);
   p.stop_front_speed_m_s = 1e-3 * defaults.value("stop_front_speed_mm_s", 1.0);
@@ -171,12 +175,16 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     sccmix::sim::writePvd(f, frames);
   }
   if (!o.csv.empty()) {
-    std::ofstream f(o.csv);
-    if (!f) throw FileError("cannot write " + o.csv);
+    // volume_error_pct is empty where it is not measured (too few particles with a full support)
+    std::ostringstream f;
     f << "time_s,spread_mm,diameter_x_mm,diameter_y_mm,max_speed_m_s,volume_error_pct\n";
-    for (const auto& h : r.history)
+    for (const auto& h : r.history) {
       f << h.time_s << ',' << 1e3 * h.spread_m << ',' << 1e3 * h.diameter_x_m << ',' << 1e3 * h.diameter_y_m << ','
-        << h.max_speed_m_s << ',' << 100 * h.volume_error << '\n';
+        << h.max_speed_m_s << ',';
+      if (!std::isnan(h.volume_error)) f << 100 * h.volume_error;
+      f << '\n';
+    }
+    writeFileAtomically(o.csv, f.str());
   }
   nlohmann::ordered_json j;
   {
@@ -192,12 +200,15 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     j["spacing_mm"] = 1e3 * r.spacing_m;
     j["steps"] = r.steps;
     j["volume_error_pct"] = r.volume_error_pct;
+    j["volume_error_time_s"] = r.volume_error_time_s;
+    j["max_volume_error_pct"] = r.max_volume_error_pct;
     j["interrupted"] = r.interrupted;
     j["density_kg_m3"] = p.density_kg_m3;
     j["plastic_viscosity_pa_s"] = p.plastic_viscosity_pa_s;
     j["yield_stress_pa"] = p.yield_stress_pa;
     j["yield_stress_source"] = tauSource;
     j["wall_friction_n_s_m"] = p.wall_friction_n_s_m;
+    j["wall_friction_layer_mm"] = 1e3 * p.wall_friction_layer_m;
     j["inverted"] = p.inverted;
     j["seed"] = p.seed;
     j["generation"] = p.generation;
@@ -209,7 +220,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     rec.recipe_json = recipeToJson(loaded.recipe).dump();
     nlohmann::ordered_json params;
     for (const char* key : {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
-                            "wall_friction_n_s_m", "inverted", "seed", "generation", "particles", "spacing_mm"})
+                            "wall_friction_n_s_m", "wall_friction_layer_mm", "inverted", "seed", "generation", "particles", "spacing_mm"})
       params[key] = j[key];
     rec.parameters_json = params.dump();
     rec.results_json = j.dump();
@@ -227,7 +238,8 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     std::cout << "  t500 " << jsonOrNull(r.t500_s) << " s, spread " << 1e3 * r.spread_m << " mm at "
               << r.simulated_time_s << " s, final spread " << jsonOrNull(r.final_spread_m, 1e3) << " mm"
               << (r.stopped ? ", stopped at " + jsonOrNull(r.stop_time_s) + " s" : ", not stopped") << "\n";
-    std::cout << "  volume error " << r.volume_error_pct << " %\n";
+    std::cout << "  volume error " << r.volume_error_pct << " % (at " << r.volume_error_time_s << " s; max "
+              << r.max_volume_error_pct << " %)\n";
   }
   if (r.interrupted) throw CommandFailed("interrupted; results so far were written", kExitInterrupted);
 }

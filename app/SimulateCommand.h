@@ -14,6 +14,7 @@ struct SimulateSlumpOptions {
   std::optional<double> tau_y_pa;
   std::optional<double> spread_mm;
   std::optional<double> friction_n_s_m;
+  std::optional<double> friction_layer_mm;
   bool recipe_tau_y = false;
   bool inverted = false;
   std::uint64_t seed = 1;

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     else if (k == "dens") p.solver.pressure.density_relaxation = std::atof(v.c_str());
     else if (k == "hr") p.solver.h_over_spacing = std::atof(v.c_str());
     else if (k == "max") p.max_time_s = std::atof(v.c_str());
+    else if (k == "layer") p.wall_friction_layer_m = std::atof(v.c_str());
     else if (k == "v") verbose = true;
     else if (k == "dbg") debug = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
   };
   double lastDbg = -1;
   SnapshotCallback snap = [&](const Solver& sv, long) {
-    if (!debug || sv.time_s() - lastDbg < (sv.time_s() > 0.6 ? 0.005 : 0.1)) return;
+    if (!debug || sv.time_s() - lastDbg < 0.1) return;
     lastDbg = sv.time_s();
     const Particles& P = sv.particles();
     std::size_t im = 0;

@@ -66,11 +66,26 @@ double Solver::maxSpeed_m_s() const {
 }
 
 double Solver::computeDt() const {
-  double vmax = maxSpeed_m_s();
+  // Isolated particles (droplets with fewer than isolated_neighbours fluid neighbours, e.g.
+  // dropping off the rising cone) fly ballistically and interact with nothing: they may
+  // move up to a1_isolated r0 per step instead of a1 r0, so that a few of them in free fall
+  // do not set the time step of the whole flow.
+  double vmax = 0, vIso = 0;
+  const bool haveCounts = d_.nl.countFluid.size() == P_.size();
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    const double v2 = P_.v[i].squaredNorm();
+    if (haveCounts && d_.nl.countFluid[i] < params_.isolated_neighbours)
+      vIso = std::max(vIso, v2);
+    else
+      vmax = std::max(vmax, v2);
+  }
+  vmax = std::sqrt(vmax);
+  vIso = std::sqrt(vIso);
   for (const auto& w : walls_) vmax = std::max(vmax, w->velocity().norm());
   const double r0 = params_.spacing_m;
   double dt = params_.dt_max_s;
   if (vmax > 0) dt = std::min(dt, params_.a1 * r0 / vmax);
+  if (vIso > 0) dt = std::min(dt, params_.a1_isolated * r0 / vIso);
   if (params_.a2 > 0)
     dt = std::min(dt, params_.a2 * r0 * r0 * params_.density_kg_m3 / params_.plastic_viscosity_pa_s);
   const double g = params_.gravity_m_s2.norm();
@@ -141,7 +156,8 @@ void Solver::step() {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       const double sd = walls_[w]->signedDistance(P_.x[ia]);
       d_.wallDistance[ia * walls_.size() + w] = sd;
-      if (sd < contactDist && q < 2) {
+      const double layer = walls_[w]->contact().friction_layer_m;
+      if (sd < std::max(contactDist, layer) && q < 2) {
         c.wall[q] = static_cast<int>(w);
         c.n[q] = walls_[w]->normal(P_.x[ia]);
         ++q;
@@ -162,19 +178,13 @@ void Solver::step() {
     eta[ia] = rheology_.effectiveViscosity(gdot);
   }
   std::size_t nsurf = 0;
-  double sSum = 0;
-  std::size_t sCount = 0;
   for (int a = 0; a < n; ++a) {
     P_.surface[static_cast<std::size_t>(a)] = d_.surface[static_cast<std::size_t>(a)];
     if (d_.surface[static_cast<std::size_t>(a)]) {
       ++nsurf;
       P_.p[static_cast<std::size_t>(a)] = 0.0;  // P = 0 on the free surface
-    } else {
-      sSum += d_.corrAll.S[static_cast<std::size_t>(a)];
-      ++sCount;
     }
   }
-  meanInteriorS_ = sCount ? sSum / static_cast<double>(sCount) : 0.0;
   // near the free surface: on it, or with a free-surface fluid neighbour
   d_.nearSurface.assign(static_cast<std::size_t>(n), 0);
 #pragma omp parallel for schedule(static)
@@ -185,6 +195,17 @@ void Solver::step() {
     for (int k = 0; k < d_.nl.countFluid[ia] && !near; ++k) near = d_.surface[static_cast<std::size_t>(p[k].j)];
     d_.nearSurface[ia] = near;
   }
+  // compression check: mean kernel sum of the particles whose support holds no free
+  // surface (a full neighbourhood, so a change of S is a change of particle spacing)
+  double sSum = 0;
+  std::size_t sCount = 0;
+  for (int a = 0; a < n; ++a) {
+    if (d_.nearSurface[static_cast<std::size_t>(a)]) continue;
+    sSum += d_.corrAll.S[static_cast<std::size_t>(a)];
+    ++sCount;
+  }
+  meanInteriorS_ = sCount ? sSum / static_cast<double>(sCount) : 0.0;
+  interiorCount_ = sCount;
   const auto t2 = Clock::now();
 
   // --- incremental projection: the predictor carries -grad P_n / rho (fluid neighbours,
@@ -260,7 +281,9 @@ void Solver::step() {
       const StepData::ContactInfo& c = d_.contact[ia];
       for (int q = 0; q < 2; ++q) {
         if (c.wall[q] < 0) continue;
-        const Vec3 vw = walls_[static_cast<std::size_t>(c.wall[q])]->velocity();
+        const std::size_t wq = static_cast<std::size_t>(c.wall[q]);
+        if (d_.wallDistance[ia * walls_.size() + wq] >= params_.contact_fraction * r0) continue;
+        const Vec3 vw = walls_[wq]->velocity();
         const double vn = (v - vw).dot(c.n[q]);
         if (vn < 0) v -= vn * c.n[q];
       }

@@ -39,12 +39,14 @@ struct SolverParams {
   double a2 = 0.0;                     ///< 0: no viscous limit (the viscous solve is implicit)
   double a3 = 0.25;                    ///< body-force limit (Monaghan 1992), not in the thesis
   double dt_max_s = 5e-3;
+  int isolated_neighbours = 8;         ///< fewer fluid neighbours: an isolated droplet (dt only)
+  double a1_isolated = 1.0;            ///< an isolated droplet moves at most this * r0 per step
   std::string viscosity = "implicit";  ///< see Methods.h
   std::string shifting = "lind2012";   ///< "lind2012" or "none"
   double shifting_coefficient = 2.0;
   double shifting_max_fraction = 0.1;  ///< |dr| <= fraction * r0 per step
   double surface_threshold = 0.8;      ///< S_a < threshold * S_ref -> free surface
-  double contact_fraction = 1.0;       ///< wall contact (friction) within this * r0
+  double contact_fraction = 1.0;       ///< wall contact within this * r0 (friction: see WallContact)
   double clamp_fraction = 0.25;        ///< safeguard: no particle closer than this * r0 to a wall
   double max_pressure_shift = 0.5;     ///< safeguard: |dt^2 grad P / rho| <= this * r0 per step
   int reorder_every = 20;              ///< steps between reorderings of the particles by cell
@@ -95,8 +97,10 @@ class Solver {
   Wall& wall(std::size_t i) { return *walls_[i]; }
   std::size_t wallCount() const { return walls_.size(); }
   double maxSpeed_m_s() const;
-  /// Mean kernel sum over the fluid particles not on the free surface, last step.
+  /// Mean kernel sum over the fluid particles with no free surface in their support, last
+  /// step, and their number (a thin layer has none: the check is then not available).
   double meanInteriorKernelSum() const { return meanInteriorS_; }
+  std::size_t interiorCount() const { return interiorCount_; }
   /// Reference kernel sum S_ref of a full lattice neighbourhood.
   double kernelSumRef() const { return d_.kernelSumRef; }
 
@@ -117,6 +121,7 @@ class Solver {
   SolverStats stats_;
   double time_ = 0.0, dt_ = 0.0;
   double meanInteriorS_ = 0.0;
+  std::size_t interiorCount_ = 0;
   std::vector<Vec3> vStar_, dr_;
   std::vector<double> dP_;
 };

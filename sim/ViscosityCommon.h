@@ -9,7 +9,14 @@ namespace sccmix::sim::detail {
 
 /// Diagonal block and right-hand side contributions of walls and friction for particle a:
 /// D += sum_w k_aw M_w + sum_c cf P_t;  rhs += sum_w k_aw M_w v_w + sum_c cf P_t v_wall.
-inline void wallTerms(const StepData& d, int a, double etaA, double frictionScale, Mat3& D,
+///
+/// Wall friction (the thesis's slip with friction, c in N s/m per particle of the thesis's
+/// size r0_ref = refSpacing): a tangential drag on the fluid within the friction layer of
+/// thickness delta of a wall (WallContact::friction_layer_m, or one spacing), per unit volume
+///   cf = c / (r0_ref^2 delta),
+/// so that the wall shear stress at a slip velocity u is tau_w = cf delta u = (c / r0_ref^2) u
+/// whatever the resolution and the layer.
+inline void wallTerms(const StepData& d, int a, double etaA, double refSpacing, Mat3& D,
                       Vec3& rhs) {
   const Pair* p = d.nl.begin(a);
   const int nf = d.nl.countFluid[static_cast<std::size_t>(a)];
@@ -36,17 +43,13 @@ inline void wallTerms(const StepData& d, int a, double etaA, double frictionScal
   for (int q = 0; q < 2; ++q) {
     if (c.wall[q] < 0) continue;
     const Wall* wall = walls[static_cast<std::size_t>(c.wall[q])];
-    const double cf = wall->contact().friction_n_s_m * frictionScale / V;
+    const double layer = wall->contact().friction_layer_m > 0 ? wall->contact().friction_layer_m : d.spacing_m;
+    const double cf = wall->contact().friction_n_s_m / (refSpacing * refSpacing * layer);
     if (cf <= 0) continue;
     const Mat3 Pt = Mat3::Identity() - c.n[q] * c.n[q].transpose();
     D += cf * Pt;
     rhs += cf * (Pt * wall->velocity());
   }
-}
-
-inline double frictionScale(const StepData& d, double refSpacing) {
-  const double s = d.spacing_m / refSpacing;
-  return s * s;
 }
 
 }  // namespace sccmix::sim::detail

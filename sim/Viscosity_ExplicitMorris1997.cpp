@@ -12,7 +12,7 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
   const int n = d.nF;
   const double V = d.volume_m3;
   const double rho = d.density_kg_m3;
-  const double fs = detail::frictionScale(d, settings.friction_reference_spacing_m);
+  const double fs = settings.friction_reference_spacing_m;
   // Gershgorin bound of the operator -> sub-step count
   double maxDiag = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxDiag)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "sim/ParticleGenerator.h"
@@ -61,7 +62,9 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
   const int layers = wallLayersNeeded(sp);
   std::vector<std::unique_ptr<Wall>> walls;
   auto plate = std::make_unique<Wall_Plate>(0.0, r0, layers);
-  plate->setContact({prm.plate_no_slip_fraction, prm.wall_friction_n_s_m});
+  // the friction layer on the plate only: on the cone it would lift a layer of that
+  // thickness with the cone (a fifth of the cone's radius), see docs/sph.md
+  plate->setContact({prm.plate_no_slip_fraction, prm.wall_friction_n_s_m, prm.wall_friction_layer_m});
   auto cone = std::make_unique<Wall_Cone>(r1, r2, H, r0, layers, prm.lift_speed_m_s, 0.0);
   cone->setContact({0.0, prm.wall_friction_n_s_m});
   Wall_Cone* conePtr = cone.get();
@@ -102,9 +105,16 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
       s.diameter_x_m = m.diameter_x_m;
       s.diameter_y_m = m.diameter_y_m;
       s.max_speed_m_s = solver.maxSpeed_m_s();
+      // volume (compression) check while enough particles have a full neighbourhood
       const double S = solver.meanInteriorKernelSum();
-      s.volume_error = S > 0 ? sRef / S - 1.0 : 0.0;
-      res.max_volume_error_pct = std::max(res.max_volume_error_pct, 100.0 * std::abs(s.volume_error));
+      const std::size_t minInterior = std::max<std::size_t>(20, solver.particles().size() / 50);
+      s.volume_error = std::numeric_limits<double>::quiet_NaN();
+      if (S > 0 && sRef > 0 && solver.interiorCount() >= minInterior) {
+        s.volume_error = sRef / S - 1.0;
+        res.max_volume_error_pct = std::max(res.max_volume_error_pct, 100.0 * std::abs(s.volume_error));
+        res.volume_error_pct = 100.0 * s.volume_error;
+        res.volume_error_time_s = t;
+      }
       res.history.push_back(s);
       spreadSeries.push_back({t, m.spread_m});
       if (progress) {
@@ -134,7 +144,6 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
   res.simulated_time_s = std::max(0.0, solver.time_s());
   res.steps = solver.stats().steps;
   res.max_speed_m_s = solver.maxSpeed_m_s();
-  if (!res.history.empty()) res.volume_error_pct = 100.0 * res.history.back().volume_error;
   res.height_profile = heightProfile(solver.particles(), 2.0 * r0, 0.5 * r0);
   res.stats = solver.stats();
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

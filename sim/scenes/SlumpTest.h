@@ -20,6 +20,10 @@ struct SlumpParams {
   double yield_stress_pa = 12.0;
   // walls
   double wall_friction_n_s_m = 0.55;      ///< slip with friction on plate and cone
+  /// Thickness of the friction layer on the plate (WallContact::friction_layer_m): the
+  /// thesis's wall support, 4 r0 of its 23,581-particle cone (h = 2 r0, SPEC 5). The cone
+  /// has the one-spacing contact friction.
+  double wall_friction_layer_m = 0.0246;
   double plate_no_slip_fraction = 0.0;    ///< 1 = no-slip plate (Roussel-Coussot check)
   // resolution and generation
   int particles = 23581;                  ///< used when spacing_m <= 0
@@ -40,7 +44,15 @@ struct SlumpParams {
   double stop_front_speed_m_s = 1e-3;     ///< stop criterion: front speed below this ...
   double stop_window_s = 0.5;             ///< ... averaged over this window
   bool stop_when_stopped = true;          ///< end the run once the flow has stopped (until_s == 0)
-  SolverParams solver;                    ///< numerics; material and spacing are overwritten
+  SolverParams solver = defaultSolver();  ///< numerics; material and spacing are overwritten
+
+  /// The scene's numerics: a1 = 0.3 (the flow is viscous, a Courant number of 0.3 per
+  /// spacing is stable; measured in docs/sph.md).
+  static SolverParams defaultSolver() {
+    SolverParams s;
+    s.a1 = 0.3;
+    return s;
+  }
 };
 
 struct SpreadSample {
@@ -48,7 +60,7 @@ struct SpreadSample {
   double spread_m;
   double diameter_x_m, diameter_y_m;
   double max_speed_m_s;
-  double volume_error;  ///< relative (0.01 = 1 %)
+  double volume_error;  ///< relative (0.01 = 1 %); NaN once too few particles have a full support
 };
 
 struct SlumpProgress {
@@ -77,8 +89,11 @@ struct SlumpResult {
   int particles = 0;
   double spacing_m = 0;
   long steps = 0;
-  double volume_error_pct = 0;               ///< at the end
-  double max_volume_error_pct = 0;           ///< largest |error| over the run
+  /// Compression of the particles with a full neighbourhood, S_0 / S - 1, at the last
+  /// sample where at least 2 % of the particles (and 20) had one (a thin layer has none).
+  double volume_error_pct = 0;
+  double volume_error_time_s = 0;            ///< time of that sample
+  double max_volume_error_pct = 0;           ///< largest |error| over the samples where measured
   double max_speed_m_s = 0;                  ///< at the end
   bool interrupted = false;
   std::vector<SpreadSample> history;

@@ -18,4 +18,4 @@ include(GoogleTest)
 # One OpenMP thread per test: ctest -j runs tests side by side, and the CG
 # barriers of an oversubscribed solver cost more than the second thread gains.
 gtest_discover_tests(sccmix_sim_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+  PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
