@@ -203,6 +203,22 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     j["volume_error_time_s"] = r.volume_error_time_s;
     j["max_volume_error_pct"] = r.max_volume_error_pct;
     j["interrupted"] = r.interrupted;
+    {
+      // where the wall time went (SolverStats), for speed reports
+      const auto& st = r.stats;
+      const double steps = std::max<double>(1.0, static_cast<double>(st.steps));
+      nlohmann::ordered_json t;
+      t["neighbour_search_s"] = st.neighbour_s;
+      t["corrections_rheology_s"] = st.correction_s;
+      t["viscosity_s"] = st.viscosity_s;
+      t["pressure_s"] = st.pressure_s;
+      t["rest_s"] = st.rest_s;
+      t["total_s"] = st.total_s;
+      t["pressure_iterations_per_step"] = static_cast<double>(st.pressure_iterations) / steps;
+      t["viscosity_iterations_per_step"] = static_cast<double>(st.viscosity_iterations) / steps;
+      t["particle_steps_per_s"] = st.total_s > 0 ? r.particles * steps / st.total_s : 0.0;
+      j["timing"] = t;
+    }
     j["density_kg_m3"] = p.density_kg_m3;
     j["plastic_viscosity_pa_s"] = p.plastic_viscosity_pa_s;
     j["yield_stress_pa"] = p.yield_stress_pa;

@@ -195,12 +195,13 @@ void Solver::step() {
     for (int k = 0; k < d_.nl.countFluid[ia] && !near; ++k) near = d_.surface[static_cast<std::size_t>(p[k].j)];
     d_.nearSurface[ia] = near;
   }
-  // compression check: mean kernel sum of the particles whose support holds no free
-  // surface (a full neighbourhood, so a change of S is a change of particle spacing)
+  // compression check: mean kernel sum of the particles whose support holds neither free
+  // surface nor wall (a full fluid neighbourhood, so a change of S is a change of spacing)
   double sSum = 0;
   std::size_t sCount = 0;
   for (int a = 0; a < n; ++a) {
-    if (d_.nearSurface[static_cast<std::size_t>(a)]) continue;
+    const std::size_t ia = static_cast<std::size_t>(a);
+    if (d_.nearSurface[ia] || d_.nl.count[ia] != d_.nl.countFluid[ia]) continue;
     sSum += d_.corrAll.S[static_cast<std::size_t>(a)];
     ++sCount;
   }

@@ -97,8 +97,8 @@ class Solver {
   Wall& wall(std::size_t i) { return *walls_[i]; }
   std::size_t wallCount() const { return walls_.size(); }
   double maxSpeed_m_s() const;
-  /// Mean kernel sum over the fluid particles with no free surface in their support, last
-  /// step, and their number (a thin layer has none: the check is then not available).
+  /// Mean kernel sum over the fluid particles with neither free surface nor wall in their
+  /// support, last step, and their number (a thin layer has none: no check then).
   double meanInteriorKernelSum() const { return meanInteriorS_; }
   std::size_t interiorCount() const { return interiorCount_; }
   /// Reference kernel sum S_ref of a full lattice neighbourhood.

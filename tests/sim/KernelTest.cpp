@@ -58,6 +58,20 @@ TEST(Kernel, LatticeMomentIsIdentity) {
   EXPECT_LT((M - Mat3::Identity()).norm(), 0.03);
 }
 
+namespace {
+/// Neighbour lists and the Bonet-Lok correction (fluid and wall sets coincide: no walls).
+void correctionsOf(const std::vector<Vec3>& x, double V, const Kernel_CubicSpline& k, NeighbourLists& nl,
+                   CorrectionSet& all) {
+  NeighbourGrid grid;
+  Domain dom;
+  grid.build(x, k.support(), dom);
+  const int n = static_cast<int>(x.size());
+  grid.findNeighbours(x, n, n, k, nl);
+  CorrectionSet fluid;
+  Correction_BonetLok1999::computeBoth(nl, n, V, k.W(0), all, fluid);
+}
+}  // namespace
+
 TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
   // random particles: the corrected gradient of a linear field is exact
   std::mt19937_64 rng(7);
@@ -67,14 +81,10 @@ TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
   for (int i = 0; i < 3000; ++i) x.emplace_back(0.15 * U(rng), 0.15 * U(rng), 0.15 * U(rng));
   const double V = 0.15 * 0.15 * 0.15 / 3000;
   Kernel_CubicSpline k(1.3 * std::cbrt(V));
-  NeighbourGrid grid;
-  Domain dom;
-  grid.build(x, k.support(), dom);
   NeighbourLists nl;
+  CorrectionSet all;
+  correctionsOf(x, V, k, nl, all);
   const int n = static_cast<int>(x.size());
-  grid.findNeighbours(x, n, n, k, nl);
-  CorrectionSet all, fluid;
-  Correction_BonetLok1999::computeBoth(nl, n, V, k.W(0), all, fluid);
   const Vec3 c(1.5, -2.0, 0.7);
   double maxErr = 0, maxRaw = 0, maxEdge = 0;
   for (int a = 0; a < n; ++a) {
@@ -118,14 +128,10 @@ TEST(BonetLok, ThinSheetGradientStaysBounded) {
       x.emplace_back(i * s, j * s, 0.2 * s * U(rng));  // a rough single layer
   const double V = s * s * s;
   Kernel_CubicSpline k(1.3 * s);
-  NeighbourGrid grid;
-  Domain dom;
-  grid.build(x, k.support(), dom);
   NeighbourLists nl;
+  CorrectionSet all;
+  correctionsOf(x, V, k, nl, all);
   const int n = static_cast<int>(x.size());
-  grid.findNeighbours(x, n, n, k, nl);
-  CorrectionSet all, fluid;
-  Correction_BonetLok1999::computeBoth(nl, n, V, k.W(0), all, fluid);
   const Vec3 c(1.0, 0.0, 0.0);  // in-plane linear field, no z variation, plus noise of 5 % of s
   std::vector<double> f(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) f[i] = c.dot(x[i]) + 0.05 * s * U(rng) / 0.05;

@@ -12,37 +12,44 @@ using namespace sccmix::sim;
 
 namespace {
 SlumpParams coarseSpread() {
+  // Roussel & Coussot's relation is quasi-static (no inertia): a viscous Bingham fluid,
+  // lifted at 0.5 m/s (Re ~ 1), on a no-slip plate without friction layer
   SlumpParams p;
   p.density_kg_m3 = 2400;
-  p.plastic_viscosity_pa_s = 5.0;
+  p.plastic_viscosity_pa_s = 50.0;
   p.yield_stress_pa = 200.0;
   p.plate_no_slip_fraction = 1.0;  // no-slip plate, as Roussel-Coussot assume
   p.wall_friction_n_s_m = 0.0;
-  p.particles = 2500;
+  p.particles = 5000;
   p.generation = "lattice";
-  p.lift_speed_m_s = 1.0;          // fast lift: the final spread does not depend on it
-  p.max_time_s = 3.0;
+  p.lift_speed_m_s = 0.5;
+  p.max_time_s = 2.5;
+  p.stop_front_speed_m_s = 5e-3;   // the regularised (eta_max) fluid creeps at ~1 mm/s
   p.stop_window_s = 0.3;
   return p;
 }
 }  // namespace
 
-// Known failure, issue 4 open: the engine's slump does not stop within the step
-// budget and its volume drifts 4-20 % (free-surface defect, docs/sph.md "Status").
-// Disabled so that the suite stays green; run it with --gtest_also_run_disabled_tests.
-TEST(Spread, DISABLED_RousselCoussotFinalSpreadAndVolume) {
+TEST(Spread, RousselCoussotFinalSpread) {
   const SlumpParams p = coarseSpread();
   // step budget: a run that cannot stop within it fails instead of hanging CI
   const SlumpResult r = runSlumpTest(p, [](const SlumpProgress& g) { return g.steps < 1500; });
   const double volume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
   const double R = rousselCoussotRadius_m(p.density_kg_m3, volume, p.yield_stress_pa);
-  std::printf("spread: stopped %d at %.2f s, final %.1f mm, Roussel-Coussot %.1f mm, volume error %.2f %% (max %.2f %%), steps %ld\n",
-              r.stopped ? 1 : 0, r.stop_time_s.value_or(-1), 1e3 * r.final_spread_m.value_or(r.spread_m), 2e3 * R,
-              r.volume_error_pct, r.max_volume_error_pct, r.steps);
-  std::printf("spread: %.3f s simulated, spread %.1f mm, interrupted by the step budget %d\n", r.simulated_time_s,
-              1e3 * r.spread_m, r.interrupted ? 1 : 0);
+  std::printf("spread: stopped %d at %.2f s, final %.1f mm, Roussel-Coussot %.1f mm, steps %ld\n", r.stopped ? 1 : 0,
+              r.stop_time_s.value_or(-1), 1e3 * r.final_spread_m.value_or(r.spread_m), 2e3 * R, r.steps);
   ASSERT_TRUE(r.stopped);
   EXPECT_NEAR(*r.final_spread_m, 2 * R, 0.10 * 2 * R);
+}
+
+// Known failure (issue 4 open): the compression of the particles with a full fluid
+// neighbourhood swings by 2.5-7 % during the collapse at this resolution (docs/sph.md);
+// run it with --gtest_also_run_disabled_tests.
+TEST(Spread, DISABLED_VolumeDriftUnderOnePercent) {
+  const SlumpResult r = runSlumpTest(coarseSpread(), [](const SlumpProgress& g) { return g.steps < 1500; });
+  for (std::size_t i = 0; i < r.history.size(); i += 10)
+    std::printf("  t %.2f s  spread %.1f mm  compression %.2f %%\n", r.history[i].time_s, 1e3 * r.history[i].spread_m,
+                100 * r.history[i].volume_error);
   EXPECT_LT(r.max_volume_error_pct, 1.0);
 }
 
