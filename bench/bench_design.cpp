@@ -3,57 +3,18 @@
 //   build-core/bench/bench_design --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
-#include <map>
-
+#include "AppContext.h"
+#include "RecipeFile.h"
 #include "core/DesignSearch.h"
 #include "tests/core/GradeJson.h"
 #include "tests/core/TestMixes.h"
 
 namespace {
 
+/// A reference mix of data/mixes, read by the app's own reader (as `sccmix design` does).
 core::Recipe referenceMix(const std::string& id) {
-  static const std::map<std::string, std::vector<std::pair<std::string, double>>> kMixes = {
-      {"mix1",
-       {{"cement", 210},
-        {"ggbs", 151.3},
-        {"limestone_powder", 232},
-        {"sand", 713.6},
-        {"coarse_aggregate", 839.3},
-        {"water", 203.3},
-        {"superplasticiser", 1.83}}},
-      {"mix2",
-       {{"cement", 230},
-        {"ggbs", 151.9},
-        {"limestone_powder", 210.3},
-        {"sand", 716.4},
-        {"coarse_aggregate", 842.6},
-        {"water", 210.3},
-        {"superplasticiser", 4.21}}},
-      {"mix3",
-       {{"cement", 294},
-        {"ggbs", 98},
-        {"limestone_powder", 176},
-        {"sand", 732.6},
-        {"coarse_aggregate", 896.3},
-        {"water", 196},
-        {"superplasticiser", 3.92}}},
-      {"mix4",
-       {{"cement", 500},
-        {"micro_silica", 75},
-        {"limestone_powder", 200},
-        {"sand", 700},
-        {"coarse_aggregate", 833},
-        {"water", 138},
-        {"superplasticiser", 19.32}}},
-      {"mix5",
-       {{"cement", 500},
-        {"micro_silica", 75},
-        {"limestone_powder", 105},
-        {"sand", 660},
-        {"coarse_aggregate", 990},
-        {"water", 133.5},
-        {"superplasticiser", 16.02}}}};
-  return testmix::makeRecipe(kMixes.at(id));
+  static const app::AppContext ctx(app::GlobalOptions{SCCMIX_DATA_DIR, "", true});
+  return app::loadRecipe(id, ctx);
 }
 
 core::DesignRequest request(const std::vector<core::Grade>& grades, const std::string& id) {
