@@ -48,11 +48,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
     diag_[ia] = sum;
     // density deviation (two-sided): keeps the particle volumes from drifting
     double compression = d.corrAll.S[ia] / d.kernelSumRef - 1.0;
-    if (settings.one_sided_near_surface) {
-      bool nearSurface = false;
-      for (int k = 0; k < nf && !nearSurface; ++k) nearSurface = d.surface[static_cast<std::size_t>(pr[k].j)] != 0;
-      if (nearSurface) compression = std::max(compression, 0.0);
-    }
+    if (settings.one_sided_near_surface && d.nearSurface[ia]) compression = std::max(compression, 0.0);
     rhs_[ia] = -rho / dt * div_[ia] + wallTerm + settings.density_relaxation * rho * compression / (dt * dt);
     if (dirichlet_[ia] || sum <= 0) {
       dirichlet_[ia] = 1;

@@ -12,7 +12,7 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
   const int n = d.nF;
   const double V = d.volume_m3;
   const double rho = d.density_kg_m3;
-  const double fs = settings.friction_reference_spacing_m;
+  const double refSpacing = settings.friction_reference_spacing_m;
   // Gershgorin bound of the operator -> sub-step count
   double maxDiag = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxDiag)
@@ -26,7 +26,7 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
     }
     Mat3 D = Mat3::Zero();
     Vec3 r = Vec3::Zero();
-    detail::wallTerms(d, a, 0.0, fs, D, r);  // friction only (eta 0 removes wall viscosity)
+    detail::wallTerms(d, a, 0.0, refSpacing, D, r);  // friction only (eta 0 removes wall viscosity)
     s = 2 * s + D.norm();
     maxDiag = std::max(maxDiag, s);
   }
@@ -47,7 +47,7 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
       }
       Mat3 D = Mat3::Zero();
       Vec3 r = Vec3::Zero();
-      detail::wallTerms(d, a, eta[ia], fs, D, r);
+      detail::wallTerms(d, a, eta[ia], refSpacing, D, r);
       f += r - D * v_[ia];
       acc_[ia] = f / rho + d.gravity + (d.accel.empty() ? Vec3::Zero() : d.accel[ia]);
     }

@@ -12,7 +12,7 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
   const int n = d.nF;
   const double V = d.volume_m3;
   const double rhoDt = d.density_kg_m3 / d.dt_s;
-  const double fs = settings.friction_reference_spacing_m;
+  const double refSpacing = settings.friction_reference_spacing_m;
   rowStart_.resize(static_cast<std::size_t>(n) + 1);
   rowStart_[0] = 0;
   for (int a = 0; a < n; ++a)
@@ -42,7 +42,7 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
       sum += kab;
     }
     D.diagonal().array() += sum;
-    detail::wallTerms(d, a, eta[ia], fs, D, rhs);
+    detail::wallTerms(d, a, eta[ia], refSpacing, D, rhs);
     D_[ia] = D;
     Dinv_[ia] = D.inverse();
     for (int c = 0; c < 3; ++c) {

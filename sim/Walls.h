@@ -44,7 +44,7 @@ struct WallContact {
   double no_slip_fraction = 0.0;  ///< 1: no slip (viscous stress of a wall at rest), 0: free slip
   double friction_n_s_m = 0.0;    ///< slip with friction: F = -c v_t per contact particle
   /// > 0: the friction acts on the fluid within this distance of the wall (a friction layer,
-  /// see detail::frictionScale); 0: within SolverParams::contact_fraction r0.
+  /// see detail::wallTerms); 0: within SolverParams::contact_fraction r0.
   double friction_layer_m = 0.0;
 };
 

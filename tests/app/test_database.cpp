@@ -34,6 +34,14 @@ app::RecipeRecord sampleRecipe(const std::string& name) {
   return r;
 }
 
+/// Context of a project on `dataDir` with a fresh database `name`.db.
+app::AppContext projectContext(const std::string& dataDir, const std::string& name) {
+  app::GlobalOptions g;
+  g.data_dir = dataDir;
+  g.db_path = freshDbPath(name);
+  return app::AppContext(g);
+}
+
 std::int64_t countRows(Database& db, const std::string& table, const std::string& where = "1") {
   auto s = db.prepare("SELECT count(*) FROM " + table + " WHERE " + where);
   return s.step() ? s.columnInt(0) : -1;
@@ -227,10 +235,7 @@ TEST(Database, RecordsRoundTrip) {
 }
 
 TEST(Database, ProjectDatabaseIsSeededWithThesisMix4Table) {
-  app::GlobalOptions g;
-  g.data_dir = SCCMIX_DATA_DIR;
-  g.db_path = freshDbPath("project");
-  app::AppContext ctx(g);
+  const app::AppContext ctx = projectContext(SCCMIX_DATA_DIR, "project");
   {
     auto db = app::openProjectDatabase(ctx);
     const auto t = db->defaultCorrelationTable();
@@ -392,10 +397,7 @@ TEST(Database, SeedsTheBuiltInTableWhenTheDataFileIsMissing) {
   fs::create_directories(dir);
   fs::copy_file(std::string(SCCMIX_DATA_DIR) + "/materials.json", dir + "/materials.json",
                 fs::copy_options::overwrite_existing);
-  app::GlobalOptions g;
-  g.data_dir = dir;
-  g.db_path = freshDbPath("builtin_table");
-  app::AppContext ctx(g);
+  const app::AppContext ctx = projectContext(dir, "builtin_table");
   auto db = app::openProjectDatabase(ctx);
   const auto t = db->defaultCorrelationTable();
   ASSERT_TRUE(t);
