@@ -10,6 +10,7 @@ add_library(sccmix_sim
   Methods.cpp
   ParticleGenerator.cpp
   measure/FlowFront.cpp
+  measure/FluidVolume.cpp
   scenes/SlumpTest.cpp
   io/VtkWriter.cpp
 )

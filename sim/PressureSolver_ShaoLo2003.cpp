@@ -4,6 +4,23 @@
 
 namespace sccmix::sim {
 
+namespace {
+/// Subtracts the mean over the unknowns (dirichlet == 0) from them.
+void removeMean(std::vector<double>& v, const std::vector<std::uint8_t>& dirichlet) {
+  double sum = 0;
+  long count = 0;
+  for (std::size_t a = 0; a < v.size(); ++a) {
+    if (dirichlet[a]) continue;
+    sum += v[a];
+    ++count;
+  }
+  if (count == 0) return;
+  const double mean = sum / static_cast<double>(count);
+  for (std::size_t a = 0; a < v.size(); ++a)
+    if (!dirichlet[a]) v[a] -= mean;
+}
+}  // namespace
+
 void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>& vStar,
                                       std::vector<double>& p) {
   const int n = d.nF;
@@ -17,7 +34,11 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   x_.resize(static_cast<std::size_t>(n));
   bool anyDirichlet = false;
   for (int a = 0; a < n; ++a) anyDirichlet = anyDirichlet || dirichlet_[static_cast<std::size_t>(a)];
-  if (!anyDirichlet && n > 0) dirichlet_[0] = 1;  // pure Neumann problem: pin one pressure
+  // A pure Neumann problem (no free surface, e.g. a periodic or closed box) is singular with
+  // the constants as null space: the right-hand side is made compatible (zero mean) and the
+  // solution's mean removed below. (Pinning one pressure instead turns that particle into a
+  // sink that the fluid collapses into.)
+  const bool pureNeumann = !anyDirichlet;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
@@ -101,9 +122,11 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
       z[ia] = dirichlet_[ia] ? 0.0 : r[ia] / diag_[ia];
     }
   };
+  if (pureNeumann) removeMean(rhs_, dirichlet_);  // compatible right-hand side
   cg_.setTolerance(settings.tolerance);
   cg_.setMaxIterations(settings.max_iterations);
   cg_.solve(apply, precond, n, 1, rhs_, x_);
+  if (pureNeumann) removeMean(x_, dirichlet_);  // the solution with zero mean
   p.assign(x_.begin(), x_.end());
 }
 

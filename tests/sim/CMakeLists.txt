@@ -6,6 +6,8 @@ set(SCCMIX_SIM_TESTS
   DamBreakTest
   PoiseuilleTest
   SpreadTest
+  TaylorGreenTest
+  FluidVolumeTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

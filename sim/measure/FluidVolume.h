@@ -1,0 +1,41 @@
+// Geometric volume of the fluid: the region inside the iso-surface of the SPH colour
+// function, counted on a voxel grid. Unlike the mean kernel sum of the particles, it
+// does not change when the particles rearrange at a fixed volume (a lattice that
+// becomes disordered raises the mean kernel sum by 2-4 % at h = 1.3 r0).
+//
+// References:
+//   Müller M., Charypar D., Gross M. (2003) Particle-based fluid simulation for
+//   interactive applications. SCA 2003 (colour field, its iso-surface as the surface).
+#pragma once
+
+#include <vector>
+
+#include "sim/Kernel_CubicSpline.h"
+#include "sim/Types.h"
+
+namespace sccmix::sim {
+
+struct FluidVolumeSettings {
+  double voxel_fraction = 0.5;  ///< voxel edge / particle spacing
+  /// h of the colour function's cubic spline / particle spacing. Smaller h follows edges
+  /// more closely (h = 1.3 r0: a lattice cube's edges lose 2.1 %) but sees the arrangement
+  /// (h = 0.8 r0: a jittered lattice reads 0.5 % less); 1.0 keeps both near 1 % or below
+  /// (tests/sim/FluidVolumeTest.cpp).
+  double smoothing_fraction = 1.0;
+  double level = 0.5;           ///< iso-level, as a fraction of interior_sum
+  /// The colour function's value inside the fluid (the mean kernel sum of particles with
+  /// a full neighbourhood); 1 for the continuum. Passing the current mean keeps the
+  /// iso-surface where it belongs when the particle arrangement changes.
+  double interior_sum = 1.0;
+};
+
+/// Volume of { x : C(x) >= level * interior_sum }, C(x) = sum_b V W(|x - x_b|, h_c), over the
+/// voxel centres of a grid of edge voxel_fraction * spacing_m, in m^3. Periodic axes of
+/// `domain` wrap (their length should be a multiple of the voxel edge; the edge is adjusted
+/// to divide it). Deterministic (serial splatting). A sheet thinner than about two spacings
+/// has C < level everywhere and is under-counted, and convex edges are rounded off by about
+/// h_c: the measure is meant for bulk flows and for changes of one shape's volume.
+double fluidVolume_m3(const std::vector<Vec3>& x, double particleVolume_m3, double spacing_m,
+                      const Domain& domain, const FluidVolumeSettings& settings = {});
+
+}  // namespace sccmix::sim

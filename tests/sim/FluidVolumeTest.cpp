@@ -1,0 +1,74 @@
+// Geometric fluid volume (iso-surface of the colour function): close to N V for a lattice block
+// and a lattice ball,
+// independent of the voxel size and of the particle arrangement at a fixed number density.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "SceneHelpers.h"
+#include "sim/measure/FluidVolume.h"
+
+using namespace sccmix::sim;
+
+namespace {
+constexpr double kSpacing = 0.01;
+
+double volumeOf(const Particles& P, double voxelFraction = 0.5) {
+  FluidVolumeSettings s;
+  s.voxel_fraction = voxelFraction;
+  return fluidVolume_m3(P.x, P.volume_m3, kSpacing, Domain{}, s);
+}
+}  // namespace
+
+TEST(FluidVolume, LatticeBlockAndVoxelRefinement) {
+  const Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(0.2, 0.15, 0.1), kSpacing);
+  const double exact = 0.2 * 0.15 * 0.1;
+  const double coarse = volumeOf(P, 0.5), fine = volumeOf(P, 0.25);
+  std::printf("fluid volume of a block: %.4f %% (voxel r0/2), %.4f %% (r0/4) off\n", 100 * (coarse / exact - 1),
+              100 * (fine / exact - 1));
+  // a cube's twelve sharp edges are rounded off by the colour function (about 1 % here)
+  EXPECT_NEAR(coarse / exact, 1.0, 0.02);
+  EXPECT_NEAR(fine / exact, 1.0, 0.02);
+  EXPECT_NEAR(fine / coarse, 1.0, 0.005);
+}
+
+TEST(FluidVolume, SphereOfLatticeParticles) {
+  Particles block = scenes::latticeBlock(Vec3(-0.15, -0.15, -0.15), Vec3(0.15, 0.15, 0.15), kSpacing);
+  Particles ball;
+  ball.volume_m3 = block.volume_m3;
+  for (const Vec3& x : block.x)
+    if (x.norm() < 0.12) ball.x.push_back(x);
+  ball.resize(ball.x.size());
+  const double particles = static_cast<double>(ball.size()) * ball.volume_m3;
+  EXPECT_NEAR(volumeOf(ball) / particles, 1.0, 0.01);
+}
+
+// A jittered lattice has the same number of particles in the same region: the same volume.
+// Its mean kernel sum is not the lattice's, which is why the kernel sum is no volume measure.
+TEST(FluidVolume, IndependentOfTheArrangement) {
+  const Particles lattice = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(0.2, 0.2, 0.2), kSpacing);
+  Particles jittered = lattice;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.25 * kSpacing, 0.25 * kSpacing);
+  for (Vec3& x : jittered.x) x += Vec3(u(rng), u(rng), u(rng));
+  const double a = volumeOf(lattice), b = volumeOf(jittered);
+  // kernel sum at the block's centre particle, lattice and jittered
+  const Kernel_CubicSpline kernel(1.3 * kSpacing);  // the solver's h
+  auto centreSum = [&](const Particles& P) {
+    const Vec3 c(0.105, 0.105, 0.105);
+    double s = 0;
+    for (const Vec3& x : P.x) {
+      double sum = 0;
+      if ((x - c).norm() > 0.03) continue;
+      for (const Vec3& y : P.x) sum += P.volume_m3 * kernel.W((x - y).norm());
+      s += sum;
+    }
+    return s;
+  };
+  const double sa = centreSum(lattice), sb = centreSum(jittered);
+  std::printf("jittered lattice: volume %+.3f %%, mean kernel sum in the centre %+.3f %%\n", 100 * (b / a - 1),
+              100 * (sb / sa - 1));
+  EXPECT_NEAR(b / a, 1.0, 0.005);
+}
