@@ -11,6 +11,7 @@
 #include <iterator>
 
 #include "SceneHelpers.h"
+#include "sim/measure/FluidVolume.h"
 
 using namespace sccmix::sim;
 
@@ -22,15 +23,13 @@ struct MMPoint {
 // the points before the front reaches the far wall of the 8a tank
 const MMPoint kMartinMoyce[] = {{0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292}, {2.547, 2.995},
                                 {3.345, 4.134}, {4.034, 4.944}, {4.418, 5.881}, {5.091, 6.980}};
-}  // namespace
+constexpr double kColumnWidth_m = 0.05715;  // a = 2.25 in
+constexpr double kSpacing_m = kColumnWidth_m / 16;
 
-// The simulated front leads the experiment by about 15 % at T < 1.5 and by 4-12 % later:
-// Martin & Moyce's early points lag every numerical solution (the gate's removal), so the
-// test bounds the mean error over the points by 10 % and each point by 20 % (docs/sph.md).
-TEST(DamBreak, FrontFollowsMartinMoyce) {
-  const double a = 0.05715;  // 2.25 in
-  const double s = a / 16;
-  const double g = 9.81;
+/// Column a wide, 2a high, at the back wall of an 8a tank, free-slip walls; a slab of
+/// 8 spacings, periodic across.
+Solver makeDamBreak() {
+  const double a = kColumnWidth_m, s = kSpacing_m;
   SolverParams p;
   p.density_kg_m3 = 1000;
   p.plastic_viscosity_pa_s = 0.05;
@@ -45,8 +44,17 @@ TEST(DamBreak, FrontFollowsMartinMoyce) {
                                              std::array<bool, 6>{true, true, false, false, true, false}, s,
                                              scenes::wallLayers(p), p.domain));
   walls[0]->setContact({0.0, 0.0});  // free slip
-  Solver solver(p, std::move(P), std::move(walls));
-  const double tScale = std::sqrt(a / (2 * g));
+  return Solver(p, std::move(P), std::move(walls));
+}
+}  // namespace
+
+// The simulated front leads the experiment by about 15 % at T < 1.5 and by 4-12 % later:
+// Martin & Moyce's early points lag every numerical solution (the gate's removal), so the
+// test bounds the mean error over the points by 10 % and each point by 20 % (docs/sph.md).
+TEST(DamBreak, FrontFollowsMartinMoyce) {
+  Solver solver = makeDamBreak();
+  const double tScale = std::sqrt(kColumnWidth_m / (2 * 9.81));
+  const double a = kColumnWidth_m, s = kSpacing_m;
   double maxRel = 0, sumRel = 0;
   for (const MMPoint& m : kMartinMoyce) {
     while (solver.time_s() < m.T * tScale) {
@@ -70,4 +78,29 @@ TEST(DamBreak, FrontFollowsMartinMoyce) {
   std::printf("dam break: mean error %.1f %%, max %.1f %%\n", 100 * meanRel, 100 * maxRel);
   EXPECT_LT(meanRel, 0.10);
   EXPECT_LT(maxRel, 0.20);
+}
+
+// Known failure (issue 4 open): the geometric volume of the collapsing column (iso-surface
+// of the colour function, sim/measure/FluidVolume.h) grows by up to 4-5 % by T = 3 while
+// the fluid is still a bulk layer (docs/sph.md, third session); run it with
+// --gtest_also_run_disabled_tests.
+TEST(DamBreak, DISABLED_VolumeDriftUnderOnePercent) {
+  Solver solver = makeDamBreak();
+  const double tScale = std::sqrt(kColumnWidth_m / (2 * 9.81));
+  auto volume = [&] {
+    const Particles& Q = solver.particles();
+    return fluidVolume_m3(Q.x, Q.volume_m3, kSpacing_m, solver.params().domain);
+  };
+  const double v0 = volume();
+  double maxDrift = 0;
+  for (double T = 0.25; T <= 3.0 + 1e-9; T += 0.25) {
+    while (solver.time_s() < T * tScale) {
+      solver.step();
+      ASSERT_LT(solver.stats().steps, 2000) << "time step collapsed at t = " << solver.time_s() << " s";
+    }
+    const double drift = volume() / v0 - 1;
+    maxDrift = std::max(maxDrift, std::abs(drift));
+    std::printf("dam break: T %.2f  volume %+.2f %%\n", T, 100 * drift);
+  }
+  EXPECT_LT(maxDrift, 0.01);
 }

@@ -1,5 +1,5 @@
 // Final spread of a yield-stress fluid on a no-slip plate against Roussel & Coussot (2005),
-// volume drift, and reproducibility (same seed, same result).
+// and reproducibility (same seed, same result). (Volume drift: DamBreakTest.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,17 +40,6 @@ TEST(Spread, RousselCoussotFinalSpread) {
               r.stop_time_s.value_or(-1), 1e3 * r.final_spread_m.value_or(r.spread_m), 2e3 * R, r.steps);
   ASSERT_TRUE(r.stopped);
   EXPECT_NEAR(*r.final_spread_m, 2 * R, 0.10 * 2 * R);
-}
-
-// Known failure (issue 4 open): the compression of the particles with a full fluid
-// neighbourhood swings by 2.5-7 % during the collapse at this resolution (docs/sph.md);
-// run it with --gtest_also_run_disabled_tests.
-TEST(Spread, DISABLED_VolumeDriftUnderOnePercent) {
-  const SlumpResult r = runSlumpTest(coarseSpread(), [](const SlumpProgress& g) { return g.steps < 1500; });
-  for (std::size_t i = 0; i < r.history.size(); i += 10)
-    std::printf("  t %.2f s  spread %.1f mm  compression %.2f %%\n", r.history[i].time_s, 1e3 * r.history[i].spread_m,
-                100 * r.history[i].volume_error);
-  EXPECT_LT(r.max_volume_error_pct, 1.0);
 }
 
 TEST(Spread, SameSeedSameResult) {
