@@ -69,7 +69,7 @@ void setupSimulateCommand(CLI::App& parent) {
   cmd->add_option("--friction", opt->friction_n_s_m, "Wall friction coefficient in N s/m (default 0.55)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--friction-layer-mm", opt->friction_layer_mm,
-                  "Thickness of the wall-friction layer in mm (default 24.6, the thesis's wall support)")
+                  "Thickness of the wall-friction layer on the plate in mm (default 21, calibrated on Mix 4)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--inverted", opt->inverted, "Inverted cone (100 mm opening on the plate)");
   cmd->add_option("--seed", opt->seed, "Seed of the random particle generation")->capture_default_str();
@@ -102,7 +102,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   p.particles = o.particles.value_or(defaults.value("particles", 23581));
   if (o.spacing_mm) p.spacing_m = *o.spacing_mm * 1e-3;
   p.wall_friction_n_s_m = o.friction_n_s_m.value_or(defaults.value("wall_friction_n_s_m", 0.55));
-  p.wall_friction_layer_m = 1e-3 * o.friction_layer_mm.value_or(defaults.value("wall_friction_layer_mm", 24.6));
+  p.wall_friction_layer_m = 1e-3 * o.friction_layer_mm.value_or(defaults.value("wall_friction_layer_mm", 21.0));
   p.lift_speed_m_s = defaults.value("lift_speed_m_s", 0.15);
   p.max_time_s = defaults.value("max_time_s", 30.0);
   p.stop_front_speed_m_s = 1e-3 * defaults.value("stop_front_speed_mm_s", 1.0);
