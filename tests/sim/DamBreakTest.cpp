@@ -81,9 +81,9 @@ TEST(DamBreak, FrontFollowsMartinMoyce) {
 }
 
 // Known failure (issue 4 open): the geometric volume of the collapsing column (iso-surface
-// of the colour function, sim/measure/FluidVolume.h) grows by up to 4-5 % by T = 3 while
-// the fluid is still a bulk layer (docs/sph.md, third session); run it with
-// --gtest_also_run_disabled_tests.
+// of the colour function, sim/measure/FluidVolume.h) reaches +1.7 % at T = 2.5 (-0.4 to
+// +0.8 % at the other samples; 4.5 % with the second session's defaults) while the fluid is
+// still a bulk layer (docs/sph.md, third session); run it with --gtest_also_run_disabled_tests.
 TEST(DamBreak, DISABLED_VolumeDriftUnderOnePercent) {
   Solver solver = makeDamBreak();
   const double tScale = std::sqrt(kColumnWidth_m / (2 * 9.81));
