@@ -21,8 +21,8 @@ namespace sccmix::sim {
 struct PressureSettings {
   double tolerance = 1e-4;
   int max_iterations = 500;
-  /// Relaxed density-invariance term (Asai et al. 2012), alpha. 0.1 (0.02 before the third
-  /// session: stable with the surface threshold 0.9; 0.3 and more make the dam break unstable).
+  /// Relaxed density-invariance term (Asai et al. 2012), alpha. 0.1 with the surface threshold
+  /// 0.9 (0.02 let the dam break expand by 4.5 %; 0.3 and more make it unstable).
   double density_relaxation = 0.1;
   /// true: next to the free surface only compression is corrected (S is deficient there)
   bool one_sided_near_surface = false;

@@ -202,7 +202,7 @@ void Solver::step() {
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     if (d_.nearSurface[ia] || d_.nl.count[ia] != d_.nl.countFluid[ia]) continue;
-    sSum += d_.corrAll.S[static_cast<std::size_t>(a)];
+    sSum += d_.corrAll.S[ia];
     ++sCount;
   }
   meanInteriorS_ = sCount ? sSum / static_cast<double>(sCount) : 0.0;

@@ -45,8 +45,8 @@ struct SolverParams {
   std::string shifting = "lind2012";   ///< "lind2012" or "none"
   double shifting_coefficient = 2.0;
   double shifting_max_fraction = 0.1;  ///< |dr| <= fraction * r0 per step
-  /// S_a < threshold * S_ref -> free surface. 0.9 (0.8 before the third session): with 0.8 the
-  /// dam break's volume grew by 4.5 % by T = 3, with 0.9 and alpha 0.1 by 1.7 % (docs/sph.md).
+  /// S_a < threshold * S_ref -> free surface. 0.9: with 0.8 the dam break's volume grew by
+  /// 4.5 % by T = 3, with 0.9 and alpha 0.1 by 1.7 % (docs/sph.md).
   double surface_threshold = 0.9;
   double contact_fraction = 1.0;       ///< wall contact within this * r0 (friction: see WallContact)
   double clamp_fraction = 0.25;        ///< safeguard: no particle closer than this * r0 to a wall

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/Kernel_CubicSpline.h"
+
 namespace sccmix::sim {
 
 double fluidVolume_m3(const std::vector<Vec3>& x, double particleVolume_m3, double spacing_m,
@@ -65,7 +67,7 @@ double fluidVolume_m3(const std::vector<Vec3>& x, double particleVolume_m3, doub
       }
     }
   }
-  const float threshold = static_cast<float>(settings.level * settings.interior_sum);
+  const float threshold = static_cast<float>(settings.level);
   const long inside = std::count_if(C.begin(), C.end(), [&](float c) { return c >= threshold; });
   return static_cast<double>(inside) * edge[0] * edge[1] * edge[2];
 }

@@ -10,7 +10,6 @@
 
 #include <vector>
 
-#include "sim/Kernel_CubicSpline.h"
 #include "sim/Types.h"
 
 namespace sccmix::sim {
@@ -22,14 +21,10 @@ struct FluidVolumeSettings {
   /// (h = 0.8 r0: a jittered lattice reads 0.5 % less); 1.0 keeps both near 1 % or below
   /// (tests/sim/FluidVolumeTest.cpp).
   double smoothing_fraction = 1.0;
-  double level = 0.5;           ///< iso-level, as a fraction of interior_sum
-  /// The colour function's value inside the fluid (the mean kernel sum of particles with
-  /// a full neighbourhood); 1 for the continuum. Passing the current mean keeps the
-  /// iso-surface where it belongs when the particle arrangement changes.
-  double interior_sum = 1.0;
+  double level = 0.5;           ///< iso-level of C (1 inside the continuum)
 };
 
-/// Volume of { x : C(x) >= level * interior_sum }, C(x) = sum_b V W(|x - x_b|, h_c), over the
+/// Volume of { x : C(x) >= level }, C(x) = sum_b V W(|x - x_b|, h_c), over the
 /// voxel centres of a grid of edge voxel_fraction * spacing_m, in m^3. Periodic axes of
 /// `domain` wrap (their length should be a multiple of the voxel edge; the edge is adjusted
 /// to divide it). Deterministic (serial splatting). A sheet thinner than about two spacings

@@ -25,6 +25,7 @@ const MMPoint kMartinMoyce[] = {{0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292}, 
                                 {3.345, 4.134}, {4.034, 4.944}, {4.418, 5.881}, {5.091, 6.980}};
 constexpr double kColumnWidth_m = 0.05715;  // a = 2.25 in
 constexpr double kSpacing_m = kColumnWidth_m / 16;
+const double kTimeScale_s = std::sqrt(kColumnWidth_m / (2 * 9.81));  // T = t / kTimeScale_s
 
 /// Column a wide, 2a high, at the back wall of an 8a tank, free-slip walls; a slab of
 /// 8 spacings, periodic across.
@@ -53,11 +54,10 @@ Solver makeDamBreak() {
 // test bounds the mean error over the points by 10 % and each point by 20 % (docs/sph.md).
 TEST(DamBreak, FrontFollowsMartinMoyce) {
   Solver solver = makeDamBreak();
-  const double tScale = std::sqrt(kColumnWidth_m / (2 * 9.81));
   const double a = kColumnWidth_m, s = kSpacing_m;
   double maxRel = 0, sumRel = 0;
   for (const MMPoint& m : kMartinMoyce) {
-    while (solver.time_s() < m.T * tScale) {
+    while (solver.time_s() < m.T * kTimeScale_s) {
       solver.step();
       ASSERT_LT(solver.stats().steps, 2000) << "time step collapsed at t = " << solver.time_s() << " s";
     }
@@ -82,11 +82,10 @@ TEST(DamBreak, FrontFollowsMartinMoyce) {
 
 // Known failure (issue 4 open): the geometric volume of the collapsing column (iso-surface
 // of the colour function, sim/measure/FluidVolume.h) reaches +1.7 % at T = 2.5 (-0.4 to
-// +0.8 % at the other samples; 4.5 % with the second session's defaults) while the fluid is
-// still a bulk layer (docs/sph.md, third session); run it with --gtest_also_run_disabled_tests.
+// +0.8 % at the other samples; 4.5 % with surface threshold 0.8 and alpha 0.02) while the
+// fluid is still a bulk layer (docs/sph.md); run it with --gtest_also_run_disabled_tests.
 TEST(DamBreak, DISABLED_VolumeDriftUnderOnePercent) {
   Solver solver = makeDamBreak();
-  const double tScale = std::sqrt(kColumnWidth_m / (2 * 9.81));
   auto volume = [&] {
     const Particles& Q = solver.particles();
     return fluidVolume_m3(Q.x, Q.volume_m3, kSpacing_m, solver.params().domain);
@@ -94,7 +93,7 @@ TEST(DamBreak, DISABLED_VolumeDriftUnderOnePercent) {
   const double v0 = volume();
   double maxDrift = 0;
   for (double T = 0.25; T <= 3.0 + 1e-9; T += 0.25) {
-    while (solver.time_s() < T * tScale) {
+    while (solver.time_s() < T * kTimeScale_s) {
       solver.step();
       ASSERT_LT(solver.stats().steps, 2000) << "time step collapsed at t = " << solver.time_s() << " s";
     }

@@ -1,6 +1,6 @@
-// Geometric fluid volume (iso-surface of the colour function): close to N V for a lattice block
-// and a lattice ball,
-// independent of the voxel size and of the particle arrangement at a fixed number density.
+// Geometric fluid volume (iso-surface of the colour function): close to N V for a lattice
+// block and a lattice ball, independent of the voxel size and of the particle arrangement at
+// a fixed number density.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,18 +54,18 @@ TEST(FluidVolume, IndependentOfTheArrangement) {
   std::uniform_real_distribution<double> u(-0.25 * kSpacing, 0.25 * kSpacing);
   for (Vec3& x : jittered.x) x += Vec3(u(rng), u(rng), u(rng));
   const double a = volumeOf(lattice), b = volumeOf(jittered);
-  // kernel sum at the block's centre particle, lattice and jittered
+  // mean kernel sum of the particles within 30 mm of the block's centre (full supports)
   const Kernel_CubicSpline kernel(1.3 * kSpacing);  // the solver's h
   auto centreSum = [&](const Particles& P) {
     const Vec3 c(0.105, 0.105, 0.105);
     double s = 0;
+    int count = 0;
     for (const Vec3& x : P.x) {
-      double sum = 0;
       if ((x - c).norm() > 0.03) continue;
-      for (const Vec3& y : P.x) sum += P.volume_m3 * kernel.W((x - y).norm());
-      s += sum;
+      for (const Vec3& y : P.x) s += P.volume_m3 * kernel.W((x - y).norm());
+      ++count;
     }
-    return s;
+    return s / count;
   };
   const double sa = centreSum(lattice), sb = centreSum(jittered);
   std::printf("jittered lattice: volume %+.3f %%, mean kernel sum in the centre %+.3f %%\n", 100 * (b / a - 1),
