@@ -104,6 +104,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   p.wall_friction_n_s_m = o.friction_n_s_m.value_or(defaults.value("wall_friction_n_s_m", 0.55));
   p.wall_friction_layer_m = 1e-3 * o.friction_layer_mm.value_or(defaults.value("wall_friction_layer_mm", 21.0));
   p.lift_speed_m_s = defaults.value("lift_speed_m_s", 0.15);
+  p.cone_removal_height_m = 1e-3 * defaults.value("cone_removal_height_mm", 300.0);
   p.max_time_s = defaults.value("max_time_s", 30.0);
   p.stop_front_speed_m_s = 1e-3 * defaults.value("stop_front_speed_mm_s", 1.0);
   p.stop_window_s = defaults.value("stop_window_s", 0.5);
@@ -199,6 +200,8 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     j["particles"] = r.particles;
     j["spacing_mm"] = 1e3 * r.spacing_m;
     j["steps"] = r.steps;
+    j["cone_removed_s"] = r.cone_removed_s ? nlohmann::json(*r.cone_removed_s) : nlohmann::json(nullptr);
+    j["cone_residue_pct"] = r.cone_residue_pct;
     j["volume_error_pct"] = r.volume_error_pct;
     j["volume_error_time_s"] = r.volume_error_time_s;
     j["max_volume_error_pct"] = r.max_volume_error_pct;
@@ -225,6 +228,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     j["yield_stress_source"] = tauSource;
     j["wall_friction_n_s_m"] = p.wall_friction_n_s_m;
     j["wall_friction_layer_mm"] = 1e3 * p.wall_friction_layer_m;
+    j["cone_removal_height_mm"] = 1e3 * p.cone_removal_height_m;
     j["inverted"] = p.inverted;
     j["seed"] = p.seed;
     j["generation"] = p.generation;
@@ -236,7 +240,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     rec.recipe_json = recipeToJson(loaded.recipe).dump();
     nlohmann::ordered_json params;
     for (const char* key : {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
-                            "wall_friction_n_s_m", "wall_friction_layer_mm", "inverted", "seed", "generation", "particles", "spacing_mm"})
+                            "wall_friction_n_s_m", "wall_friction_layer_mm", "cone_removal_height_mm", "inverted", "seed", "generation", "particles", "spacing_mm"})
       params[key] = j[key];
     rec.parameters_json = params.dump();
     rec.results_json = j.dump();

@@ -11,6 +11,7 @@ add_library(sccmix_sim
   ParticleGenerator.cpp
   measure/FlowFront.cpp
   measure/FluidVolume.cpp
+  measure/Connectivity.cpp
   scenes/SlumpTest.cpp
   io/VtkWriter.cpp
 )

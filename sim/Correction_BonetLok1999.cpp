@@ -60,8 +60,8 @@ void Correction_BonetLok1999::computeBoth(const NeighbourLists& nl, int n, doubl
     Sums f = u;
     for (int k = 0; k < m; ++k) {
       if (k == nf) f = u;
-      const Vec3 g(p[k].gx, p[k].gy, p[k].gz);
-      const Vec3 r(p[k].rx, p[k].ry, p[k].rz);
+      const Vec3 g = p[k].grad();
+      const Vec3 r = p[k].r();
       const double W = p[k].W;
       u.S += V * W;
       u.gS += V * g;
@@ -89,8 +89,8 @@ void Correction_BonetLok1999::compute(const NeighbourLists& nl, int n, double vo
     Mat3 G = Mat3::Zero();
     Vec3 w1 = Vec3::Zero();
     for (int k = 0; k < m; ++k) {
-      const Vec3 g(p[k].gx, p[k].gy, p[k].gz);
-      const Vec3 r(p[k].rx, p[k].ry, p[k].rz);
+      const Vec3 g = p[k].grad();
+      const Vec3 r = p[k].r();
       S += V * p[k].W;
       gS += V * g;
       G += V * g * r.transpose();

@@ -95,6 +95,7 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
       std::vector<float> cx, cy, cz;
       std::vector<int> cidx;
       std::vector<Vec3> cpos;
+      std::vector<float> r2c;  // squared distance to each candidate
 #pragma omp for schedule(dynamic, 64)
       for (long cell = 0; cell < ncell; ++cell) {
         const int s0 = cellStart_[static_cast<std::size_t>(cell)], s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
@@ -139,6 +140,7 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
           }
         }
         const int nc = static_cast<int>(cidx.size());
+        r2c.resize(cidx.size());
         for (int s = s0; s < s1; ++s) {
           const int a = sorted_[static_cast<std::size_t>(s)];
           if (a >= nQuery) continue;
@@ -148,16 +150,28 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
           Pair* dst = out.pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(out.stride);
           int nf = 0;
           wallBuf.clear();
-          for (int q = 0; q < nc; ++q) {
-            float ex = cx[static_cast<std::size_t>(q)] - ax, ey = cy[static_cast<std::size_t>(q)] - ay,
-                  ez = cz[static_cast<std::size_t>(q)] - az;
-            if (anyPeriodic_) {
-              ex = wrapf(ex, 0);
-              ey = wrapf(ey, 1);
-              ez = wrapf(ez, 2);
+          // distances to all candidates first (a branch-free loop the compiler vectorises),
+          // then the few within the support
+          if (anyPeriodic_) {
+            for (int q = 0; q < nc; ++q) {
+              const float ex = wrapf(cx[static_cast<std::size_t>(q)] - ax, 0);
+              const float ey = wrapf(cy[static_cast<std::size_t>(q)] - ay, 1);
+              const float ez = wrapf(cz[static_cast<std::size_t>(q)] - az, 2);
+              r2c[static_cast<std::size_t>(q)] = ex * ex + ey * ey + ez * ez;
             }
-            const float r2f = ex * ex + ey * ey + ez * ez;
-            if (r2f >= support2f) continue;
+          } else {
+            const float* px = cx.data();
+            const float* py = cy.data();
+            const float* pz = cz.data();
+            float* pr = r2c.data();
+#pragma omp simd
+            for (int q = 0; q < nc; ++q) {
+              const float ex = px[q] - ax, ey = py[q] - ay, ez = pz[q] - az;
+              pr[q] = ex * ex + ey * ey + ez * ez;
+            }
+          }
+          for (int q = 0; q < nc; ++q) {
+            if (r2c[static_cast<std::size_t>(q)] >= support2f) continue;
             const int b = cidx[static_cast<std::size_t>(q)];
             if (b == a) continue;
             Vec3 d = cpos[static_cast<std::size_t>(q)] - da;
@@ -178,9 +192,7 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
             pr.W = static_cast<float>(kernel.W(r));
             // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
             const double g = r > 0 ? -dw / r : 0.0;
-            pr.gx = static_cast<float>(g * d[0]);
-            pr.gy = static_cast<float>(g * d[1]);
-            pr.gz = static_cast<float>(g * d[2]);
+            pr.G = static_cast<float>(g);
             pr.rx = static_cast<float>(d[0]);
             pr.ry = static_cast<float>(d[1]);
             pr.rz = static_cast<float>(d[2]);

@@ -14,12 +14,17 @@ namespace sccmix::sim {
 
 /// One neighbour b of particle a, with everything the operators need, computed once
 /// per step and reused by every operator.
+/// 28 bytes: every operator streams these lists, so the gradient is stored as one scalar
+/// (grad_a W_ab = G r_ab, parallel to r_ab) rather than as a second vector.
 struct Pair {
   int j;          ///< index of b in the combined (fluid, then wall) array
   float W;        ///< W(r_ab)
   float F;        ///< (r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2)  (<= 0), for Laplacians
-  float gx, gy, gz;  ///< grad_a W_ab
-  float rx, ry, rz;  ///< x_b - x_a (minimum image)
+  float G;        ///< -W'(r) / r: grad_a W_ab = G r_ab
+  float rx, ry, rz;  ///< r_ab = x_b - x_a (minimum image)
+  Vec3 r() const { return Vec3(rx, ry, rz); }
+  /// grad_a W_ab = (x_a - x_b) W'(r) / r
+  Vec3 grad() const { return Vec3(static_cast<double>(G) * rx, static_cast<double>(G) * ry, static_cast<double>(G) * rz); }
 };
 
 /// Neighbour lists of the query particles (the fluid): fixed stride per particle,

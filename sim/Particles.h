@@ -16,6 +16,7 @@ struct Particles {
   std::vector<Vec3> x;            ///< position, m
   std::vector<Vec3> v;            ///< velocity, m/s
   std::vector<double> p;          ///< pressure, Pa
+  std::vector<double> dp;         ///< pressure increment of the last step, Pa (the PPE's warm start)
   std::vector<double> eta;        ///< effective viscosity of the last step, Pa s
   std::vector<std::uint8_t> surface;  ///< 1 when flagged free surface (P = 0) in the last step
   std::vector<std::int32_t> tag;  ///< user tag (0 = continuum; e.g. aggregate classes)
@@ -28,17 +29,28 @@ struct Particles {
     x.resize(n, Vec3::Zero());
     v.resize(n, Vec3::Zero());
     p.resize(n, 0.0);
+    dp.resize(n, 0.0);
     eta.resize(n, 0.0);
     surface.resize(n, 0);
     tag.resize(n, 0);
     id.resize(n, 0);
   }
 
-  /// Applies a permutation: new[i] = old[order[i]].
+  /// Removes the particles with remove[i] != 0, keeping the order of the others.
+  void erase(const std::vector<std::uint8_t>& remove) {
+    std::vector<int> keep;
+    keep.reserve(size());
+    for (std::size_t i = 0; i < size(); ++i)
+      if (!remove[i]) keep.push_back(static_cast<int>(i));
+    permute(keep);
+  }
+
+  /// Applies a permutation: new[i] = old[order[i]] (order may also select a subset).
   void permute(const std::vector<int>& order) {
     permuteOne(x, order);
     permuteOne(v, order);
     permuteOne(p, order);
+    permuteOne(dp, order);
     permuteOne(eta, order);
     permuteOne(surface, order);
     permuteOne(tag, order);
@@ -48,7 +60,7 @@ struct Particles {
  private:
   template <class T>
   static void permuteOne(std::vector<T>& a, const std::vector<int>& order) {
-    std::vector<T> b(a.size());
+    std::vector<T> b(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) b[i] = a[static_cast<std::size_t>(order[i])];
     a.swap(b);
   }

@@ -51,7 +51,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
     const Vec3 va = vStar[ia];
     for (int k = 0; k < nf; ++k) {
       const Vec3 dv = vStar[static_cast<std::size_t>(pr[k].j)] - va;
-      const Vec3 g(pr[k].gx, pr[k].gy, pr[k].gz);
+      const Vec3 g = pr[k].grad();
       B += V * dv * g.transpose();
       c0 += V * static_cast<double>(pr[k].W) * dv;
     }

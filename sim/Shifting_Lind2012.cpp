@@ -15,7 +15,7 @@ void Shifting_Lind2012::compute(const StepData& d, double h_m, const std::vector
     const std::size_t ia = static_cast<std::size_t>(a);
     const Pair* p = d.nl.begin(a);
     Vec3 gC = Vec3::Zero();
-    for (int k = 0; k < d.nl.count[ia]; ++k) gC += V * Vec3(p[k].gx, p[k].gy, p[k].gz);
+    for (int k = 0; k < d.nl.count[ia]; ++k) gC += V * p[k].grad();
     const double D = A_ * h_m * v[ia].norm() * d.dt_s;
     Vec3 s = -D * gC;
     if (d.surface[ia]) {

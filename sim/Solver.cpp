@@ -44,6 +44,7 @@ Solver::Solver(const SolverParams& params, Particles fluid, std::vector<std::uni
     throw std::invalid_argument("unknown shifting method '" + params.shifting + "'");
   if (P_.volume_m3 <= 0) throw std::invalid_argument("particle volume must be positive");
   for (auto& w : walls_) wallPtrs_.push_back(w.get());
+  P_.dp.resize(P_.size(), 0.0);
   viscosity_->settings = params.viscous;
   pressure_.settings = params.pressure;
   d_.volume_m3 = P_.volume_m3;
@@ -63,6 +64,16 @@ double Solver::maxSpeed_m_s() const {
   double vmax = 0;
   for (const Vec3& v : P_.v) vmax = std::max(vmax, v.squaredNorm());
   return std::sqrt(vmax);
+}
+
+std::size_t Solver::removeParticles(const std::vector<std::uint8_t>& remove) {
+  const std::size_t before = P_.size();
+  P_.erase(remove);
+  // the last step's lists refer to the old indices
+  d_.nl.count.clear();
+  d_.nl.countFluid.clear();
+  dt_ = computeDt();
+  return before - P_.size();
 }
 
 double Solver::computeDt() const {
@@ -169,7 +180,7 @@ void Solver::step() {
     Vec3 c0 = Vec3::Zero();
     for (int k = 0; k < d_.nl.countFluid[ia]; ++k) {
       const Vec3 dv = P_.v[static_cast<std::size_t>(p[k].j)] - P_.v[ia];
-      B += V * dv * Vec3(p[k].gx, p[k].gy, p[k].gz).transpose();
+      B += V * dv * p[k].grad().transpose();
       c0 += V * static_cast<double>(p[k].W) * dv;
     }
     const Mat3 G = Correction_BonetLok1999::gradient(d_.corrFluid, a, B, c0);
@@ -221,7 +232,7 @@ void Solver::step() {
       const Pair* p = d_.nl.begin(a);
       for (int k = 0; k < d_.nl.countFluid[ia]; ++k) {
         const double dp = P_.p[static_cast<std::size_t>(p[k].j)] - P_.p[ia];
-        A1 += V * dp * Vec3(p[k].gx, p[k].gy, p[k].gz);
+        A1 += V * dp * p[k].grad();
         A0 += V * dp * static_cast<double>(p[k].W);
       }
       Vec3 acc = -Correction_BonetLok1999::gradient(d_.corrFluid, a, A1, A0) / rho;
@@ -242,9 +253,12 @@ void Solver::step() {
   const auto t3 = Clock::now();
 
   // --- pressure Poisson equation [5.29]
-  dP_.assign(static_cast<std::size_t>(n), 0.0);
-  if (!params_.incremental_projection) dP_ = P_.p;  // warm start from the last pressure
+  // warm start: the last step's increment (the pressure itself without the increments);
+  // from zero the PPE took about twice the iterations
+  dP_ = params_.incremental_projection ? P_.dp : P_.p;
+  dP_.resize(static_cast<std::size_t>(n), 0.0);
   pressure_.solve(d_, vStar_, dP_);
+  if (params_.incremental_projection) P_.dp = dP_;
   const auto t4 = Clock::now();
 
   long limited = 0;
@@ -263,7 +277,7 @@ void Solver::step() {
     for (int k = 0; k < nk; ++k) {
       const double dp = k < nf ? dP_[static_cast<std::size_t>(p[k].j)] - pa
                                : wallPressureJump(d_, a, vStar_[ia], p[k]);
-      A1 += V * dp * Vec3(p[k].gx, p[k].gy, p[k].gz);
+      A1 += V * dp * p[k].grad();
       A0 += V * dp * static_cast<double>(p[k].W);
     }
     const Vec3 gradP = Correction_BonetLok1999::gradient(surf ? d_.corrFluid : d_.corrAll, a, A1, A0);

@@ -99,6 +99,9 @@ class Solver {
   Wall& wall(std::size_t i) { return *walls_[i]; }
   std::size_t wallCount() const { return walls_.size(); }
   double maxSpeed_m_s() const;
+  /// Takes the particles with remove[i] != 0 out of the flow (e.g. the material that
+  /// leaves with the lifted cone); returns how many. The next step rebuilds every list.
+  std::size_t removeParticles(const std::vector<std::uint8_t>& remove);
   /// Mean kernel sum over the fluid particles with neither free surface nor wall in their
   /// support, last step, and their number (a thin layer has none: no check then).
   double meanInteriorKernelSum() const { return meanInteriorS_; }

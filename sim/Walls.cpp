@@ -174,9 +174,14 @@ Wall_Cone::Wall_Cone(double r_bottom_m, double r_top_m, double height_m, double 
 void Wall_Cone::advance(double time_s) {
   lifting_ = time_s >= liftStart_;
   zb_ = lifting_ ? liftSpeed_ * (time_s - liftStart_) : 0.0;
+  if (zb_ >= removalHeight_) {
+    zb_ = removalHeight_;
+    removed_ = true;
+  }
 }
 
 double Wall_Cone::signedDistance(const Vec3& x) const {
+  if (removed_) return kFar;
   const double zr = x.z() - zb_;
   if (zr < 0 || zr > H_ + 0.5 * s_) return kFar;
   const double r = std::hypot(x.x(), x.y());
@@ -194,6 +199,7 @@ Vec3 Wall_Cone::normal(const Vec3& x) const {
 
 void Wall_Cone::appendDummies(const std::vector<Vec3>& fluidX, double support_m, int wallIndex,
                               WallDummies& out) const {
+  if (removed_) return;
   double zmax = -1e300, zmin = 1e300;
   for (const Vec3& p : fluidX) {
     zmax = std::max(zmax, p.z());

@@ -113,7 +113,8 @@ class Wall_Box : public Wall {
 /// r_bottom at its lower rim and r_top at its upper rim, wall thickness `layers` r0.
 /// Dummy particles sit on rings along the slant in layers behind the inner surface.
 /// The cone rises at lift_speed_m_s from time lift_start_s. Only the inner surface is a
-/// wall (fluid leaves under the rising rim).
+/// wall (fluid leaves under the rising rim). Once its rim reaches the removal height the
+/// cone is taken away, as in the lab: from then on it bounds nothing and has no dummies.
 class Wall_Cone : public Wall {
  public:
   Wall_Cone(double r_bottom_m, double r_top_m, double height_m, double spacing_m, int layers,
@@ -121,17 +122,22 @@ class Wall_Cone : public Wall {
   std::string name() const override { return "cone"; }
   double signedDistance(const Vec3& x) const override;
   Vec3 normal(const Vec3& x) const override;
-  Vec3 velocity() const override { return Vec3(0, 0, lifting_ ? liftSpeed_ : 0.0); }
+  Vec3 velocity() const override { return Vec3(0, 0, lifting_ && !removed_ ? liftSpeed_ : 0.0); }
   void advance(double time_s) override;
   void appendDummies(const std::vector<Vec3>& fluidX, double support_m, int wallIndex,
                      WallDummies& out) const override;
   double bottomZ() const { return zb_; }
+  /// Rim height above the plate at which the cone is taken away (default: never).
+  void setRemovalHeight(double rim_height_m) { removalHeight_ = rim_height_m; }
+  bool removed() const { return removed_; }
   std::size_t dummyCount() const { return base_.size(); }
 
  private:
   double r1_, r2_, H_, s_, T_, liftSpeed_, liftStart_;
   double zb_ = 0.0;
   bool lifting_ = false;
+  double removalHeight_ = kFar;
+  bool removed_ = false;
   double nr_, nz_;  // inward unit normal of the inner surface in the (r, z) plane
   std::vector<Vec3> base_, baseN_;
 };

@@ -7,16 +7,32 @@
 
 namespace sccmix::sim {
 
-double fluidVolume_m3(const std::vector<Vec3>& x, double particleVolume_m3, double spacing_m,
+double fluidVolume_m3(const std::vector<Vec3>& fluid, double particleVolume_m3, double spacing_m,
                       const Domain& domain, const FluidVolumeSettings& settings) {
-  if (x.empty()) return 0.0;
+  if (fluid.empty()) return 0.0;
   const Kernel_CubicSpline kernel(settings.smoothing_fraction * spacing_m);
   const double support = kernel.support();
-  Vec3 lo = x.front(), hi = x.front();
-  for (const Vec3& p : x) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+  const auto& walls = settings.walls;
+  auto wallDistance = [&](const Vec3& p, std::size_t w) { return (p - walls[w].point).dot(walls[w].normal); };
+  auto mirror = [&](const Vec3& p, std::size_t w) { return Vec3(p - 2.0 * wallDistance(p, w) * walls[w].normal); };
+  // the fluid, its mirror images behind each wall and behind both walls of a corner
+  std::vector<Vec3> x = fluid;
+  Vec3 flo = fluid.front(), fhi = fluid.front();
+  for (const Vec3& p : fluid) {
+    flo = flo.cwiseMin(p);
+    fhi = fhi.cwiseMax(p);
   }
+  for (const Vec3& p : fluid) {
+    if (!settings.mirror_at_walls) break;
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      if (wallDistance(p, w) >= support) continue;
+      const Vec3 m = mirror(p, w);
+      x.push_back(m);
+      for (std::size_t u = w + 1; u < walls.size(); ++u)
+        if (wallDistance(p, u) < support) x.push_back(mirror(m, u));
+    }
+  }
+  Vec3 lo = flo, hi = fhi;
   double edge[3];
   long count[3];
   for (int k = 0; k < 3; ++k) {
@@ -27,8 +43,9 @@ double fluidVolume_m3(const std::vector<Vec3>& x, double particleVolume_m3, doub
       edge[k] = len / static_cast<double>(count[k]);
       lo[k] = domain.lo[k];
     } else {
-      lo[k] -= support;
-      hi[k] += support;
+      // the grid spans the fluid: mirror images only matter where they reach it
+      lo[k] = flo[k] - support;
+      hi[k] = fhi[k] + support;
       edge[k] = e0;
       count[k] = static_cast<long>(std::ceil((hi[k] - lo[k]) / e0)) + 1;
     }
@@ -67,9 +84,26 @@ double fluidVolume_m3(const std::vector<Vec3>& x, double particleVolume_m3, doub
       }
     }
   }
-  const float threshold = static_cast<float>(settings.level);
-  const long inside = std::count_if(C.begin(), C.end(), [&](float c) { return c >= threshold; });
-  return static_cast<double>(inside) * edge[0] * edge[1] * edge[2];
+  const double level = settings.level, ramp = settings.ramp;
+  double inside = 0;
+  for (long k = 0; k < count[2]; ++k) {
+    for (long j = 0; j < count[1]; ++j) {
+      for (long i = 0; i < count[0]; ++i) {
+        const double c = C[index(i, j, k)];
+        if (c <= 0) continue;
+        if (!walls.empty()) {
+          const Vec3 centre = lo + Vec3((static_cast<double>(i) + 0.5) * edge[0], (static_cast<double>(j) + 0.5) * edge[1],
+                                        (static_cast<double>(k) + 0.5) * edge[2]);
+          bool fluidSide = true;
+          for (std::size_t w = 0; w < walls.size() && fluidSide; ++w) fluidSide = wallDistance(centre, w) >= 0;
+          if (!fluidSide) continue;
+        }
+        if (ramp > 0) inside += std::clamp((c - level) / (2 * ramp) + 0.5, 0.0, 1.0);
+        else inside += c >= level ? 1.0 : 0.0;
+      }
+    }
+  }
+  return inside * edge[0] * edge[1] * edge[2];
 }
 
 }  // namespace sccmix::sim

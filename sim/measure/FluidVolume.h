@@ -22,9 +22,24 @@ struct FluidVolumeSettings {
   /// (tests/sim/FluidVolumeTest.cpp).
   double smoothing_fraction = 1.0;
   double level = 0.5;           ///< iso-level of C (1 inside the continuum)
+  /// > 0: count a voxel by the ramp clamp((C - level) / (2 ramp) + 1/2, 0, 1) instead of the
+  /// step C >= level. The step flips whole voxels where a thin sheet's C hovers at the
+  /// level; the ramp changes continuously with the particle positions.
+  double ramp = 0.0;
+  /// Flat walls (a point on the wall, unit normal into the fluid): only voxels on the fluid
+  /// side count, so a first layer pressed closer than r0/2 to a wall is not counted beyond it.
+  struct Plane {
+    Vec3 point, normal;
+  };
+  std::vector<Plane> walls;
+  /// Also mirror the particles within one colour support of a wall behind it (and behind
+  /// both walls of a corner), so that C does not fall off at the wall: fluid is then counted
+  /// up to the wall wherever its first layer sits, i.e. a gap between the wall and the first
+  /// layer counts as fluid (in the dam break that reads 3 % more by T = 3, docs/sph.md).
+  bool mirror_at_walls = false;
 };
 
-/// Volume of { x : C(x) >= level }, C(x) = sum_b V W(|x - x_b|, h_c), over the
+/// Volume of { x : C(x) >= level } (or the ramp's integral), C(x) = sum_b V W(|x - x_b|, h_c), over the
 /// voxel centres of a grid of edge voxel_fraction * spacing_m, in m^3. Periodic axes of
 /// `domain` wrap (their length should be a multiple of the voxel edge; the edge is adjusted
 /// to divide it). Deterministic (serial splatting). A sheet thinner than about two spacings

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sim/ParticleGenerator.h"
+#include "sim/measure/Connectivity.h"
 
 namespace sccmix::sim {
 
@@ -67,6 +68,7 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
   plate->setContact({prm.plate_no_slip_fraction, prm.wall_friction_n_s_m, prm.wall_friction_layer_m});
   auto cone = std::make_unique<Wall_Cone>(r1, r2, H, r0, layers, prm.lift_speed_m_s, 0.0);
   cone->setContact({0.0, prm.wall_friction_n_s_m});
+  if (prm.cone_removal_height_m > 0) cone->setRemovalHeight(prm.cone_removal_height_m);
   Wall_Cone* conePtr = cone.get();
   walls.push_back(std::move(plate));
   walls.push_back(std::move(cone));
@@ -91,6 +93,13 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
     const double t = solver.time_s();
     if (t < 0) continue;
     if (sRef == 0) sRef = solver.meanInteriorKernelSum();
+    if (conePtr->removed() && !res.cone_removed_s) {
+      res.cone_removed_s = t;
+      const auto loose = notConnectedToGround(solver.particles().x, 1.5 * r0, r0);
+      res.cone_residue_particles = static_cast<int>(solver.removeParticles(loose));
+      res.cone_residue_pct = 100.0 * res.cone_residue_particles / static_cast<double>(res.particles);
+      if (coneClear < 0) coneClear = t;
+    }
     if (coneClear < 0) {
       double zmax = 0;
       for (const Vec3& x : solver.particles().x) zmax = std::max(zmax, x.z());

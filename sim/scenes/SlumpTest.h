@@ -37,6 +37,12 @@ struct SlumpParams {
   double cone_top_diameter_m = 0.100;
   double cone_height_m = 0.300;
   double lift_speed_m_s = 0.15;
+  /// The cone is taken away when its rim is this high: 0.3 m, 2 s at 0.15 m/s, in the middle
+  /// of EN 12350-8's 1-3 s of lifting. What is then not connected to the spread (on the cone
+  /// wall, hanging from the rim) leaves with it. Without this, material held by the cone's
+  /// wall friction rose with the cone and kept dripping from it, from ever higher, at up
+  /// to 5 m/s, setting the time step of the whole flow and keeping the stop criterion off.
+  double cone_removal_height_m = 0.3;
   double settle_s = 0.05;                 ///< rest in the closed cone before lifting (not timed)
   // run control (time 0 = start of lifting)
   double until_s = 0.0;                   ///< > 0: run to this time; 0: until stopped / max_time_s
@@ -90,6 +96,9 @@ struct SlumpResult {
   int particles = 0;
   double spacing_m = 0;
   long steps = 0;
+  std::optional<double> cone_removed_s;      ///< when the cone was taken away
+  int cone_residue_particles = 0;            ///< particles that left with the cone
+  double cone_residue_pct = 0;               ///< their share of the sample volume, %
   /// Compression of the particles with a full neighbourhood, S_0 / S - 1, at the last
   /// sample where at least 2 % of the particles (and 20) had one (a thin layer has none).
   double volume_error_pct = 0;

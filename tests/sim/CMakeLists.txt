@@ -8,6 +8,7 @@ set(SCCMIX_SIM_TESTS
   SpreadTest
   TaylorGreenTest
   FluidVolumeTest
+  ConnectivityTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -72,3 +72,49 @@ TEST(FluidVolume, IndependentOfTheArrangement) {
               100 * (sb / sa - 1));
   EXPECT_NEAR(b / a, 1.0, 0.005);
 }
+
+// Moving a block by fractions of a voxel should not change its volume. The step count
+// C >= 0.5 flips whole planes of voxels when a flat face sits at a voxel centre (2.5 % for
+// this small block); the ramp changes continuously (0.45 %).
+TEST(FluidVolume, RampIsInvariantUnderSubVoxelShifts) {
+  const Particles block = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(0.1, 0.08, 0.06), kSpacing);
+  // a particle far off fixes the voxel grid (it starts one support below the lowest particle)
+  const Vec3 anchor(-0.1, -0.1, -0.1);
+  FluidVolumeSettings step, ramp;
+  ramp.ramp = 0.25;
+  double stepLo = 1e9, stepHi = 0, rampLo = 1e9, rampHi = 0;
+  for (int k = 0; k <= 10; ++k) {
+    Particles P = block;
+    for (Vec3& x : P.x) x += Vec3(0.013, 0.021, 0.05) * (k * kSpacing);  // 0 to 0.5 r0 along z
+    P.x.push_back(anchor);
+    const double vs = fluidVolume_m3(P.x, P.volume_m3, kSpacing, Domain{}, step);
+    const double vr = fluidVolume_m3(P.x, P.volume_m3, kSpacing, Domain{}, ramp);
+    stepLo = std::min(stepLo, vs);
+    stepHi = std::max(stepHi, vs);
+    rampLo = std::min(rampLo, vr);
+    rampHi = std::max(rampHi, vr);
+  }
+  std::printf("sub-voxel shifts: step measure varies by %.2f %%, ramp by %.3f %%\n", 100 * (stepHi / stepLo - 1),
+              100 * (rampHi / rampLo - 1));
+  EXPECT_LT(rampHi / rampLo - 1, 0.25 * (stepHi / stepLo - 1));
+  EXPECT_LT(rampHi / rampLo - 1, 0.006);
+}
+
+// A block standing on a wall: clipped at the wall nothing below it counts, and mirrored
+// behind it the block's bottom face and edges are no longer rounded off (only the free ones
+// are: this small block has many, -2.2 %).
+TEST(FluidVolume, ClippedAndMirroredAtAWall) {
+  const Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.05), kSpacing);
+  const double exact = 0.1 * 0.1 * 0.05;
+  FluidVolumeSettings free, clipped, mirrored;
+  free.ramp = clipped.ramp = mirrored.ramp = 0.25;
+  clipped.walls = mirrored.walls = {{Vec3(0, 0, 0), Vec3(0, 0, 1)}};
+  mirrored.mirror_at_walls = true;
+  const double vFree = fluidVolume_m3(P.x, P.volume_m3, kSpacing, Domain{}, free);
+  const double vClip = fluidVolume_m3(P.x, P.volume_m3, kSpacing, Domain{}, clipped);
+  const double vMirror = fluidVolume_m3(P.x, P.volume_m3, kSpacing, Domain{}, mirrored);
+  std::printf("block on a wall: free %+.2f %%, clipped %+.2f %%, mirrored %+.2f %%\n", 100 * (vFree / exact - 1),
+              100 * (vClip / exact - 1), 100 * (vMirror / exact - 1));
+  EXPECT_LT(vClip, vFree);
+  EXPECT_LT(std::abs(vMirror / exact - 1), std::abs(vClip / exact - 1));
+}

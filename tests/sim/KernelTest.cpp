@@ -93,7 +93,7 @@ TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
     double A0 = 0;
     for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q) {
       const double df = c.dot(x[static_cast<std::size_t>(p[q].j)] - x[static_cast<std::size_t>(a)]);
-      A1 += V * df * Vec3(p[q].gx, p[q].gy, p[q].gz);
+      A1 += V * df * p[q].grad();
       A0 += V * df * p[q].W;
     }
     if (nl.count[static_cast<std::size_t>(a)] < 8) continue;
@@ -142,7 +142,7 @@ TEST(BonetLok, ThinSheetGradientStaysBounded) {
     double A0 = 0;
     for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q) {
       const double df = f[static_cast<std::size_t>(p[q].j)] - f[static_cast<std::size_t>(a)];
-      A1 += V * df * Vec3(p[q].gx, p[q].gy, p[q].gz);
+      A1 += V * df * p[q].grad();
       A0 += V * df * p[q].W;
     }
     const Vec3 g = Correction_BonetLok1999::gradient(all, a, A1, A0);

@@ -1,0 +1,41 @@
+#include "sim/measure/Connectivity.h"
+
+#include "sim/Kernel_CubicSpline.h"
+#include "sim/NeighbourGrid.h"
+
+namespace sccmix::sim {
+
+std::vector<std::uint8_t> notConnectedToGround(const std::vector<Vec3>& x, double link_m,
+                                               double ground_z_m) {
+  const int n = static_cast<int>(x.size());
+  std::vector<std::uint8_t> reached(x.size(), 0);
+  if (n == 0) return reached;
+  // the grid's neighbour lists hold the points within the kernel support 2h = link_m
+  const Kernel_CubicSpline kernel(0.5 * link_m);
+  NeighbourGrid grid;
+  grid.build(x, kernel.support(), Domain{});
+  NeighbourLists nl;
+  grid.findNeighbours(x, n, n, kernel, nl);
+  std::vector<int> front;
+  for (int a = 0; a < n; ++a) {
+    if (x[static_cast<std::size_t>(a)].z() < ground_z_m) {
+      reached[static_cast<std::size_t>(a)] = 1;
+      front.push_back(a);
+    }
+  }
+  while (!front.empty()) {
+    const int a = front.back();
+    front.pop_back();
+    const Pair* p = nl.begin(a);
+    for (int k = 0; k < nl.count[static_cast<std::size_t>(a)]; ++k) {
+      const std::size_t b = static_cast<std::size_t>(p[k].j);
+      if (reached[b]) continue;
+      reached[b] = 1;
+      front.push_back(p[k].j);
+    }
+  }
+  for (auto& r : reached) r = r ? 0 : 1;
+  return reached;
+}
+
+}  // namespace sccmix::sim

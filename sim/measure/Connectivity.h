@@ -1,0 +1,18 @@
+// Which particles hang together with the material on the plate.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/Types.h"
+
+namespace sccmix::sim {
+
+/// Marks (1) the particles that are not connected to the ground: connected means a chain
+/// of particles, each within link_m of the next, down to a particle below ground_z_m.
+/// Used when the cone is taken away: what is then not connected to the spread (material
+/// on the cone wall, strands and drops hanging from its rim) leaves with the cone.
+std::vector<std::uint8_t> notConnectedToGround(const std::vector<Vec3>& x, double link_m,
+                                               double ground_z_m);
+
+}  // namespace sccmix::sim
