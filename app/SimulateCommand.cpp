@@ -107,7 +107,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   p.cone_removal_height_m = 1e-3 * defaults.value("cone_removal_height_mm", 300.0);
   p.max_time_s = defaults.value("max_time_s", 30.0);
   p.stop_front_speed_m_s = 1e-3 * defaults.value("stop_front_speed_mm_s", 1.0);
-  p.stop_window_s = defaults.value("stop_window_s", 0.5);
+  p.stop_window_s = defaults.value("stop_window_s", 2.0);
   if (o.until_s) p.until_s = *o.until_s;
   const double coneVolume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
   std::string tauSource;

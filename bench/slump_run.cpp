@@ -2,7 +2,8 @@
 // usage: sccmix_bench_slump [particles=23581] [until_s=2.2] [tau_y=12] [friction=0.55]
 //                           [eta=9.69] [key=value ...]
 // keys: a1, threads-independent; gen=random|lattice, visc=implicit|explicit, etamax,
-//       ppetol, visctol, shift=lind2012|none, surf, settle, noslip, seed, inverted
+//       ppetol, visctol, shift=lind2012|none, surf, settle, noslip, seed, inverted, lift, rho,
+//       dens, hr, max, layer, dtmax, a3, removal (cone removal height, m)
 #include <omp.h>
 
 #include <cmath>
@@ -44,6 +45,9 @@ int main(int argc, char** argv) {
     else if (k == "hr") p.solver.h_over_spacing = std::atof(v.c_str());
     else if (k == "max") p.max_time_s = std::atof(v.c_str());
     else if (k == "layer") p.wall_friction_layer_m = std::atof(v.c_str());
+    else if (k == "dtmax") p.solver.dt_max_s = std::atof(v.c_str());
+    else if (k == "a3") p.solver.a3 = std::atof(v.c_str());
+    else if (k == "removal") p.cone_removal_height_m = std::atof(v.c_str());
     else if (k == "v") verbose = true;
     else if (k == "dbg") debug = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }

@@ -66,15 +66,33 @@ std::optional<double> firstCrossing(const std::vector<TimeValue>& s, double leve
   return std::nullopt;
 }
 
+std::optional<double> trailingSlope(const std::vector<TimeValue>& s, std::size_t end, double window_s) {
+  if (end >= s.size()) return std::nullopt;
+  const double tEnd = s[end].time_s;
+  std::size_t begin = end;
+  while (begin > 0 && s[begin - 1].time_s > tEnd - window_s) --begin;
+  if (begin == 0) return std::nullopt;  // the series does not reach back a whole window
+  --begin;                              // the sample at (or just before) the window's start
+  double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
+  for (std::size_t k = begin; k <= end; ++k) {
+    const double t = s[k].time_s - tEnd, v = s[k].value;
+    n += 1;
+    st += t;
+    sv += v;
+    stt += t * t;
+    stv += t * v;
+  }
+  const double den = n * stt - st * st;
+  if (n < 3 || !(den > 0)) return std::nullopt;
+  return (n * stv - st * sv) / den;
+}
+
 std::optional<double> stopTime(const std::vector<TimeValue>& s, double speed_m_s, double window_s,
                                double after_s) {
-  std::size_t j = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i].time_s < after_s + window_s) continue;
-    while (j < i && s[j + 1].time_s <= s[i].time_s - window_s) ++j;
-    if (s[i].time_s - s[j].time_s < window_s * 0.999) continue;
-    const double dr = 0.5 * (s[i].value - s[j].value);
-    if (dr < speed_m_s * (s[i].time_s - s[j].time_s)) return s[i].time_s;
+    const auto slope = trailingSlope(s, i, window_s);
+    if (slope && 0.5 * *slope < speed_m_s) return s[i].time_s;
   }
   return std::nullopt;
 }

@@ -136,10 +136,11 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
         }
       }
       if (coneClear >= 0 && !res.stopped) {
-        const auto ts = stopTime(spreadSeries, prm.stop_front_speed_m_s, prm.stop_window_s, coneClear);
-        if (ts) {
+        // the criterion of stopTime() at the newest sample
+        const auto slope = trailingSlope(spreadSeries, spreadSeries.size() - 1, prm.stop_window_s);
+        if (t >= coneClear + prm.stop_window_s && slope && 0.5 * *slope < prm.stop_front_speed_m_s) {
           res.stopped = true;
-          res.stop_time_s = *ts;
+          res.stop_time_s = t;
           res.final_spread_m = m.spread_m;
           if (prm.until_s <= 0 && prm.stop_when_stopped) break;
         }

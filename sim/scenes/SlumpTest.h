@@ -49,7 +49,7 @@ struct SlumpParams {
   double max_time_s = 30.0;
   double sample_interval_s = 0.01;
   double stop_front_speed_m_s = 1e-3;     ///< stop criterion: front speed below this ...
-  double stop_window_s = 0.5;             ///< ... averaged over this window
+  double stop_window_s = 2.0;             ///< ... by a least-squares fit over this window (FlowFront.h)
   bool stop_when_stopped = true;          ///< end the run once the flow has stopped (until_s == 0)
   SolverParams solver = defaultSolver();  ///< numerics; material and spacing are overwritten
 

@@ -9,6 +9,7 @@ set(SCCMIX_SIM_TESTS
   TaylorGreenTest
   FluidVolumeTest
   ConnectivityTest
+  EllipticalDropTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

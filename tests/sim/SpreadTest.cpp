@@ -67,3 +67,39 @@ TEST(Spread, YieldStressFromSpreadInvertsRousselCoussot) {
   EXPECT_NEAR(rousselCoussotYieldStress_pa(2454, 5.498e-3, 0.4025), 12.27, 0.05);
   EXPECT_NEAR(2 * rousselCoussotRadius_m(2454, 5.498e-3, 200), 0.46, 0.01);  // SPEC §8: about 460 mm
 }
+
+// The stop criterion (least-squares slope of the front radius over a window) against
+// synthetic fronts sampled every 0.01 s like the scene's.
+TEST(Spread, StopCriterionIgnoresFrontJumpsAndFindsTheStop) {
+  const double speed = 1e-3, window = 2.0;
+  // a front still moving at 3 mm/s (radius), with 1 mm of alternating noise and a 2 mm jump
+  // back at 6 s (the particle marking the front changes): never stopped
+  std::vector<TimeValue> moving;
+  for (int i = 0; i <= 1200; ++i) {
+    const double t = 0.01 * i;
+    double r = 0.3 + 3e-3 * t + ((i % 7) < 3 ? 1e-3 : -1e-3);
+    if (t > 6.0 && t < 6.6) r -= 2e-3;
+    moving.push_back({t, 2 * r});
+  }
+  EXPECT_FALSE(stopTime(moving, speed, window, 0.0).has_value());
+  // a front coming to rest: R = R_inf - A exp(-t / tau); its speed A/tau exp(-t/tau) falls
+  // below 1 mm/s at t* = tau ln(A / (tau 1 mm/s)); the fit over the last window lags by
+  // about half a window
+  const double A = 0.1, tau = 3.0;
+  std::vector<TimeValue> resting;
+  for (int i = 0; i <= 3000; ++i) {
+    const double t = 0.01 * i;
+    resting.push_back({t, 2 * (0.4 - A * std::exp(-t / tau)) + ((i % 5) < 2 ? 1e-3 : -1e-3)});
+  }
+  const double tStar = tau * std::log(A / (tau * speed));
+  const auto ts = stopTime(resting, speed, window, 0.0);
+  ASSERT_TRUE(ts.has_value());
+  std::printf("stop: t* %.2f s, found %.2f s\n", tStar, *ts);
+  EXPECT_GT(*ts, tStar);
+  EXPECT_LT(*ts, tStar + window);
+  // the slope of a straight line is exact
+  std::vector<TimeValue> line;
+  for (int i = 0; i <= 300; ++i) line.push_back({0.01 * i, 0.2 + 0.05 * 0.01 * i});
+  EXPECT_NEAR(*trailingSlope(line, line.size() - 1, 1.0), 0.05, 1e-9);
+  EXPECT_FALSE(trailingSlope(line, 50, 1.0).has_value());  // less than a window of history
+}
