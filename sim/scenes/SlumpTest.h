@@ -54,10 +54,15 @@ struct SlumpParams {
   SolverParams solver = defaultSolver();  ///< numerics; material and spacing are overwritten
 
   /// The scene's numerics: a1 = 0.3 (the flow is viscous, a Courant number of 0.3 per
-  /// spacing is stable; measured in docs/sph.md).
+  /// spacing is stable; measured in docs/sph.md); dt_max 10 ms, so that once the cone is
+  /// away and the flow slows down the body-force limit a3 sqrt(h/g) (7.1 ms at the default
+  /// resolution) sets the time step rather than the solver's 5 ms cap: 30 % fewer steps in
+  /// the slow spreading; at 11,688 particles a 10 ms step moved the spread at 8 s by 1.4 %
+  /// and t500 by 0.2 % against 5 ms (docs/sph.md).
   static SolverParams defaultSolver() {
     SolverParams s;
     s.a1 = 0.3;
+    s.dt_max_s = 0.01;
     return s;
   }
 };
