@@ -54,14 +54,16 @@ struct SlumpParams {
   SolverParams solver = defaultSolver();  ///< numerics; material and spacing are overwritten
 
   /// The scene's numerics: a1 = 0.3 (the flow is viscous, a Courant number of 0.3 per
-  /// spacing is stable; measured in docs/sph.md); dt_max 10 ms, so that once the cone is
-  /// away and the flow slows down the body-force limit a3 sqrt(h/g) (7.1 ms at the default
-  /// resolution) sets the time step rather than the solver's 5 ms cap: 30 % fewer steps in
-  /// the slow spreading; at 11,688 particles a 10 ms step moved the spread at 8 s by 1.4 %
-  /// and t500 by 0.2 % against 5 ms (docs/sph.md).
+  /// spacing is stable; measured in docs/sph.md). Once the cone is away the flow is slow
+  /// (under 0.06 m/s) and the caps set the time step: dt_max 10 ms and a3 = 0.35 (10 ms at
+  /// the default resolution) instead of the solver's 5 ms and 0.25, half the steps of the
+  /// slow spreading. At 11,688 particles a 10 ms step moved the spread at 5 s / 8 s by
+  /// +1.1 / +1.4 % and t500 by -0.2 % against 5 ms (docs/sph.md); the body-force limit is
+  /// Monaghan's for explicit schemes, here the viscous step is implicit.
   static SolverParams defaultSolver() {
     SolverParams s;
     s.a1 = 0.3;
+    s.a3 = 0.35;
     s.dt_max_s = 0.01;
     return s;
   }

@@ -80,15 +80,22 @@ TEST(DamBreak, FrontFollowsMartinMoyce) {
   EXPECT_LT(maxRel, 0.20);
 }
 
-// Known failure (issue 4 open): the geometric volume of the collapsing column (iso-surface
-// of the colour function, sim/measure/FluidVolume.h) reaches +1.7 % at T = 2.5 (-0.4 to
-// +0.8 % at the other samples; 4.5 % with surface threshold 0.8 and alpha 0.02) while the
-// fluid is still a bulk layer (docs/sph.md); run it with --gtest_also_run_disabled_tests.
+// Known failure (issue 4 open): the geometric volume of the collapsing column (colour-function
+// iso-surface, sim/measure/FluidVolume.h, counted with the ramp so that it does not alias on
+// the voxel grid, and clipped at the tank's walls) reaches +1.4 % at T = 2.5 (+1.15 % at a/24).
+// Without clipping it reads +0.95 %, with the particles mirrored at the walls +3.7 %: at this
+// resolution the wall treatment of the measure alone moves the answer by more than the 1 %
+// to be shown (docs/sph.md); run it with --gtest_also_run_disabled_tests.
 TEST(DamBreak, DISABLED_VolumeDriftUnderOnePercent) {
   Solver solver = makeDamBreak();
+  FluidVolumeSettings measure;
+  measure.ramp = 0.25;
+  measure.walls = {{Vec3(0, 0, 0), Vec3(0, 0, 1)},
+                   {Vec3(0, 0, 0), Vec3(1, 0, 0)},
+                   {Vec3(8 * kColumnWidth_m, 0, 0), Vec3(-1, 0, 0)}};
   auto volume = [&] {
     const Particles& Q = solver.particles();
-    return fluidVolume_m3(Q.x, Q.volume_m3, kSpacing_m, solver.params().domain);
+    return fluidVolume_m3(Q.x, Q.volume_m3, kSpacing_m, solver.params().domain, measure);
   };
   const double v0 = volume();
   double maxDrift = 0;
