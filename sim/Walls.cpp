@@ -181,7 +181,10 @@ void Wall_Cone::advance(double time_s) {
 }
 
 double Wall_Cone::signedDistance(const Vec3& x) const {
-  if (removed_) return kFar;
+  return removed_ ? kFar : innerDistance(x);
+}
+
+double Wall_Cone::innerDistance(const Vec3& x) const {
   const double zr = x.z() - zb_;
   if (zr < 0 || zr > H_ + 0.5 * s_) return kFar;
   const double r = std::hypot(x.x(), x.y());

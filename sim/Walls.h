@@ -127,6 +127,8 @@ class Wall_Cone : public Wall {
   void appendDummies(const std::vector<Vec3>& fluidX, double support_m, int wallIndex,
                      WallDummies& out) const override;
   double bottomZ() const { return zb_; }
+  /// signedDistance() of the cone where it is (or was, once taken away).
+  double innerDistance(const Vec3& x) const;
   /// Rim height above the plate at which the cone is taken away (default: never).
   void setRemovalHeight(double rim_height_m) { removalHeight_ = rim_height_m; }
   bool removed() const { return removed_; }

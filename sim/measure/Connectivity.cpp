@@ -5,8 +5,9 @@
 
 namespace sccmix::sim {
 
-std::vector<std::uint8_t> notConnectedToGround(const std::vector<Vec3>& x, double link_m,
-                                               double ground_z_m) {
+std::vector<std::uint8_t> reachableFrom(const std::vector<Vec3>& x, double link_m,
+                                        const std::vector<std::uint8_t>& seeds,
+                                        const std::vector<std::uint8_t>& allowed) {
   const int n = static_cast<int>(x.size());
   std::vector<std::uint8_t> reached(x.size(), 0);
   if (n == 0) return reached;
@@ -18,7 +19,7 @@ std::vector<std::uint8_t> notConnectedToGround(const std::vector<Vec3>& x, doubl
   grid.findNeighbours(x, n, n, kernel, nl);
   std::vector<int> front;
   for (int a = 0; a < n; ++a) {
-    if (x[static_cast<std::size_t>(a)].z() < ground_z_m) {
+    if (seeds[static_cast<std::size_t>(a)] && allowed[static_cast<std::size_t>(a)]) {
       reached[static_cast<std::size_t>(a)] = 1;
       front.push_back(a);
     }
@@ -29,13 +30,21 @@ std::vector<std::uint8_t> notConnectedToGround(const std::vector<Vec3>& x, doubl
     const Pair* p = nl.begin(a);
     for (int k = 0; k < nl.count[static_cast<std::size_t>(a)]; ++k) {
       const std::size_t b = static_cast<std::size_t>(p[k].j);
-      if (reached[b]) continue;
+      if (reached[b] || !allowed[b]) continue;
       reached[b] = 1;
       front.push_back(p[k].j);
     }
   }
-  for (auto& r : reached) r = r ? 0 : 1;
   return reached;
+}
+
+std::vector<std::uint8_t> notConnectedToGround(const std::vector<Vec3>& x, double link_m,
+                                               double ground_z_m) {
+  std::vector<std::uint8_t> ground(x.size(), 0), all(x.size(), 1);
+  for (std::size_t i = 0; i < x.size(); ++i) ground[i] = x[i].z() < ground_z_m ? 1 : 0;
+  std::vector<std::uint8_t> loose = reachableFrom(x, link_m, ground, all);
+  for (auto& r : loose) r = r ? 0 : 1;
+  return loose;
 }
 
 }  // namespace sccmix::sim

@@ -15,4 +15,10 @@ namespace sccmix::sim {
 std::vector<std::uint8_t> notConnectedToGround(const std::vector<Vec3>& x, double link_m,
                                                double ground_z_m);
 
+/// Marks (1) the particles reached from the seeds through chains of allowed particles, each
+/// within link_m of the next (seeds must be allowed).
+std::vector<std::uint8_t> reachableFrom(const std::vector<Vec3>& x, double link_m,
+                                        const std::vector<std::uint8_t>& seeds,
+                                        const std::vector<std::uint8_t>& allowed);
+
 }  // namespace sccmix::sim

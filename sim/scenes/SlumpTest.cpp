@@ -95,8 +95,15 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
     if (sRef == 0) sRef = solver.meanInteriorKernelSum();
     if (conePtr->removed() && !res.cone_removed_s) {
       res.cone_removed_s = t;
-      const auto loose = notConnectedToGround(solver.particles().x, 1.5 * r0, r0);
-      res.cone_residue_particles = static_cast<int>(solver.removeParticles(loose));
+      // what hangs on the cone leaves with it: particles not connected to the spread that
+      // touch the cone's wall, and what hangs from them; drops in free fall stay (at twice
+      // the default resolution they were 9 % of the sample at 2 s)
+      const auto& x = solver.particles().x;
+      const auto loose = notConnectedToGround(x, 1.5 * r0, r0);
+      std::vector<std::uint8_t> onWall(x.size(), 0);
+      for (std::size_t i = 0; i < x.size(); ++i) onWall[i] = loose[i] && conePtr->innerDistance(x[i]) < 1.5 * r0;
+      const auto onCone = reachableFrom(x, 1.5 * r0, onWall, loose);
+      res.cone_residue_particles = static_cast<int>(solver.removeParticles(onCone));
       res.cone_residue_pct = 100.0 * res.cone_residue_particles / static_cast<double>(res.particles);
       if (coneClear < 0) coneClear = t;
     }

@@ -38,8 +38,8 @@ struct SlumpParams {
   double cone_height_m = 0.300;
   double lift_speed_m_s = 0.15;
   /// The cone is taken away when its rim is this high: 0.3 m, 2 s at 0.15 m/s, in the middle
-  /// of EN 12350-8's 1-3 s of lifting. What is then not connected to the spread (on the cone
-  /// wall, hanging from the rim) leaves with it. Without this, material held by the cone's
+  /// of EN 12350-8's 1-3 s of lifting. What then hangs on it (not connected to the spread,
+  /// touching the cone wall or hanging from what does) leaves with it; drops in free fall stay. Without this, material held by the cone's
   /// wall friction rose with the cone and kept dripping from it, from ever higher, at up
   /// to 5 m/s, setting the time step of the whole flow and keeping the stop criterion off.
   double cone_removal_height_m = 0.3;
