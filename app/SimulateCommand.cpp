@@ -173,8 +173,8 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   if (tty && !quiet) std::fprintf(stderr, "\n");
   if (r.cone_residue_pct > 1.0) {
     std::ostringstream w;
-    w << r.cone_residue_pct << " % of the sample left with the cone (not connected to the spread when it was "
-      << "taken away at " << (r.cone_removed_s ? *r.cone_removed_s : 0.0) << " s); the spread after that lacks it";
+    w << r.cone_residue_pct << " % of the sample left with the cone (still hanging on it when it was taken away at "
+      << (r.cone_removed_s ? *r.cone_removed_s : 0.0) << " s); the spread after that lacks it";
     printWarning(w.str());
   }
   if (!o.vtk_dir.empty()) {

@@ -254,7 +254,7 @@ void Solver::step() {
 
   // --- pressure Poisson equation [5.29]
   // warm start: the last step's increment (the pressure itself without the increments);
-  // from zero the PPE took about twice the iterations
+  // a small gain (23,581 particles, first 0.5 s: 51.1 iterations per step instead of 53.3)
   dP_ = params_.incremental_projection ? P_.dp : P_.p;
   dP_.resize(static_cast<std::size_t>(n), 0.0);
   pressure_.solve(d_, vStar_, dP_);

@@ -10,8 +10,8 @@ namespace sccmix::sim {
 
 /// Marks (1) the particles that are not connected to the ground: connected means a chain
 /// of particles, each within link_m of the next, down to a particle below ground_z_m.
-/// Used when the cone is taken away: what is then not connected to the spread (material
-/// on the cone wall, strands and drops hanging from its rim) leaves with the cone.
+/// Used when the cone is taken away: of what is then not connected to the spread, the part
+/// reachable (reachableFrom) from particles touching the cone wall leaves with the cone.
 std::vector<std::uint8_t> notConnectedToGround(const std::vector<Vec3>& x, double link_m,
                                                double ground_z_m);
 

@@ -87,13 +87,17 @@ std::optional<double> trailingSlope(const std::vector<TimeValue>& s, std::size_t
   return (n * stv - st * sv) / den;
 }
 
+bool stoppedAt(const std::vector<TimeValue>& s, std::size_t end, double speed_m_s, double window_s,
+               double after_s) {
+  if (end >= s.size() || s[end].time_s < after_s + window_s) return false;
+  const auto slope = trailingSlope(s, end, window_s);
+  return slope && 0.5 * *slope < speed_m_s;
+}
+
 std::optional<double> stopTime(const std::vector<TimeValue>& s, double speed_m_s, double window_s,
                                double after_s) {
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i].time_s < after_s + window_s) continue;
-    const auto slope = trailingSlope(s, i, window_s);
-    if (slope && 0.5 * *slope < speed_m_s) return s[i].time_s;
-  }
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (stoppedAt(s, i, speed_m_s, window_s, after_s)) return s[i].time_s;
   return std::nullopt;
 }
 

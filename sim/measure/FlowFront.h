@@ -47,9 +47,13 @@ std::optional<double> firstCrossing(const std::vector<TimeValue>& series, double
 /// t_end = s[end].time_s; nullopt if the series does not reach back a whole window.
 std::optional<double> trailingSlope(const std::vector<TimeValue>& s, std::size_t end, double window_s);
 
-/// Stop criterion: the front radius (half the spread) moves slower than speed_m_s, by the
-/// least-squares slope over the last window_s. Returns the first time t (>= after_s +
-/// window_s) at which it holds. A fit, not the two end points: the rank-based front jumps by
+/// Stop criterion at sample `end`: its time is at least after_s + window_s and the front
+/// radius (half the spread) moves slower than speed_m_s, by the least-squares slope over the
+/// last window_s.
+bool stoppedAt(const std::vector<TimeValue>& spread, std::size_t end, double speed_m_s, double window_s,
+               double after_s);
+
+/// The first time at which stoppedAt() holds. A fit, not the two end points: the rank-based front jumps by
 /// a millimetre or two when the particle that marks it changes, and with end points over
 /// 0.5 s such a jump stopped Mix 4 at 12.7 s while its front still moved at 3 mm/s.
 std::optional<double> stopTime(const std::vector<TimeValue>& spread, double speed_m_s,

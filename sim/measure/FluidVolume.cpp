@@ -22,14 +22,15 @@ double fluidVolume_m3(const std::vector<Vec3>& fluid, double particleVolume_m3, 
     flo = flo.cwiseMin(p);
     fhi = fhi.cwiseMax(p);
   }
-  for (const Vec3& p : fluid) {
-    if (!settings.mirror_at_walls) break;
-    for (std::size_t w = 0; w < walls.size(); ++w) {
-      if (wallDistance(p, w) >= support) continue;
-      const Vec3 m = mirror(p, w);
-      x.push_back(m);
-      for (std::size_t u = w + 1; u < walls.size(); ++u)
-        if (wallDistance(p, u) < support) x.push_back(mirror(m, u));
+  if (settings.mirror_at_walls) {
+    for (const Vec3& p : fluid) {
+      for (std::size_t w = 0; w < walls.size(); ++w) {
+        if (wallDistance(p, w) >= support) continue;
+        const Vec3 m = mirror(p, w);
+        x.push_back(m);
+        for (std::size_t u = w + 1; u < walls.size(); ++u)
+          if (wallDistance(p, u) < support) x.push_back(mirror(m, u));
+      }
     }
   }
   Vec3 lo = flo, hi = fhi;

@@ -143,9 +143,7 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
         }
       }
       if (coneClear >= 0 && !res.stopped) {
-        // the criterion of stopTime() at the newest sample
-        const auto slope = trailingSlope(spreadSeries, spreadSeries.size() - 1, prm.stop_window_s);
-        if (t >= coneClear + prm.stop_window_s && slope && 0.5 * *slope < prm.stop_front_speed_m_s) {
+        if (stoppedAt(spreadSeries, spreadSeries.size() - 1, prm.stop_front_speed_m_s, prm.stop_window_s, coneClear)) {
           res.stopped = true;
           res.stop_time_s = t;
           res.final_spread_m = m.spread_m;

@@ -39,9 +39,10 @@ struct SlumpParams {
   double lift_speed_m_s = 0.15;
   /// The cone is taken away when its rim is this high: 0.3 m, 2 s at 0.15 m/s, in the middle
   /// of EN 12350-8's 1-3 s of lifting. What then hangs on it (not connected to the spread,
-  /// touching the cone wall or hanging from what does) leaves with it; drops in free fall stay. Without this, material held by the cone's
-  /// wall friction rose with the cone and kept dripping from it, from ever higher, at up
-  /// to 5 m/s, setting the time step of the whole flow and keeping the stop criterion off.
+  /// touching the cone wall or hanging from what does) leaves with it; drops in free fall
+  /// stay. Without this, material held by the cone's wall friction rose with the cone and
+  /// kept dripping from it, from ever higher, at up to 5 m/s, setting the time step of the
+  /// whole flow and keeping the stop criterion off.
   double cone_removal_height_m = 0.3;
   double settle_s = 0.05;                 ///< rest in the closed cone before lifting (not timed)
   // run control (time 0 = start of lifting)
