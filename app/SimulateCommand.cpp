@@ -108,6 +108,8 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   p.max_time_s = defaults.value("max_time_s", 30.0);
   p.stop_front_speed_m_s = 1e-3 * defaults.value("stop_front_speed_mm_s", 1.0);
   p.stop_window_s = defaults.value("stop_window_s", 2.0);
+  p.late_front_speed_m_s = 1e-3 * defaults.value("late_front_speed_mm_s", 10.0);
+  p.late_dt_max_s = defaults.value("late_time_step_max_s", 0.02);
   if (o.until_s) p.until_s = *o.until_s;
   const double coneVolume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
   std::string tauSource;
@@ -208,6 +210,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     j["steps"] = r.steps;
     j["cone_removed_s"] = r.cone_removed_s ? nlohmann::json(*r.cone_removed_s) : nlohmann::json(nullptr);
     j["cone_residue_pct"] = r.cone_residue_pct;
+    j["late_step_from_s"] = r.late_step_from_s ? nlohmann::json(*r.late_step_from_s) : nlohmann::json(nullptr);
     j["volume_error_pct"] = r.volume_error_pct;
     j["volume_error_time_s"] = r.volume_error_time_s;
     j["max_volume_error_pct"] = r.max_volume_error_pct;
@@ -235,6 +238,8 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     j["wall_friction_n_s_m"] = p.wall_friction_n_s_m;
     j["wall_friction_layer_mm"] = 1e3 * p.wall_friction_layer_m;
     j["cone_removal_height_mm"] = 1e3 * p.cone_removal_height_m;
+    j["late_front_speed_mm_s"] = 1e3 * p.late_front_speed_m_s;
+    j["late_time_step_max_s"] = p.late_dt_max_s;
     j["inverted"] = p.inverted;
     j["seed"] = p.seed;
     j["generation"] = p.generation;
@@ -246,7 +251,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     rec.recipe_json = recipeToJson(loaded.recipe).dump();
     nlohmann::ordered_json params;
     for (const char* key : {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
-                            "wall_friction_n_s_m", "wall_friction_layer_mm", "cone_removal_height_mm", "inverted", "seed", "generation", "particles", "spacing_mm"})
+                            "wall_friction_n_s_m", "wall_friction_layer_mm", "cone_removal_height_mm", "late_front_speed_mm_s", "late_time_step_max_s", "inverted", "seed", "generation", "particles", "spacing_mm"})
       params[key] = j[key];
     rec.parameters_json = params.dump();
     rec.results_json = j.dump();

@@ -2,7 +2,7 @@
 // usage: sccmix_bench_slump [particles=23581] [until_s=2.2] [tau_y=12] [friction=0.55]
 //                           [eta=9.69] [key=value ...]
 // keys: a1, threads-independent; gen=random|lattice, visc=implicit|explicit, etamax,
-//       ppetol, visctol, shift=lind2012|none, surf, settle, noslip, seed, inverted, lift, rho,
+//       ppetol, visctol, shift=lind2012|none, shiftA (shifting coefficient), surf, settle, noslip, seed, inverted, lift, rho,
 //       dens, hr, max, layer, dtmax, a3, removal (cone removal height, m)
 #include <omp.h>
 
@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     else if (k == "ppetol") p.solver.pressure.tolerance = std::atof(v.c_str());
     else if (k == "visctol") p.solver.viscous.tolerance = std::atof(v.c_str());
     else if (k == "shift") p.solver.shifting = v;
+    else if (k == "shiftA") p.solver.shifting_coefficient = std::atof(v.c_str());
     else if (k == "surf") p.solver.surface_threshold = std::atof(v.c_str());
     else if (k == "settle") p.settle_s = std::atof(v.c_str());
     else if (k == "noslip") p.plate_no_slip_fraction = std::atof(v.c_str());

@@ -66,6 +66,13 @@ double Solver::maxSpeed_m_s() const {
   return std::sqrt(vmax);
 }
 
+void Solver::setTimeStepCaps(double a3, double dtMax_s) {
+  if (!(a3 >= 0) || !(dtMax_s > 0)) throw std::invalid_argument("time-step caps must be positive");
+  params_.a3 = a3;
+  params_.dt_max_s = dtMax_s;
+  dt_ = computeDt();
+}
+
 std::size_t Solver::removeParticles(const std::vector<std::uint8_t>& remove) {
   const std::size_t before = P_.size();
   P_.erase(remove);
@@ -159,6 +166,18 @@ void Solver::step() {
   d_.wallDistance.resize(static_cast<std::size_t>(n) * walls_.size());
   const double contactDist = params_.contact_fraction * r0;
   std::vector<double>& eta = P_.eta;
+  std::size_t nsurf = 0;
+  for (int a = 0; a < n; ++a) {
+    P_.surface[static_cast<std::size_t>(a)] = d_.surface[static_cast<std::size_t>(a)];
+    if (d_.surface[static_cast<std::size_t>(a)]) {
+      ++nsurf;
+      P_.p[static_cast<std::size_t>(a)] = 0.0;  // P = 0 on the free surface
+    }
+  }
+  d_.nearSurface.assign(static_cast<std::size_t>(n), 0);
+  d_.accel.resize(static_cast<std::size_t>(n));
+  // One pass over the fluid neighbours for wall contact, rheology, the near-surface flag and
+  // the incremental projection's old pressure gradient (each pass streams the whole list).
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
@@ -174,37 +193,45 @@ void Solver::step() {
         ++q;
       }
     }
-    // velocity gradient (fluid neighbours, corrected) -> shear rate -> eta_eff [5.12-5.15]
+    // velocity gradient (fluid neighbours, corrected) -> shear rate -> eta_eff [5.12-5.15];
+    // near the free surface: on it, or with a free-surface fluid neighbour;
+    // incremental projection: the predictor carries -grad P_n / rho (fluid neighbours,
+    // corrected), the PPE solves for the increment dP = P_(n+1) - P_n
     const Pair* p = d_.nl.begin(a);
     Mat3 B = Mat3::Zero();
     Vec3 c0 = Vec3::Zero();
+    Vec3 A1 = Vec3::Zero();
+    double A0 = 0;
+    std::uint8_t near = d_.surface[ia];
+    const double pa = P_.p[ia];
     for (int k = 0; k < d_.nl.countFluid[ia]; ++k) {
-      const Vec3 dv = P_.v[static_cast<std::size_t>(p[k].j)] - P_.v[ia];
-      B += V * dv * p[k].grad().transpose();
+      const std::size_t jb = static_cast<std::size_t>(p[k].j);
+      const Vec3 g = p[k].grad();
+      const Vec3 dv = P_.v[jb] - P_.v[ia];
+      B += V * dv * g.transpose();
       c0 += V * static_cast<double>(p[k].W) * dv;
+      const double dp = P_.p[jb] - pa;
+      A1 += V * dp * g;
+      A0 += V * dp * static_cast<double>(p[k].W);
+      near |= d_.surface[jb];
     }
     const Mat3 G = Correction_BonetLok1999::gradient(d_.corrFluid, a, B, c0);
     const Mat3 D = 0.5 * (G + G.transpose());
     const double gdot = std::sqrt(2.0 * D.squaredNorm());
     eta[ia] = rheology_.effectiveViscosity(gdot);
-  }
-  std::size_t nsurf = 0;
-  for (int a = 0; a < n; ++a) {
-    P_.surface[static_cast<std::size_t>(a)] = d_.surface[static_cast<std::size_t>(a)];
-    if (d_.surface[static_cast<std::size_t>(a)]) {
-      ++nsurf;
-      P_.p[static_cast<std::size_t>(a)] = 0.0;  // P = 0 on the free surface
-    }
-  }
-  // near the free surface: on it, or with a free-surface fluid neighbour
-  d_.nearSurface.assign(static_cast<std::size_t>(n), 0);
-#pragma omp parallel for schedule(static)
-  for (int a = 0; a < n; ++a) {
-    const std::size_t ia = static_cast<std::size_t>(a);
-    std::uint8_t near = d_.surface[ia];
-    const Pair* p = d_.nl.begin(a);
-    for (int k = 0; k < d_.nl.countFluid[ia] && !near; ++k) near = d_.surface[static_cast<std::size_t>(p[k].j)];
     d_.nearSurface[ia] = near;
+    if (params_.incremental_projection) {
+      Vec3 acc = -Correction_BonetLok1999::gradient(d_.corrFluid, a, A1, A0) / rho;
+      // same safeguard as the corrector: at most max_pressure_shift r0 per step
+      const double aMax = params_.max_pressure_shift * r0 / (dt * dt);
+      const double an = acc.norm();
+      if (an > aMax) acc *= aMax / an;
+      // isolated particles (incomplete, uncorrected neighbourhoods) take no old pressure
+      if (d_.surface[ia] && d_.nl.countFluid[ia] < 8) acc = Vec3::Zero();
+      d_.accel[ia] = acc;
+    } else {
+      d_.accel[ia] = Vec3::Zero();
+    }
   }
   // compression check: mean kernel sum of the particles whose support holds neither free
   // surface nor wall (a full fluid neighbourhood, so a change of S is a change of spacing)
@@ -219,34 +246,6 @@ void Solver::step() {
   meanInteriorS_ = sCount ? sSum / static_cast<double>(sCount) : 0.0;
   interiorCount_ = sCount;
   const auto t2 = Clock::now();
-
-  // --- incremental projection: the predictor carries -grad P_n / rho (fluid neighbours,
-  // corrected), the PPE solves for the increment dP = P_(n+1) - P_n.
-  d_.accel.resize(static_cast<std::size_t>(n));
-#pragma omp parallel for schedule(static)
-  for (int a = 0; a < n; ++a) {
-    const std::size_t ia = static_cast<std::size_t>(a);
-    Vec3 A1 = Vec3::Zero();
-    double A0 = 0;
-    if (params_.incremental_projection) {
-      const Pair* p = d_.nl.begin(a);
-      for (int k = 0; k < d_.nl.countFluid[ia]; ++k) {
-        const double dp = P_.p[static_cast<std::size_t>(p[k].j)] - P_.p[ia];
-        A1 += V * dp * p[k].grad();
-        A0 += V * dp * static_cast<double>(p[k].W);
-      }
-      Vec3 acc = -Correction_BonetLok1999::gradient(d_.corrFluid, a, A1, A0) / rho;
-      // same safeguard as the corrector: at most max_pressure_shift r0 per step
-      const double aMax = params_.max_pressure_shift * r0 / (dt * dt);
-      const double an = acc.norm();
-      if (an > aMax) acc *= aMax / an;
-      // isolated particles (incomplete, uncorrected neighbourhoods) take no old pressure
-      if (d_.surface[ia] && d_.nl.countFluid[ia] < 8) acc = Vec3::Zero();
-      d_.accel[ia] = acc;
-    } else {
-      d_.accel[ia] = Vec3::Zero();
-    }
-  }
 
   // --- predictor [5.23] (implicit viscosity)
   viscosity_->predict(d_, eta, P_.v, vStar_);

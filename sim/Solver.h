@@ -43,7 +43,10 @@ struct SolverParams {
   double a1_isolated = 1.0;            ///< an isolated droplet moves at most this * r0 per step
   std::string viscosity = "implicit";  ///< see Methods.h
   std::string shifting = "lind2012";   ///< "lind2012" or "none"
-  double shifting_coefficient = 2.0;
+  /// A of D = A h |v| dt. 1.0: with 2.0 the dam break's geometric volume grew by 1.37 % by
+  /// T = 2.5 (1.5: 0.94 %, 1.0: 0.69 %; 0.5 breaks up), the shifting pushing the layer under
+  /// the free surface outwards; Mix 4's t500 moved from 2.163 to 2.152 s (docs/sph.md).
+  double shifting_coefficient = 1.0;
   double shifting_max_fraction = 0.1;  ///< |dr| <= fraction * r0 per step
   /// S_a < threshold * S_ref -> free surface. 0.9: with 0.8 the dam break's volume grew by
   /// 4.5 % by T = 3, with 0.9 and alpha 0.1 by 1.7 % (docs/sph.md).
@@ -99,6 +102,9 @@ class Solver {
   Wall& wall(std::size_t i) { return *walls_[i]; }
   std::size_t wallCount() const { return walls_.size(); }
   double maxSpeed_m_s() const;
+  /// Changes the body-force coefficient a3 and the cap dt_max of [5.31] from the next step
+  /// on (a scene's schedule, e.g. the slow spreading after a slump's cone is gone).
+  void setTimeStepCaps(double a3, double dtMax_s);
   /// Takes the particles with remove[i] != 0 out of the flow (e.g. the material that
   /// leaves with the lifted cone); returns how many. The next step rebuilds every list.
   std::size_t removeParticles(const std::vector<std::uint8_t>& remove);

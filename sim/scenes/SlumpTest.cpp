@@ -142,6 +142,14 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
           break;
         }
       }
+      if (prm.late_front_speed_m_s > 0 && res.cone_removed_s && !res.late_step_from_s &&
+          t >= *res.cone_removed_s + prm.late_window_s) {
+        const auto slope = trailingSlope(spreadSeries, spreadSeries.size() - 1, prm.late_window_s);
+        if (slope && 0.5 * *slope < prm.late_front_speed_m_s) {
+          solver.setTimeStepCaps(prm.late_a3, prm.late_dt_max_s);
+          res.late_step_from_s = t;
+        }
+      }
       if (coneClear >= 0 && !res.stopped) {
         if (stoppedAt(spreadSeries, spreadSeries.size() - 1, prm.stop_front_speed_m_s, prm.stop_window_s, coneClear)) {
           res.stopped = true;

@@ -52,6 +52,16 @@ struct SlumpParams {
   double stop_front_speed_m_s = 1e-3;     ///< stop criterion: front speed below this ...
   double stop_window_s = 2.0;             ///< ... by a least-squares fit over this window (FlowFront.h)
   bool stop_when_stopped = true;          ///< end the run once the flow has stopped (until_s == 0)
+  /// Slow spreading: once the cone is away and the front radius moves slower than
+  /// late_front_speed_m_s (least-squares slope over late_window_s), the time step may grow
+  /// to late_dt_max_s (body-force coefficient late_a3). At 11,688 particles, 20 ms instead
+  /// of 10 ms from the start moved t500 by -13 % (the spread's growth from 2 s to 3 s by
+  /// +11 %), but the growth from 3 s to 12 s, when the front moves at under 10 mm/s, by
+  /// -0.2 % (88.7 against 88.9 mm; docs/sph.md). 0 disables the schedule.
+  double late_front_speed_m_s = 0.01;
+  double late_window_s = 0.5;
+  double late_dt_max_s = 0.02;
+  double late_a3 = 0.7;
   SolverParams solver = defaultSolver();  ///< numerics; material and spacing are overwritten
 
   /// The scene's numerics: a1 = 0.3 (the flow is viscous, a Courant number of 0.3 per
@@ -105,6 +115,7 @@ struct SlumpResult {
   double spacing_m = 0;
   long steps = 0;
   std::optional<double> cone_removed_s;      ///< when the cone was taken away
+  std::optional<double> late_step_from_s;    ///< when the slow-spreading time step began
   int cone_residue_particles = 0;            ///< particles that left with the cone
   double cone_residue_pct = 0;               ///< their share of the sample volume, %
   /// Compression of the particles with a full neighbourhood, S_0 / S - 1, at the last

@@ -80,13 +80,11 @@ TEST(DamBreak, FrontFollowsMartinMoyce) {
   EXPECT_LT(maxRel, 0.20);
 }
 
-// Known failure (issue 4 open): the geometric volume of the collapsing column (colour-function
-// iso-surface, sim/measure/FluidVolume.h, counted with the ramp so that it does not alias on
-// the voxel grid, and clipped at the tank's walls) reaches +1.4 % at T = 2.5 (+1.15 % at a/24).
-// Without clipping it reads +0.95 %, with the particles mirrored at the walls +3.7 %: at this
-// resolution the wall treatment of the measure alone moves the answer by more than the 1 %
-// to be shown (docs/sph.md); run it with --gtest_also_run_disabled_tests.
-TEST(DamBreak, DISABLED_VolumeDriftUnderOnePercent) {
+// Geometric volume of the collapsing column (colour-function iso-surface,
+// sim/measure/FluidVolume.h, counted with the ramp so that it does not alias on the voxel
+// grid, and clipped at the tank's walls). With the shifting coefficient 2.0 it grew by 1.37 %
+// by T = 2.5, with 1.0 (the default) by 0.69 % at most (docs/sph.md).
+TEST(DamBreak, VolumeDriftUnderOnePercent) {
   Solver solver = makeDamBreak();
   FluidVolumeSettings measure;
   measure.ramp = 0.25;
@@ -108,5 +106,6 @@ TEST(DamBreak, DISABLED_VolumeDriftUnderOnePercent) {
     maxDrift = std::max(maxDrift, std::abs(drift));
     std::printf("dam break: T %.2f  volume %+.2f %%\n", T, 100 * drift);
   }
+  std::printf("dam break: largest volume drift %.2f %%\n", 100 * maxDrift);
   EXPECT_LT(maxDrift, 0.01);
 }
