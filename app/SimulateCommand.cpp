@@ -16,11 +16,13 @@
 #include <vector>
 
 #include "AppContext.h"
+#include "DataFiles.h"
 #include "Database.h"
 #include "ExitCodes.h"
 #include "JsonFile.h"
 #include "RecipeFile.h"
 #include "Warnings.h"
+#include "core/Classes_EN206.h"
 #include "core/Recipe.h"
 #include "core/Viscosity.h"
 #include "sim/RousselCoussot2005.h"
@@ -47,11 +49,35 @@ std::string jsonOrNull(const std::optional<double>& v, double scale = 1.0) {
 }
 }  // namespace
 
+/// The options `simulate slump` and `simulate jring` share.
+void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>& opt);
+
 void setupSimulateCommand(CLI::App& parent) {
   auto* sim = parent.add_subcommand("simulate", "3D incompressible SPH simulation of the flow tests");
   sim->require_subcommand(1);
   auto opt = std::make_shared<SimulateSlumpOptions>();
   auto* cmd = sim->add_subcommand("slump", "Slump-flow test (EN 12350-8): t500, spread, stop");
+  addSlumpOptions(cmd, opt);
+  cmd->callback([opt] { runSimulateSlump(*opt); });
+
+  auto jopt = std::make_shared<SimulateSlumpOptions>();
+  jopt->scene = "jring";
+  auto* jr = sim->add_subcommand("jring", "J-ring test (EN 12350-12): SF_J, t500J, blocking step P_J");
+  addSlumpOptions(jr, jopt);
+  jr->add_option("--bar-diameter-mm", jopt->bar_diameter_mm, "Bar diameter in mm (EN 12350-12: 18; the thesis: 16)")
+      ->check(CLI::Range(4.0, 40.0))
+      ->capture_default_str();
+  jr->add_option("--bars", jopt->bars, "Number of bars (EN: 16 narrow ring, 12 wide)")
+      ->check(CLI::Range(4, 32))
+      ->capture_default_str();
+  jr->add_option("--slump-spread-mm", jopt->slump_spread_mm,
+                 "Slump-flow spread SF of the same recipe for the SF - SF_J rating (default: the project "
+                 "database's last slump run of the recipe)")
+      ->check(CLI::Range(200.0, 1500.0));
+  jr->callback([jopt] { runSimulateSlump(*jopt); });
+}
+
+void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>& opt) {
   cmd->add_option("RECIPE", opt->recipe, "Reference mix id (mix1 ... mix8) or recipe file")->required();
   auto* np = cmd->add_option("--particles", opt->particles, "Number of particles (default 23581)")
                  ->check(CLI::Range(200, 5000000));
@@ -80,7 +106,6 @@ void setupSimulateCommand(CLI::App& parent) {
   cmd->add_option("--csv", opt->csv, "Write the spread history to this CSV file");
   auto* vtk = cmd->add_option("--vtk", opt->vtk_dir, "Write VTK snapshots (.vtp + .pvd) to this directory");
   cmd->add_option("--every", opt->every, "Steps between VTK snapshots")->check(CLI::PositiveNumber)->needs(vtk)->capture_default_str();
-  cmd->callback([opt] { runSimulateSlump(*opt); });
 }
 
 void runSimulateSlump(const SimulateSlumpOptions& o) {
@@ -111,6 +136,15 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   p.late_front_speed_m_s = 1e-3 * defaults.value("late_front_speed_mm_s", 10.0);
   p.late_dt_max_s = defaults.value("late_time_step_max_s", 0.02);
   if (o.until_s) p.until_s = *o.until_s;
+  const bool jring = o.scene == "jring";
+  const nlohmann::json jringDefaults = defaults.value("jring", nlohmann::json::object());
+  if (jring) {
+    p.ring_bars = o.bars;
+    p.ring_bar_diameter_m = 1e-3 * o.bar_diameter_mm;
+    p.ring_diameter_m = 1e-3 * jringDefaults.value("ring_diameter_mm", 300.0);
+    p.ring_bar_height_m = 1e-3 * jringDefaults.value("bar_height_mm", 100.0);
+    p.ring_outside_offset_m = 1e-3 * jringDefaults.value("outside_offset_mm", 10.0);
+  }
   const double coneVolume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
   std::string tauSource;
   if (o.tau_y_pa) {
@@ -157,7 +191,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     snapshot = [&](const sccmix::sim::Solver& s, long step) {
       if (step % o.every != 0) return;
       char name[64];
-      std::snprintf(name, sizeof name, "slump_%06ld.vtp", step);
+      std::snprintf(name, sizeof name, "%s_%06ld.vtp", o.scene.c_str(), step);
       std::ofstream f(std::filesystem::path(o.vtk_dir) / name);
       if (!f) throw FileError("cannot write " + (std::filesystem::path(o.vtk_dir) / name).string());
       sccmix::sim::writeVtp(f, s.particles());
@@ -180,7 +214,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     printWarning(w.str());
   }
   if (!o.vtk_dir.empty()) {
-    std::ofstream f(std::filesystem::path(o.vtk_dir) / "slump.pvd");
+    std::ofstream f(std::filesystem::path(o.vtk_dir) / (o.scene + ".pvd"));
     sccmix::sim::writePvd(f, frames);
   }
   if (!o.csv.empty()) {
@@ -215,6 +249,42 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     j["volume_error_time_s"] = r.volume_error_time_s;
     j["max_volume_error_pct"] = r.max_volume_error_pct;
     j["interrupted"] = r.interrupted;
+    if (jring && r.jring) {
+      // EN 12350-12: SF_J is spread_mm, t500J the time to 500 mm; P_J [2.3]
+      const auto& m = *r.jring;
+      j["t500j_s"] = j["t500_s"];
+      j["blocking_step_mm"] = 1e3 * m.blocking_step_m;
+      j["centre_height_mm"] = 1e3 * m.centre_height_m;
+      j["outside_heights_mm"] = {1e3 * m.outside_height_m[0], 1e3 * m.outside_height_m[1], 1e3 * m.outside_height_m[2],
+                                 1e3 * m.outside_height_m[3]};
+      const auto pj = core::classify(loadClassRules(ctx), "PJ", 1e3 * m.blocking_step_m, o.bars);
+      j["pj_class"] = pj ? nlohmann::json(*pj) : nlohmann::json(nullptr);
+      // SF - SF_J: the slump spread given, or the database's last slump run of this recipe
+      std::optional<double> sf = o.slump_spread_mm;
+      std::string sfSource = sf ? "option" : "";
+      if (!sf) {
+        for (const auto& run : openProjectDatabase(ctx)->listSimulationRuns()) {
+          if (run.scene != "slump") continue;
+          const auto res = nlohmann::json::parse(run.results_json, nullptr, false);
+          if (res.is_discarded() || res.value("recipe", std::string()) != loaded.recipe.id) continue;
+          const auto& key = res.contains("final_spread_mm") && res["final_spread_mm"].is_number() ? "final_spread_mm" : "spread_mm";
+          if (!res.contains(key) || !res[key].is_number()) continue;
+          sf = res[key].get<double>();
+          sfSource = "run:" + std::to_string(run.id);
+        }
+      }
+      const nlohmann::json limits = jringDefaults.value("rating_limits_mm", nlohmann::json::array({25.0, 50.0}));
+      j["slump_spread_mm"] = sf ? nlohmann::json(*sf) : nlohmann::json(nullptr);
+      j["slump_spread_source"] = sf ? nlohmann::json(sfSource) : nlohmann::json(nullptr);
+      j["sf_minus_sfj_mm"] = sf ? nlohmann::json(*sf - 1e3 * r.spread_m) : nlohmann::json(nullptr);
+      j["blocking_rating"] = sf ? nlohmann::json(core::jringBlockingRating(*sf - 1e3 * r.spread_m, limits.at(0).get<double>(),
+                                                                         limits.at(1).get<double>()))
+                                : nlohmann::json(nullptr);
+      j["bars"] = o.bars;
+      j["bar_diameter_mm"] = o.bar_diameter_mm;
+      j["ring_diameter_mm"] = 1e3 * p.ring_diameter_m;
+      j["bar_height_mm"] = 1e3 * p.ring_bar_height_m;
+    }
     {
       // where the wall time went (SolverStats), for speed reports
       const auto& st = r.stats;
@@ -247,7 +317,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   // Every run, finished or interrupted, goes into the project database.
   {
     SimulationRunRecord rec;
-    rec.scene = "slump";
+    rec.scene = o.scene;
     rec.recipe_json = recipeToJson(loaded.recipe).dump();
     nlohmann::ordered_json params;
     for (const char* key : {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
@@ -261,7 +331,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "Slump flow of " << loaded.recipe.name << " (" << r.particles << " particles, "
+    std::cout << (jring ? "J-ring flow of " : "Slump flow of ") << loaded.recipe.name << " (" << r.particles << " particles, "
               << r.steps << " steps, " << r.wall_time_s << " s wall time)\n";
     std::cout << "  density " << p.density_kg_m3 << " kg/m3, plastic viscosity " << p.plastic_viscosity_pa_s
               << " Pa s, yield stress " << p.yield_stress_pa << " Pa (" << tauSource << "), friction "
@@ -269,6 +339,14 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     std::cout << "  t500 " << jsonOrNull(r.t500_s) << " s, spread " << 1e3 * r.spread_m << " mm at "
               << r.simulated_time_s << " s, final spread " << jsonOrNull(r.final_spread_m, 1e3) << " mm"
               << (r.stopped ? ", stopped at " + jsonOrNull(r.stop_time_s) + " s" : ", not stopped") << "\n";
+    if (jring && j.contains("blocking_step_mm")) {
+      std::cout << "  J-ring (" << o.bars << " bars of " << o.bar_diameter_mm << " mm): SF_J " << 1e3 * r.spread_m
+                << " mm, blocking step P_J " << j["blocking_step_mm"].get<double>() << " mm, class "
+                << (j["pj_class"].is_null() ? std::string("none") : j["pj_class"].get<std::string>()) << ", rating "
+                << (j["blocking_rating"].is_null() ? std::string("n/a (no slump-flow spread; --slump-spread-mm)")
+                                                   : j["blocking_rating"].get<std::string>())
+                << "\n";
+    }
     std::cout << "  volume error " << r.volume_error_pct << " % (at " << r.volume_error_time_s << " s; max "
               << r.max_volume_error_pct << " %)\n";
   }

@@ -23,9 +23,15 @@ struct SimulateSlumpOptions {
   std::string csv;
   std::string vtk_dir;
   int every = 50;
+  // J-ring (`simulate jring`)
+  std::string scene = "slump";         ///< "slump" or "jring"
+  double bar_diameter_mm = 18.0;       ///< EN 12350-12: 18 mm; the thesis: 16 mm
+  int bars = 16;
+  std::optional<double> slump_spread_mm;  ///< SF of the same recipe, for the SF - SF_J rating
 };
 
-/// `sccmix simulate slump RECIPE`: the 3D ISPH slump-flow test (sim::runSlumpTest).
+/// `sccmix simulate slump RECIPE` and `sccmix simulate jring RECIPE`: the 3D ISPH slump-flow
+/// test, without or with the J-ring around the cone (sim::runSlumpTest).
 void setupSimulateCommand(CLI::App& parent);
 void runSimulateSlump(const SimulateSlumpOptions& options);
 

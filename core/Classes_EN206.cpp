@@ -93,4 +93,10 @@ FreshClasses classifyFresh(const ClassRules& rules, const FreshProperties& p) {
   return c;
 }
 
+std::string jringBlockingRating(double sf_minus_sfj_mm, double minimal_mm, double noticeable_mm) {
+  if (sf_minus_sfj_mm < minimal_mm) return "no visible blocking";
+  if (sf_minus_sfj_mm <= noticeable_mm) return "minimal to noticeable blocking";
+  return "noticeable to extreme blocking";
+}
+
 }  // namespace core

@@ -6,6 +6,8 @@ add_library(sccmix_sim
   PressureSolver_ShaoLo2003.cpp
   Shifting_Lind2012.cpp
   Walls.cpp
+  Wall_Cylinders.cpp
+  Wall_Gate.cpp
   Solver.cpp
   Methods.cpp
   ParticleGenerator.cpp
@@ -13,6 +15,7 @@ add_library(sccmix_sim
   measure/FluidVolume.cpp
   measure/Connectivity.cpp
   scenes/SlumpTest.cpp
+  scenes/LBoxTest.cpp
   io/VtkWriter.cpp
 )
 add_library(sccmix::sim ALIAS sccmix_sim)

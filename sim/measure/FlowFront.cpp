@@ -55,6 +55,20 @@ std::vector<HeightProfilePoint> heightProfile(const Particles& P, double bin_m, 
   return out;
 }
 
+double surfaceHeightAt(const Particles& P, double x, double y, double radius_m, double edge_m) {
+  double top[3] = {-1e300, -1e300, -1e300};
+  int count = 0;
+  for (const Vec3& p : P.x) {
+    if ((p.x() - x) * (p.x() - x) + (p.y() - y) * (p.y() - y) > radius_m * radius_m) continue;
+    ++count;
+    double z = p.z();
+    for (double& t : top)
+      if (z > t) std::swap(z, t);
+  }
+  if (count == 0) return 0.0;
+  return top[std::min(count, 3) - 1] + edge_m;
+}
+
 std::optional<double> firstCrossing(const std::vector<TimeValue>& s, double level) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i].value >= level) {

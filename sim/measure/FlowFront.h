@@ -35,6 +35,10 @@ struct HeightProfilePoint {
 /// plus edge_m (0 where the bin is empty).
 std::vector<HeightProfilePoint> heightProfile(const Particles& P, double bin_m, double edge_m);
 
+/// Surface height at (x, y): the 3rd highest particle within a horizontal distance radius_m
+/// of the point (the highest if fewer) plus edge_m; 0 where no particle is that close.
+double surfaceHeightAt(const Particles& P, double x, double y, double radius_m, double edge_m);
+
 struct TimeValue {
   double time_s;
   double value;

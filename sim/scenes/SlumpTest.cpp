@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sim/ParticleGenerator.h"
+#include "sim/Wall_Cylinders.h"
 #include "sim/measure/Connectivity.h"
 
 namespace sccmix::sim {
@@ -72,6 +73,21 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
   Wall_Cone* conePtr = cone.get();
   walls.push_back(std::move(plate));
   walls.push_back(std::move(cone));
+  if (prm.ring_bars > 0) {
+    if (prm.ring_bar_diameter_m <= 0 || prm.ring_bar_height_m <= 0 || prm.ring_diameter_m <= prm.ring_bar_diameter_m)
+      throw std::invalid_argument("J-ring: bar diameter, height and ring diameter must be positive, ring wider than a bar");
+    std::vector<Cylinder> bars;
+    for (int k = 0; k < prm.ring_bars; ++k) {
+      const double phi = 2 * M_PI * (k + 0.5) / prm.ring_bars;
+      Cylinder c{Vec3(0.5 * prm.ring_diameter_m * std::cos(phi), 0.5 * prm.ring_diameter_m * std::sin(phi), 0.0),
+                 Vec3::UnitZ(), prm.ring_bar_height_m, 0.5 * prm.ring_bar_diameter_m};
+      c.capped_base = false;  // stands on the plate
+      bars.push_back(c);
+    }
+    auto ring = std::make_unique<Wall_Cylinders>(std::move(bars), r0, layers);
+    ring->setContact({0.0, prm.wall_friction_n_s_m});
+    walls.push_back(std::move(ring));
+  }
   Solver solver(sp, std::move(P), std::move(walls), -prm.settle_s);
 
   SlumpResult res;
@@ -168,6 +184,20 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
   res.steps = solver.stats().steps;
   res.max_speed_m_s = solver.maxSpeed_m_s();
   res.height_profile = heightProfile(solver.particles(), 2.0 * r0, 0.5 * r0);
+  if (prm.ring_bars > 0) {
+    // surface heights over discs of 2 r0 radius (the 3rd highest particle + r0/2)
+    JRingMeasure jr;
+    const double R = 0.5 * prm.ring_diameter_m + 0.5 * prm.ring_bar_diameter_m + prm.ring_outside_offset_m;
+    jr.centre_height_m = surfaceHeightAt(solver.particles(), 0.0, 0.0, 2.0 * r0, 0.5 * r0);
+    const double px[4] = {R, -R, 0, 0}, py[4] = {0, 0, R, -R};
+    double mean = 0;
+    for (int q = 0; q < 4; ++q) {
+      jr.outside_height_m[q] = surfaceHeightAt(solver.particles(), px[q], py[q], 2.0 * r0, 0.5 * r0);
+      mean += 0.25 * jr.outside_height_m[q];
+    }
+    jr.blocking_step_m = jr.centre_height_m - mean;
+    res.jring = jr;
+  }
   res.stats = solver.stats();
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;

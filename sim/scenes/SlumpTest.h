@@ -62,6 +62,16 @@ struct SlumpParams {
   double late_window_s = 0.5;
   double late_dt_max_s = 0.02;
   double late_a3 = 0.7;
+  /// J-ring (EN 12350-12): ring_bars > 0 stands that many smooth bars on a circle of
+  /// ring_diameter_m (bar centres) around the cone, ring_bar_height_m high; 0 = plain slump
+  /// flow. The heights for the blocking step [2.3] are taken at the centre and just outside
+  /// the ring, at the bar circle's radius + the bar radius + ring_outside_offset_m on +x, -x,
+  /// +y, -y (the bars stand at angles (k + 1/2) 360/bars, so no bar is on those axes).
+  int ring_bars = 0;
+  double ring_diameter_m = 0.300;
+  double ring_bar_diameter_m = 0.018;     ///< EN 12350-12: 18 mm; the thesis: 16 mm
+  double ring_bar_height_m = 0.100;
+  double ring_outside_offset_m = 0.010;
   SolverParams solver = defaultSolver();  ///< numerics; material and spacing are overwritten
 
   /// The scene's numerics: a1 = 0.3 (the flow is viscous, a Courant number of 0.3 per
@@ -102,6 +112,15 @@ using SlumpProgressCallback = std::function<bool(const SlumpProgress&)>;
 /// Called after every step (the caller decides which steps to write out).
 using SnapshotCallback = std::function<void(const Solver&, long step)>;
 
+/// J-ring heights at the end of the run (EN 12350-12, SPEC [2.3]): the concrete's surface
+/// at the centre and at the four points just outside the ring; dh = bar top - surface.
+struct JRingMeasure {
+  double centre_height_m = 0;
+  double outside_height_m[4] = {0, 0, 0, 0};  ///< +x, -x, +y, -y
+  /// P_J = mean(dh_x1, dh_x2, dh_y1, dh_y2) - dh_0 = h_0 - mean(h_outside)  [2.3]
+  double blocking_step_m = 0;
+};
+
 /// Results of one run: the hook for storing runs (database) and for the CLI's JSON.
 struct SlumpResult {
   std::optional<double> t500_s;
@@ -116,6 +135,7 @@ struct SlumpResult {
   long steps = 0;
   std::optional<double> cone_removed_s;      ///< when the cone was taken away
   std::optional<double> late_step_from_s;    ///< when the slow-spreading time step began
+  std::optional<JRingMeasure> jring;         ///< J-ring runs (ring_bars > 0)
   int cone_residue_particles = 0;            ///< particles that left with the cone
   double cone_residue_pct = 0;               ///< their share of the sample volume, %
   /// Compression of the particles with a full neighbourhood, S_0 / S - 1, at the last

@@ -111,3 +111,10 @@ TEST(ClassesEN206, DataFileMatchesTheBuiltInRules) {
 }
 
 }  // namespace
+
+TEST(Classes, JRingBlockingRatingFollowsAstmC1621) {
+  EXPECT_EQ(core::jringBlockingRating(10), "no visible blocking");
+  EXPECT_EQ(core::jringBlockingRating(25), "minimal to noticeable blocking");
+  EXPECT_EQ(core::jringBlockingRating(50), "minimal to noticeable blocking");
+  EXPECT_EQ(core::jringBlockingRating(51), "noticeable to extreme blocking");
+}

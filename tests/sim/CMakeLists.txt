@@ -10,6 +10,7 @@ set(SCCMIX_SIM_TESTS
   FluidVolumeTest
   ConnectivityTest
   EllipticalDropTest
+  JRingTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -1,0 +1,78 @@
+// The L-box test (EN 12350-10) as an ISPH scene: the vertical leg filled, the gate lifted,
+// the concrete flows through 2 or 3 bars into the horizontal trough; measurements of the
+// front along the trough, t200, t400, level-off, H1, H2 and PL = H2/H1.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/Solver.h"
+#include "sim/scenes/SlumpTest.h"
+
+namespace sccmix::sim {
+
+/// Geometry in m (x along the trough from the back of the vertical leg, y across, z up).
+struct LBoxParams {
+  // material
+  double density_kg_m3 = 2454.0;
+  double plastic_viscosity_pa_s = 9.69;
+  double yield_stress_pa = 12.0;
+  double wall_friction_n_s_m = 0.55;   ///< slip with friction on every wall (one-spacing contact)
+  double wall_friction_layer_m = 0.0;  ///< > 0: friction layer on the box (floor and sides)
+  // apparatus (EN 12350-10; standards.md)
+  double leg_depth_m = 0.100;          ///< front to back
+  double width_m = 0.200;
+  double leg_height_m = 0.700;         ///< walls; only the fill height matters (12.9 L stands 645 mm)
+  double trough_length_m = 0.700;      ///< from the gate (its upstream face) to the end wall
+  double opening_height_m = 0.150;     ///< the trough's height and the gate's opening
+  int bars = 3;                        ///< 2 (gaps 59 mm) or 3 (gaps 41 mm)
+  double bar_diameter_m = 0.012;
+  double bar_offset_m = 0.020;         ///< bar axes this far downstream of the gate slab
+  double gate_speed_m_s = 0.0;         ///< <= 0: lifted at once
+  double fill_volume_m3 = 12.9e-3;     ///< the thesis's fill (59,568 particles of 217 mm^3)
+  // resolution
+  int particles = 59568;
+  double spacing_m = 0.0;              ///< > 0: instead of particles
+  std::string generation = "lattice";
+  std::uint64_t seed = 1;
+  // run control (time 0 = the gate starts to open)
+  double settle_s = 0.05;              ///< rest behind the closed gate (not timed)
+  double until_s = 0.0;                ///< > 0: run to this time; 0: to the level-off or max_time_s
+  double max_time_s = 15.0;
+  double sample_interval_s = 0.01;
+  /// Level-off: H1, H2 and the front all change slower than level_speed_m_s (least-squares
+  /// slope over level_window_s), once the front is 400 mm from the gate or stopped.
+  double level_speed_m_s = 1e-3;
+  double level_window_s = 1.0;
+  SolverParams solver = SlumpParams::defaultSolver();
+};
+
+struct LBoxSample {
+  double time_s;
+  double front_m;   ///< front distance from the gate (its upstream face)
+  double h1_m, h2_m;
+  double max_speed_m_s;
+};
+
+struct LBoxResult {
+  std::optional<double> t200_s, t400_s, level_off_s;
+  double front_m = 0;         ///< at the end
+  double h1_m = 0, h2_m = 0;  ///< at the end
+  double passing_ratio = 0;   ///< H2 / H1 at the end (0 if H1 = 0)
+  double behind_bars_pct = 0; ///< share of the sample upstream of the bars at the end
+  double simulated_time_s = 0, wall_time_s = 0;
+  int particles = 0;
+  double spacing_m = 0;
+  long steps = 0;
+  bool interrupted = false;
+  std::vector<LBoxSample> history;
+  SolverStats stats;
+  LBoxParams params;
+};
+
+/// Runs the L-box; progress as for the slump (spread_m carries the front distance).
+LBoxResult runLBoxTest(const LBoxParams& params, const SlumpProgressCallback& progress = {},
+                       const SnapshotCallback& snapshot = {});
+
+}  // namespace sccmix::sim
