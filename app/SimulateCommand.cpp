@@ -27,6 +27,7 @@
 #include "core/Viscosity.h"
 #include "sim/RousselCoussot2005.h"
 #include "sim/io/VtkWriter.h"
+#include "sim/scenes/LBoxTest.h"
 #include "sim/scenes/SlumpTest.h"
 
 namespace app {
@@ -47,6 +48,105 @@ std::string jsonOrNull(const std::optional<double>& v, double scale = 1.0) {
   s << *v * scale;
   return s.str();
 }
+
+/// The yield stress from --tau-y, --spread-mm (Roussel-Coussot, SPEC §8, for the slump cone's
+/// 5.5 L), the recipe (--recipe-tau-y) or data/sim/defaults.json, and where it came from.
+double resolveYieldStress(const SimulateSlumpOptions& o, const LoadedRecipe& loaded, double density_kg_m3,
+                          const nlohmann::json& defaults, std::string& source) {
+  const double coneVolume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
+  if (o.tau_y_pa) {
+    source = "option";
+    return *o.tau_y_pa;
+  }
+  if (o.spread_mm) {
+    source = "roussel-coussot";
+    return sccmix::sim::rousselCoussotYieldStress_pa(density_kg_m3, coneVolume, 0.5e-3 * *o.spread_mm);
+  }
+  if (o.recipe_tau_y && loaded.recipe.yield_stress_pa) {
+    source = "recipe";
+    return *loaded.recipe.yield_stress_pa;
+  }
+  source = "default";
+  return defaults.value("yield_stress_pa", 12.0);
+}
+
+/// Progress on stderr: a bar on a terminal, plain lines otherwise; Ctrl-C (gInterrupted)
+/// makes it return false, which ends the run cleanly. `what` names the measured length.
+sccmix::sim::SlumpProgressCallback makeProgress(bool quiet, const char* what) {
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  auto lastLine = std::make_shared<double>(-1.0);
+  return [=](const sccmix::sim::SlumpProgress& g) {
+    if (!quiet) {
+      const double frac = g.end_time_s > 0 ? std::min(1.0, g.time_s / g.end_time_s) : 0.0;
+      const double sps = g.wall_time_s > 0 ? static_cast<double>(g.steps) / g.wall_time_s : 0.0;
+      const double eta = frac > 0 ? g.wall_time_s * (1 - frac) / frac : 0.0;
+      if (tty) {
+        const int w = 30, fill = static_cast<int>(frac * w);
+        std::fprintf(stderr, "\r[%.*s%*s] t %6.3f s  %s %5.0f mm  %5.1f steps/s  ETA %4.0f s ", fill,
+                     "##############################", w - fill, "", g.time_s, what, 1e3 * g.spread_m, sps, eta);
+      } else if (g.time_s - *lastLine >= 0.1) {
+        *lastLine = g.time_s;
+        std::fprintf(stderr, "t %.3f s, steps %ld, %s %.0f mm, %.1f steps/s, ETA %.0f s\n", g.time_s, g.steps, what,
+                     1e3 * g.spread_m, sps, eta);
+      }
+    }
+    return !gInterrupted.load();
+  };
+}
+
+/// VTK snapshots every o.every steps into o.vtk_dir (none without --vtk); frames collects
+/// (time, file) for the .pvd written at the end.
+sccmix::sim::SnapshotCallback makeVtkSnapshots(const SimulateSlumpOptions& o,
+                                               std::vector<std::pair<double, std::string>>& frames) {
+  if (o.vtk_dir.empty()) return {};
+  std::filesystem::create_directories(o.vtk_dir);
+  return [&o, &frames](const sccmix::sim::Solver& s, long step) {
+    if (step % o.every != 0) return;
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%06ld.vtp", o.scene.c_str(), step);
+    std::ofstream f(std::filesystem::path(o.vtk_dir) / name);
+    if (!f) throw FileError("cannot write " + (std::filesystem::path(o.vtk_dir) / name).string());
+    sccmix::sim::writeVtp(f, s.particles());
+    frames.emplace_back(s.time_s(), name);
+  };
+}
+
+void writePvdIfAny(const SimulateSlumpOptions& o, const std::vector<std::pair<double, std::string>>& frames) {
+  if (o.vtk_dir.empty()) return;
+  std::ofstream f(std::filesystem::path(o.vtk_dir) / (o.scene + ".pvd"));
+  sccmix::sim::writePvd(f, frames);
+}
+
+/// Stores the run (finished or interrupted) in the project database; returns "run:ID".
+std::string storeRun(const AppContext& ctx, const std::string& scene, const LoadedRecipe& loaded,
+                     const nlohmann::ordered_json& j, std::initializer_list<const char*> parameterKeys, double wall_s) {
+  SimulationRunRecord rec;
+  rec.scene = scene;
+  rec.recipe_json = recipeToJson(loaded.recipe).dump();
+  nlohmann::ordered_json params;
+  for (const char* key : parameterKeys)
+    if (j.contains(key)) params[key] = j[key];
+  rec.parameters_json = params.dump();
+  rec.results_json = j.dump();
+  rec.wall_time_s = wall_s;
+  return "run:" + std::to_string(openProjectDatabase(ctx)->storeSimulationRun(rec));
+}
+
+/// Solver cost split (SolverStats) for speed reports.
+nlohmann::ordered_json timingJson(const sccmix::sim::SolverStats& st, int particles) {
+  const double steps = std::max<double>(1.0, static_cast<double>(st.steps));
+  nlohmann::ordered_json t;
+  t["neighbour_search_s"] = st.neighbour_s;
+  t["corrections_rheology_s"] = st.correction_s;
+  t["viscosity_s"] = st.viscosity_s;
+  t["pressure_s"] = st.pressure_s;
+  t["rest_s"] = st.rest_s;
+  t["total_s"] = st.total_s;
+  t["pressure_iterations_per_step"] = static_cast<double>(st.pressure_iterations) / steps;
+  t["viscosity_iterations_per_step"] = static_cast<double>(st.viscosity_iterations) / steps;
+  t["particle_steps_per_s"] = st.total_s > 0 ? particles * steps / st.total_s : 0.0;
+  return t;
+}
 }  // namespace
 
 /// The options `simulate slump` and `simulate jring` share.
@@ -58,12 +158,14 @@ void setupSimulateCommand(CLI::App& parent) {
   auto opt = std::make_shared<SimulateSlumpOptions>();
   auto* cmd = sim->add_subcommand("slump", "Slump-flow test (EN 12350-8): t500, spread, stop");
   addSlumpOptions(cmd, opt);
+  cmd->add_flag("--inverted", opt->inverted, "Inverted cone (100 mm opening on the plate)");
   cmd->callback([opt] { runSimulateSlump(*opt); });
 
   auto jopt = std::make_shared<SimulateSlumpOptions>();
   jopt->scene = "jring";
   auto* jr = sim->add_subcommand("jring", "J-ring test (EN 12350-12): SF_J, t500J, blocking step P_J");
   addSlumpOptions(jr, jopt);
+  jr->add_flag("--inverted", jopt->inverted, "Inverted cone (100 mm opening on the plate)");
   jr->add_option("--bar-diameter-mm", jopt->bar_diameter_mm, "Bar diameter in mm (EN 12350-12: 18; the thesis: 16)")
       ->check(CLI::Range(4.0, 40.0))
       ->capture_default_str();
@@ -75,6 +177,18 @@ void setupSimulateCommand(CLI::App& parent) {
                  "database's last slump run of the recipe)")
       ->check(CLI::Range(200.0, 1500.0));
   jr->callback([jopt] { runSimulateSlump(*jopt); });
+
+  auto lopt = std::make_shared<SimulateSlumpOptions>();
+  lopt->scene = "lbox";
+  lopt->bars = 3;
+  auto* lb = sim->add_subcommand("lbox", "L-box test (EN 12350-10): t200, t400, level-off, H2/H1");
+  addSlumpOptions(lb, lopt);
+  lb->add_option("--bars", lopt->bars, "Bars across the opening: 2 (gaps 59 mm) or 3 (gaps 41 mm)")
+      ->check(CLI::IsMember({2, 3}))
+      ->capture_default_str();
+  lb->add_option("--gate-speed", lopt->gate_speed_m_s, "Gate lifting speed in m/s (0: at once; default from data/sim/defaults.json)")
+      ->check(CLI::NonNegativeNumber);
+  lb->callback([lopt] { runSimulateLBox(*lopt); });
 }
 
 void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>& opt) {
@@ -97,7 +211,6 @@ void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>&
   cmd->add_option("--friction-layer-mm", opt->friction_layer_mm,
                   "Thickness of the wall-friction layer on the plate in mm (default 21, calibrated on Mix 4)")
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--inverted", opt->inverted, "Inverted cone (100 mm opening on the plate)");
   cmd->add_option("--seed", opt->seed, "Seed of the random particle generation")->capture_default_str();
   cmd->add_option("--generation", opt->generation, "Particle generation: lattice or random (as in the thesis)")
       ->check(CLI::IsMember({"lattice", "random"}))
@@ -145,59 +258,16 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     p.ring_bar_height_m = 1e-3 * jringDefaults.value("bar_height_mm", 100.0);
     p.ring_outside_offset_m = 1e-3 * jringDefaults.value("outside_offset_mm", 10.0);
   }
-  const double coneVolume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
   std::string tauSource;
-  if (o.tau_y_pa) {
-    p.yield_stress_pa = *o.tau_y_pa;
-    tauSource = "option";
-  } else if (o.spread_mm) {
-    p.yield_stress_pa = sccmix::sim::rousselCoussotYieldStress_pa(p.density_kg_m3, coneVolume, 0.5e-3 * *o.spread_mm);
-    tauSource = "roussel-coussot";
-  } else if (o.recipe_tau_y && loaded.recipe.yield_stress_pa) {
-    p.yield_stress_pa = *loaded.recipe.yield_stress_pa;
-    tauSource = "recipe";
-  } else {
-    p.yield_stress_pa = defaults.value("yield_stress_pa", 12.0);
-    tauSource = "default";
-  }
+  p.yield_stress_pa = resolveYieldStress(o, loaded, p.density_kg_m3, defaults, tauSource);
 
-  // progress on stderr: a bar on a terminal, plain lines otherwise; Ctrl-C stops cleanly
   gInterrupted = false;
   auto previous = std::signal(SIGINT, onSigint);
   const bool tty = isatty(STDERR_FILENO) != 0;
   const bool quiet = ctx.options().quiet;
-  double lastLine = -1;
-  auto progress = [&](const sccmix::sim::SlumpProgress& g) {
-    if (!quiet) {
-      const double frac = g.end_time_s > 0 ? std::min(1.0, g.time_s / g.end_time_s) : 0.0;
-      const double sps = g.wall_time_s > 0 ? static_cast<double>(g.steps) / g.wall_time_s : 0.0;
-      const double eta = frac > 0 ? g.wall_time_s * (1 - frac) / frac : 0.0;
-      if (tty) {
-        const int w = 30, fill = static_cast<int>(frac * w);
-        std::fprintf(stderr, "\r[%.*s%*s] t %6.3f s  spread %5.0f mm  %5.1f steps/s  ETA %4.0f s ", fill,
-                     "##############################", w - fill, "", g.time_s, 1e3 * g.spread_m, sps, eta);
-      } else if (g.time_s - lastLine >= 0.1) {
-        lastLine = g.time_s;
-        std::fprintf(stderr, "t %.3f s, steps %ld, spread %.0f mm, %.1f steps/s, ETA %.0f s\n", g.time_s, g.steps,
-                     1e3 * g.spread_m, sps, eta);
-      }
-    }
-    return !gInterrupted.load();
-  };
+  const auto progress = makeProgress(quiet, "spread");
   std::vector<std::pair<double, std::string>> frames;
-  sccmix::sim::SnapshotCallback snapshot;
-  if (!o.vtk_dir.empty()) {
-    std::filesystem::create_directories(o.vtk_dir);
-    snapshot = [&](const sccmix::sim::Solver& s, long step) {
-      if (step % o.every != 0) return;
-      char name[64];
-      std::snprintf(name, sizeof name, "%s_%06ld.vtp", o.scene.c_str(), step);
-      std::ofstream f(std::filesystem::path(o.vtk_dir) / name);
-      if (!f) throw FileError("cannot write " + (std::filesystem::path(o.vtk_dir) / name).string());
-      sccmix::sim::writeVtp(f, s.particles());
-      frames.emplace_back(s.time_s(), name);
-    };
-  }
+  const auto snapshot = makeVtkSnapshots(o, frames);
   sccmix::sim::SlumpResult r;
   try {
     r = sccmix::sim::runSlumpTest(p, progress, snapshot);
@@ -213,10 +283,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
       << (r.cone_removed_s ? *r.cone_removed_s : 0.0) << " s); the spread after that lacks it";
     printWarning(w.str());
   }
-  if (!o.vtk_dir.empty()) {
-    std::ofstream f(std::filesystem::path(o.vtk_dir) / (o.scene + ".pvd"));
-    sccmix::sim::writePvd(f, frames);
-  }
+  writePvdIfAny(o, frames);
   if (!o.csv.empty()) {
     // volume_error_pct is empty where it is not measured (too few particles with a full support)
     std::ostringstream f;
@@ -285,22 +352,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
       j["ring_diameter_mm"] = 1e3 * p.ring_diameter_m;
       j["bar_height_mm"] = 1e3 * p.ring_bar_height_m;
     }
-    {
-      // where the wall time went (SolverStats), for speed reports
-      const auto& st = r.stats;
-      const double steps = std::max<double>(1.0, static_cast<double>(st.steps));
-      nlohmann::ordered_json t;
-      t["neighbour_search_s"] = st.neighbour_s;
-      t["corrections_rheology_s"] = st.correction_s;
-      t["viscosity_s"] = st.viscosity_s;
-      t["pressure_s"] = st.pressure_s;
-      t["rest_s"] = st.rest_s;
-      t["total_s"] = st.total_s;
-      t["pressure_iterations_per_step"] = static_cast<double>(st.pressure_iterations) / steps;
-      t["viscosity_iterations_per_step"] = static_cast<double>(st.viscosity_iterations) / steps;
-      t["particle_steps_per_s"] = st.total_s > 0 ? r.particles * steps / st.total_s : 0.0;
-      j["timing"] = t;
-    }
+    j["timing"] = timingJson(r.stats, r.particles);
     j["density_kg_m3"] = p.density_kg_m3;
     j["plastic_viscosity_pa_s"] = p.plastic_viscosity_pa_s;
     j["yield_stress_pa"] = p.yield_stress_pa;
@@ -315,19 +367,12 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     j["generation"] = p.generation;
   }
   // Every run, finished or interrupted, goes into the project database.
-  {
-    SimulationRunRecord rec;
-    rec.scene = o.scene;
-    rec.recipe_json = recipeToJson(loaded.recipe).dump();
-    nlohmann::ordered_json params;
-    for (const char* key : {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
-                            "wall_friction_n_s_m", "wall_friction_layer_mm", "cone_removal_height_mm", "late_front_speed_mm_s", "late_time_step_max_s", "inverted", "seed", "generation", "particles", "spacing_mm"})
-      params[key] = j[key];
-    rec.parameters_json = params.dump();
-    rec.results_json = j.dump();
-    rec.wall_time_s = r.wall_time_s;
-    j["run_id"] = "run:" + std::to_string(openProjectDatabase(ctx)->storeSimulationRun(rec));
-  }
+  j["run_id"] = storeRun(ctx, o.scene, loaded, j,
+                         {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
+                          "wall_friction_n_s_m", "wall_friction_layer_mm", "cone_removal_height_mm",
+                          "late_front_speed_mm_s", "late_time_step_max_s", "inverted", "seed", "generation",
+                          "particles", "spacing_mm", "bars", "bar_diameter_mm"},
+                         r.wall_time_s);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -349,6 +394,118 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     }
     std::cout << "  volume error " << r.volume_error_pct << " % (at " << r.volume_error_time_s << " s; max "
               << r.max_volume_error_pct << " %)\n";
+  }
+  if (r.interrupted) throw CommandFailed("interrupted; results so far were written", kExitInterrupted);
+}
+
+void runSimulateLBox(const SimulateSlumpOptions& o) {
+  const AppContext& ctx = context();
+  const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
+  printWarnings(loaded.warnings);
+  const core::RecipeSummary summary = core::computeRecipeSummary(loaded.recipe);
+  core::ViscosityOptions vo;
+  vo.paste_model = ctx.pasteModel();
+  const core::ViscosityResult visc = core::estimateViscosity(loaded.recipe, vo);
+  const nlohmann::json defaults = readSimDefaults(ctx.dataDir());
+  const nlohmann::json lboxDefaults = defaults.value("lbox", nlohmann::json::object());
+
+  sccmix::sim::LBoxParams p;
+  p.density_kg_m3 = summary.fresh_density_kg_m3;
+  p.plastic_viscosity_pa_s = visc.plastic_viscosity_pa_s;
+  std::string tauSource;
+  p.yield_stress_pa = resolveYieldStress(o, loaded, p.density_kg_m3, defaults, tauSource);
+  p.seed = o.seed;
+  p.generation = o.generation;
+  p.particles = o.particles.value_or(lboxDefaults.value("particles", 59568));
+  if (o.spacing_mm) p.spacing_m = *o.spacing_mm * 1e-3;
+  p.wall_friction_n_s_m = o.friction_n_s_m.value_or(defaults.value("wall_friction_n_s_m", 0.55));
+  p.wall_friction_layer_m = 1e-3 * o.friction_layer_mm.value_or(lboxDefaults.value("wall_friction_layer_mm", 0.0));
+  p.bars = o.bars;
+  p.bar_diameter_m = 1e-3 * lboxDefaults.value("bar_diameter_mm", 12.0);
+  p.gate_speed_m_s = o.gate_speed_m_s.value_or(lboxDefaults.value("gate_speed_m_s", 0.0));
+  p.fill_volume_m3 = 1e-6 * lboxDefaults.value("fill_volume_l", 12.9) * 1e3;
+  p.leg_depth_m = 1e-3 * lboxDefaults.value("leg_depth_mm", 100.0);
+  p.width_m = 1e-3 * lboxDefaults.value("width_mm", 200.0);
+  p.leg_height_m = 1e-3 * lboxDefaults.value("leg_height_mm", 700.0);
+  p.trough_length_m = 1e-3 * lboxDefaults.value("trough_length_mm", 700.0);
+  p.opening_height_m = 1e-3 * lboxDefaults.value("opening_height_mm", 150.0);
+  p.max_time_s = lboxDefaults.value("max_time_s", 15.0);
+  p.level_speed_m_s = 1e-3 * lboxDefaults.value("level_speed_mm_s", 1.0);
+  p.level_window_s = lboxDefaults.value("level_window_s", 1.0);
+  if (o.until_s) p.until_s = *o.until_s;
+
+  gInterrupted = false;
+  auto previous = std::signal(SIGINT, onSigint);
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const bool quiet = ctx.options().quiet;
+  const auto progress = makeProgress(quiet, "front");
+  std::vector<std::pair<double, std::string>> frames;
+  const auto snapshot = makeVtkSnapshots(o, frames);
+  sccmix::sim::LBoxResult r;
+  try {
+    r = sccmix::sim::runLBoxTest(p, progress, snapshot);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+  if (tty && !quiet) std::fprintf(stderr, "\n");
+  writePvdIfAny(o, frames);
+  if (!o.csv.empty()) {
+    std::ostringstream f;
+    f << "time_s,front_mm,h1_mm,h2_mm,max_speed_m_s\n";
+    for (const auto& h : r.history)
+      f << h.time_s << ',' << 1e3 * h.front_m << ',' << 1e3 * h.h1_m << ',' << 1e3 * h.h2_m << ',' << h.max_speed_m_s
+        << '\n';
+    writeFileAtomically(o.csv, f.str());
+  }
+  auto optJson = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  nlohmann::ordered_json j;
+  j["recipe"] = loaded.recipe.id;
+  j["t200_s"] = optJson(r.t200_s);
+  j["t400_s"] = optJson(r.t400_s);
+  j["level_off_s"] = optJson(r.level_off_s);
+  j["passing_ratio"] = r.passing_ratio;
+  j["h1_mm"] = 1e3 * r.h1_m;
+  j["h2_mm"] = 1e3 * r.h2_m;
+  const auto pl = core::classify(loadClassRules(ctx), "PL", r.passing_ratio, o.bars);
+  j["pl_class"] = pl ? nlohmann::json(*pl) : nlohmann::json(nullptr);
+  j["front_mm"] = 1e3 * r.front_m;
+  j["behind_bars_pct"] = r.behind_bars_pct;
+  j["simulated_time_s"] = r.simulated_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["particles"] = r.particles;
+  j["spacing_mm"] = 1e3 * r.spacing_m;
+  j["steps"] = r.steps;
+  j["interrupted"] = r.interrupted;
+  j["timing"] = timingJson(r.stats, r.particles);
+  j["density_kg_m3"] = p.density_kg_m3;
+  j["plastic_viscosity_pa_s"] = p.plastic_viscosity_pa_s;
+  j["yield_stress_pa"] = p.yield_stress_pa;
+  j["yield_stress_source"] = tauSource;
+  j["wall_friction_n_s_m"] = p.wall_friction_n_s_m;
+  j["wall_friction_layer_mm"] = 1e3 * p.wall_friction_layer_m;
+  j["bars"] = p.bars;
+  j["bar_diameter_mm"] = 1e3 * p.bar_diameter_m;
+  j["gate_speed_m_s"] = p.gate_speed_m_s;
+  j["fill_volume_l"] = 1e3 * p.fill_volume_m3;
+  j["seed"] = p.seed;
+  j["generation"] = p.generation;
+  j["run_id"] = storeRun(ctx, "lbox", loaded, j,
+                         {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
+                          "wall_friction_n_s_m", "wall_friction_layer_mm", "bars", "bar_diameter_mm", "gate_speed_m_s",
+                          "fill_volume_l", "seed", "generation", "particles", "spacing_mm"},
+                         r.wall_time_s);
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "L-box flow of " << loaded.recipe.name << " (" << r.particles << " particles, " << o.bars
+              << " bars, " << r.steps << " steps, " << r.wall_time_s << " s wall time)\n";
+    std::cout << "  t200 " << jsonOrNull(r.t200_s) << " s, t400 " << jsonOrNull(r.t400_s) << " s, level-off "
+              << jsonOrNull(r.level_off_s) << " s\n";
+    std::cout << "  H1 " << 1e3 * r.h1_m << " mm, H2 " << 1e3 * r.h2_m << " mm, PL = H2/H1 " << r.passing_ratio
+              << " (" << (pl ? *pl : std::string("no PL class")) << "), " << r.behind_bars_pct
+              << " % of the sample behind the bars\n";
   }
   if (r.interrupted) throw CommandFailed("interrupted; results so far were written", kExitInterrupted);
 }

@@ -28,11 +28,15 @@ struct SimulateSlumpOptions {
   double bar_diameter_mm = 18.0;       ///< EN 12350-12: 18 mm; the thesis: 16 mm
   int bars = 16;
   std::optional<double> slump_spread_mm;  ///< SF of the same recipe, for the SF - SF_J rating
+  // L-box (`simulate lbox`; bars: 2 or 3)
+  std::optional<double> gate_speed_m_s;   ///< default data/sim/defaults.json (0: at once)
 };
 
 /// `sccmix simulate slump RECIPE` and `sccmix simulate jring RECIPE`: the 3D ISPH slump-flow
 /// test, without or with the J-ring around the cone (sim::runSlumpTest).
 void setupSimulateCommand(CLI::App& parent);
 void runSimulateSlump(const SimulateSlumpOptions& options);
+/// `sccmix simulate lbox RECIPE`: the 3D ISPH L-box test (sim::runLBoxTest).
+void runSimulateLBox(const SimulateSlumpOptions& options);
 
 }  // namespace app

@@ -68,3 +68,31 @@ TEST(CliSimulate, JRingBarDiameterOutOfRangeNamesTheFlag) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliSimulate, TinyLBoxRunHasTheIssueKeysAndIsStored) {
+  const std::string db = sccmix_test::tempDir() + "/lbox.db";
+  const CliResult r = runSccmixWith({"simulate", "lbox", "mix4", "--spacing-mm", "25", "--until", "0.03", "--bars", "2",
+                                     "--gate-speed", "0.5", "--json", "-q"},
+                                    db);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"t200_s", "t400_s", "level_off_s", "passing_ratio", "h1_mm", "h2_mm", "pl_class",
+                          "behind_bars_pct", "simulated_time_s", "wall_time_s", "particles", "steps", "run_id"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["bars"].get<int>(), 2);
+  EXPECT_EQ(j["gate_speed_m_s"].get<double>(), 0.5);
+  EXPECT_TRUE(j["level_off_s"].is_null());  // 0.03 s: nowhere near levelled
+  const CliResult show = runSccmixWith({"db", "show", j["run_id"].get<std::string>()}, db);
+  ASSERT_EQ(show.exit_code, 0) << show.err;
+  EXPECT_NE(show.out.find("lbox"), std::string::npos) << show.out;
+}
+
+TEST(CliSimulate, LBoxTakesTwoOrThreeBars) {
+  const CliResult r = runSccmix({"simulate", "lbox", "mix4", "--bars", "4"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--bars"), std::string::npos) << r.err;
+}
+
+}  // namespace

@@ -11,6 +11,7 @@ set(SCCMIX_SIM_TESTS
   ConnectivityTest
   EllipticalDropTest
   JRingTest
+  LBoxTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -1,0 +1,73 @@
+// The L-box scene (EN 12350-10) at a coarse resolution, and its gate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim/Wall_Gate.h"
+#include "sim/scenes/LBoxTest.h"
+
+using namespace sccmix::sim;
+
+TEST(Gate, ClosedThenLiftedAtItsSpeedThenOpen) {
+  Wall_Gate gate(0.1, 0.0, 0.2, 0.7, 0.15, 0.01, 3, 0.5, 0.0);
+  gate.advance(-0.01);
+  EXPECT_NEAR(gate.signedDistance(Vec3(0.09, 0.1, 0.05)), 0.01, 1e-12);  // closed: a wall beside the leg
+  EXPECT_NEAR(gate.normal(Vec3(0.09, 0.1, 0.05)).x(), -1.0, 1e-12);
+  gate.advance(0.1);  // lifted 50 mm at 0.5 m/s
+  EXPECT_NEAR(gate.bottomZ(), 0.05, 1e-12);
+  EXPECT_NEAR(gate.velocity().z(), 0.5, 1e-12);
+  EXPECT_NEAR(gate.signedDistance(Vec3(0.115, 0.1, 0.02)), 0.03, 1e-12);  // under it
+  gate.advance(1.0);
+  EXPECT_NEAR(gate.bottomZ(), 0.15, 1e-12);  // stops at the opening's top
+  EXPECT_EQ(gate.velocity().z(), 0.0);
+  WallDummies d;
+  gate.appendDummies({Vec3(0.05, 0.1, 0.3)}, 0.03, 0, d);
+  for (const Vec3& x : d.x) EXPECT_LT(gate.signedDistance(x), 0.0);
+  EXPECT_FALSE(d.x.empty());
+}
+
+TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {
+  LBoxParams p;
+  p.spacing_m = 0.016;
+  p.until_s = 1.2;
+  p.bars = 3;
+  // where the scene puts the walls: box [0, xEnd] x [0, W], gate slab [D, D + T] above the
+  // opening, bars evenly across the width downstream of it
+  const double D = p.leg_depth_m, W = p.width_m, xEnd = D + p.trough_length_m;
+  const double T = wallLayersNeeded(p.solver) * p.spacing_m;
+  const double gap = (W - p.bars * p.bar_diameter_m) / (p.bars + 1), barX = D + T + p.bar_offset_m;
+  long outside = 0, inGate = 0, inBars = 0;
+  std::size_t count = 0;
+  bool countChanged = false;
+  const LBoxResult r = runLBoxTest(p, {}, [&](const Solver& s, long) {
+    const auto& X = s.particles().x;
+    if (count == 0) count = X.size();
+    countChanged = countChanged || X.size() != count;
+    for (const Vec3& x : X) {
+      if (x.x() < 0 || x.x() > xEnd || x.y() < 0 || x.y() > W || x.z() < 0) ++outside;
+      if (s.time_s() > 0 && x.x() > D && x.x() < D + T && x.z() > p.opening_height_m) ++inGate;
+      for (int k = 0; k < p.bars; ++k) {
+        const double yb = (k + 1) * gap + (k + 0.5) * p.bar_diameter_m;
+        if (x.z() < p.opening_height_m && std::hypot(x.x() - barX, x.y() - yb) < 0.5 * p.bar_diameter_m) ++inBars;
+      }
+    }
+  });
+  std::printf("lbox: t200 %.3f s, t400 %.3f s, front %.0f mm, H1 %.0f mm, H2 %.0f mm, behind bars %.1f %%, steps %ld, "
+              "particles %d\n",
+              r.t200_s.value_or(-1), r.t400_s.value_or(-1), 1e3 * r.front_m, 1e3 * r.h1_m, 1e3 * r.h2_m,
+              r.behind_bars_pct, r.steps, r.particles);
+  EXPECT_EQ(outside, 0);
+  EXPECT_EQ(inGate, 0);
+  EXPECT_EQ(inBars, 0);
+  EXPECT_FALSE(countChanged);  // no particle lost or removed
+  ASSERT_TRUE(r.t200_s.has_value());
+  ASSERT_TRUE(r.t400_s.has_value());
+  EXPECT_LT(*r.t200_s, *r.t400_s);
+  // the front advances: never back by more than a spacing
+  double best = 0;
+  for (const auto& s : r.history) {
+    EXPECT_GT(s.front_m, best - r.spacing_m) << "at " << s.time_s << " s";
+    best = std::max(best, s.front_m);
+  }
+}
