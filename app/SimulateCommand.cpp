@@ -49,6 +49,25 @@ std::string jsonOrNull(const std::optional<double>& v, double scale = 1.0) {
   return s.str();
 }
 
+/// What every scene needs from the recipe: the recipe, its fresh density, its plastic
+/// viscosity from core's model, and the simulation defaults (data/sim/defaults.json).
+struct SceneInputs {
+  LoadedRecipe loaded;
+  double density_kg_m3 = 0;
+  double plastic_viscosity_pa_s = 0;
+  nlohmann::json defaults;
+};
+
+SceneInputs loadSceneInputs(const SimulateSlumpOptions& o, const AppContext& ctx) {
+  SceneInputs in{loadRecipeFile(o.recipe, ctx), 0, 0, readSimDefaults(ctx.dataDir())};
+  printWarnings(in.loaded.warnings);
+  in.density_kg_m3 = core::computeRecipeSummary(in.loaded.recipe).fresh_density_kg_m3;
+  core::ViscosityOptions vo;
+  vo.paste_model = ctx.pasteModel();
+  in.plastic_viscosity_pa_s = core::estimateViscosity(in.loaded.recipe, vo).plastic_viscosity_pa_s;
+  return in;
+}
+
 /// The yield stress from --tau-y, --spread-mm (Roussel-Coussot, SPEC §8, for the slump cone's
 /// 5.5 L), the recipe (--recipe-tau-y) or data/sim/defaults.json, and where it came from.
 double resolveYieldStress(const SimulateSlumpOptions& o, const LoadedRecipe& loaded, double density_kg_m3,
@@ -117,6 +136,29 @@ void writePvdIfAny(const SimulateSlumpOptions& o, const std::vector<std::pair<do
   sccmix::sim::writePvd(f, frames);
 }
 
+/// Runs a scene with the progress display (`what` names the measured length), Ctrl-C
+/// handling (the run ends cleanly and returns what it has) and the VTK snapshots of `o`.
+template <class Result, class Run>
+Result runScene(const AppContext& ctx, const SimulateSlumpOptions& o, const char* what, const Run& run) {
+  gInterrupted = false;
+  auto previous = std::signal(SIGINT, onSigint);
+  const bool quiet = ctx.options().quiet;
+  const auto progress = makeProgress(quiet, what);
+  std::vector<std::pair<double, std::string>> frames;
+  const auto snapshot = makeVtkSnapshots(o, frames);
+  Result r;
+  try {
+    r = run(progress, snapshot);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+  if (isatty(STDERR_FILENO) != 0 && !quiet) std::fprintf(stderr, "\n");
+  writePvdIfAny(o, frames);
+  return r;
+}
+
 /// Stores the run (finished or interrupted) in the project database; returns "run:ID".
 std::string storeRun(const AppContext& ctx, const std::string& scene, const LoadedRecipe& loaded,
                      const nlohmann::ordered_json& j, std::initializer_list<const char*> parameterKeys, double wall_s) {
@@ -130,6 +172,17 @@ std::string storeRun(const AppContext& ctx, const std::string& scene, const Load
   rec.results_json = j.dump();
   rec.wall_time_s = wall_s;
   return "run:" + std::to_string(openProjectDatabase(ctx)->storeSimulationRun(rec));
+}
+
+/// The material and wall parameters of a run, as JSON keys with their units.
+void putMaterial(nlohmann::ordered_json& j, double density_kg_m3, double viscosity_pa_s, double yield_stress_pa,
+                 const std::string& yieldSource, double friction_n_s_m, double frictionLayer_m) {
+  j["density_kg_m3"] = density_kg_m3;
+  j["plastic_viscosity_pa_s"] = viscosity_pa_s;
+  j["yield_stress_pa"] = yield_stress_pa;
+  j["yield_stress_source"] = yieldSource;
+  j["wall_friction_n_s_m"] = friction_n_s_m;
+  j["wall_friction_layer_mm"] = 1e3 * frictionLayer_m;
 }
 
 /// Solver cost split (SolverStats) for speed reports.
@@ -223,17 +276,13 @@ void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>&
 
 void runSimulateSlump(const SimulateSlumpOptions& o) {
   const AppContext& ctx = context();
-  const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
-  printWarnings(loaded.warnings);
-  const core::RecipeSummary summary = core::computeRecipeSummary(loaded.recipe);
-  core::ViscosityOptions vo;
-  vo.paste_model = ctx.pasteModel();
-  const core::ViscosityResult visc = core::estimateViscosity(loaded.recipe, vo);
-  const nlohmann::json defaults = readSimDefaults(ctx.dataDir());
+  const SceneInputs in = loadSceneInputs(o, ctx);
+  const LoadedRecipe& loaded = in.loaded;
+  const nlohmann::json& defaults = in.defaults;
 
   sccmix::sim::SlumpParams p;
-  p.density_kg_m3 = summary.fresh_density_kg_m3;
-  p.plastic_viscosity_pa_s = visc.plastic_viscosity_pa_s;
+  p.density_kg_m3 = in.density_kg_m3;
+  p.plastic_viscosity_pa_s = in.plastic_viscosity_pa_s;
   p.inverted = o.inverted;
   p.seed = o.seed;
   p.generation = o.generation;
@@ -261,29 +310,15 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   std::string tauSource;
   p.yield_stress_pa = resolveYieldStress(o, loaded, p.density_kg_m3, defaults, tauSource);
 
-  gInterrupted = false;
-  auto previous = std::signal(SIGINT, onSigint);
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  const bool quiet = ctx.options().quiet;
-  const auto progress = makeProgress(quiet, "spread");
-  std::vector<std::pair<double, std::string>> frames;
-  const auto snapshot = makeVtkSnapshots(o, frames);
-  sccmix::sim::SlumpResult r;
-  try {
-    r = sccmix::sim::runSlumpTest(p, progress, snapshot);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
-  }
-  std::signal(SIGINT, previous);
-  if (tty && !quiet) std::fprintf(stderr, "\n");
+  const auto r = runScene<sccmix::sim::SlumpResult>(ctx, o, "spread", [&](const auto& progress, const auto& snapshot) {
+    return sccmix::sim::runSlumpTest(p, progress, snapshot);
+  });
   if (r.cone_residue_pct > 1.0) {
     std::ostringstream w;
     w << r.cone_residue_pct << " % of the sample left with the cone (still hanging on it when it was taken away at "
       << (r.cone_removed_s ? *r.cone_removed_s : 0.0) << " s); the spread after that lacks it";
     printWarning(w.str());
   }
-  writePvdIfAny(o, frames);
   if (!o.csv.empty()) {
     // volume_error_pct is empty where it is not measured (too few particles with a full support)
     std::ostringstream f;
@@ -353,12 +388,8 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
       j["bar_height_mm"] = 1e3 * p.ring_bar_height_m;
     }
     j["timing"] = timingJson(r.stats, r.particles);
-    j["density_kg_m3"] = p.density_kg_m3;
-    j["plastic_viscosity_pa_s"] = p.plastic_viscosity_pa_s;
-    j["yield_stress_pa"] = p.yield_stress_pa;
-    j["yield_stress_source"] = tauSource;
-    j["wall_friction_n_s_m"] = p.wall_friction_n_s_m;
-    j["wall_friction_layer_mm"] = 1e3 * p.wall_friction_layer_m;
+    putMaterial(j, p.density_kg_m3, p.plastic_viscosity_pa_s, p.yield_stress_pa, tauSource, p.wall_friction_n_s_m,
+                p.wall_friction_layer_m);
     j["cone_removal_height_mm"] = 1e3 * p.cone_removal_height_m;
     j["late_front_speed_mm_s"] = 1e3 * p.late_front_speed_m_s;
     j["late_time_step_max_s"] = p.late_dt_max_s;
@@ -400,18 +431,14 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
 
 void runSimulateLBox(const SimulateSlumpOptions& o) {
   const AppContext& ctx = context();
-  const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
-  printWarnings(loaded.warnings);
-  const core::RecipeSummary summary = core::computeRecipeSummary(loaded.recipe);
-  core::ViscosityOptions vo;
-  vo.paste_model = ctx.pasteModel();
-  const core::ViscosityResult visc = core::estimateViscosity(loaded.recipe, vo);
-  const nlohmann::json defaults = readSimDefaults(ctx.dataDir());
+  const SceneInputs in = loadSceneInputs(o, ctx);
+  const LoadedRecipe& loaded = in.loaded;
+  const nlohmann::json& defaults = in.defaults;
   const nlohmann::json lboxDefaults = defaults.value("lbox", nlohmann::json::object());
 
   sccmix::sim::LBoxParams p;
-  p.density_kg_m3 = summary.fresh_density_kg_m3;
-  p.plastic_viscosity_pa_s = visc.plastic_viscosity_pa_s;
+  p.density_kg_m3 = in.density_kg_m3;
+  p.plastic_viscosity_pa_s = in.plastic_viscosity_pa_s;
   std::string tauSource;
   p.yield_stress_pa = resolveYieldStress(o, loaded, p.density_kg_m3, defaults, tauSource);
   p.seed = o.seed;
@@ -434,23 +461,9 @@ void runSimulateLBox(const SimulateSlumpOptions& o) {
   p.level_window_s = lboxDefaults.value("level_window_s", 1.0);
   if (o.until_s) p.until_s = *o.until_s;
 
-  gInterrupted = false;
-  auto previous = std::signal(SIGINT, onSigint);
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  const bool quiet = ctx.options().quiet;
-  const auto progress = makeProgress(quiet, "front");
-  std::vector<std::pair<double, std::string>> frames;
-  const auto snapshot = makeVtkSnapshots(o, frames);
-  sccmix::sim::LBoxResult r;
-  try {
-    r = sccmix::sim::runLBoxTest(p, progress, snapshot);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
-  }
-  std::signal(SIGINT, previous);
-  if (tty && !quiet) std::fprintf(stderr, "\n");
-  writePvdIfAny(o, frames);
+  const auto r = runScene<sccmix::sim::LBoxResult>(ctx, o, "front", [&](const auto& progress, const auto& snapshot) {
+    return sccmix::sim::runLBoxTest(p, progress, snapshot);
+  });
   if (!o.csv.empty()) {
     std::ostringstream f;
     f << "time_s,front_mm,h1_mm,h2_mm,max_speed_m_s\n";
@@ -479,12 +492,8 @@ void runSimulateLBox(const SimulateSlumpOptions& o) {
   j["steps"] = r.steps;
   j["interrupted"] = r.interrupted;
   j["timing"] = timingJson(r.stats, r.particles);
-  j["density_kg_m3"] = p.density_kg_m3;
-  j["plastic_viscosity_pa_s"] = p.plastic_viscosity_pa_s;
-  j["yield_stress_pa"] = p.yield_stress_pa;
-  j["yield_stress_source"] = tauSource;
-  j["wall_friction_n_s_m"] = p.wall_friction_n_s_m;
-  j["wall_friction_layer_mm"] = 1e3 * p.wall_friction_layer_m;
+  putMaterial(j, p.density_kg_m3, p.plastic_viscosity_pa_s, p.yield_stress_pa, tauSource, p.wall_friction_n_s_m,
+              p.wall_friction_layer_m);
   j["bars"] = p.bars;
   j["bar_diameter_mm"] = 1e3 * p.bar_diameter_m;
   j["gate_speed_m_s"] = p.gate_speed_m_s;

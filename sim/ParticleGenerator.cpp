@@ -73,4 +73,23 @@ GeneratedParticles generateLattice(const RegionSdf& sdf, const Vec3& lo, const V
   return g;
 }
 
+Particles generateFluid(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi, double regionVolume_m3,
+                        const std::string& method, int count, double spacing_m, std::uint64_t seed) {
+  GeneratedParticles g;
+  if (method == "random") {
+    const int n = spacing_m > 0 ? static_cast<int>(std::lround(regionVolume_m3 / std::pow(spacing_m, 3))) : count;
+    g = generateRandom(sdf, lo, hi, regionVolume_m3, n, seed);
+  } else if (method == "lattice") {
+    g = generateLattice(sdf, lo, hi, regionVolume_m3, spacing_m > 0 ? spacing_m : std::cbrt(regionVolume_m3 / count));
+  } else {
+    throw std::invalid_argument("unknown generation method '" + method + "' (random, lattice)");
+  }
+  Particles P;
+  P.resize(g.x.size());
+  P.x = g.x;
+  P.volume_m3 = g.volume_m3;
+  for (std::size_t i = 0; i < P.size(); ++i) P.id[i] = static_cast<int>(i);
+  return P;
+}
+
 }  // namespace sccmix::sim

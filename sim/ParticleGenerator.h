@@ -3,8 +3,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
+#include "sim/Particles.h"
 #include "sim/Types.h"
 
 namespace sccmix::sim {
@@ -30,5 +32,10 @@ GeneratedParticles generateRandom(const RegionSdf& sdf, const Vec3& lo, const Ve
 /// volume_m3 = regionVolume / number of points.
 GeneratedParticles generateLattice(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi,
                                    double regionVolume_m3, double spacing_m);
+
+/// Fluid particles filling a region by `method` ("random" or "lattice"; throws for another):
+/// `count` particles, or spacing_m (> 0) instead; ids 0, 1, ...; volume = region / count.
+Particles generateFluid(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi, double regionVolume_m3,
+                        const std::string& method, int count, double spacing_m, std::uint64_t seed);
 
 }  // namespace sccmix::sim

@@ -60,13 +60,8 @@ Vec3 Wall_Gate::normal(const Vec3& x) const {
 void Wall_Gate::appendDummies(const std::vector<Vec3>& fluidX, double support_m, int wallIndex,
                               WallDummies& out) const {
   // only the part within a kernel support of the fluid's bounding box
-  Vec3 flo = Vec3::Constant(1e300), fhi = Vec3::Constant(-1e300);
-  for (const Vec3& p : fluidX) {
-    flo = flo.cwiseMin(p);
-    fhi = fhi.cwiseMax(p);
-  }
-  flo.array() -= support_m;
-  fhi.array() += support_m;
+  Vec3 flo, fhi;
+  fluidBounds(fluidX, support_m, flo, fhi);
   const int nx = std::max(1, static_cast<int>(std::lround(T_ / s_)));
   const int ny = std::max(1, static_cast<int>(std::lround((y1_ - y0_) / s_)));
   const double dy = (y1_ - y0_) / ny;

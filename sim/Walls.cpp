@@ -61,6 +61,17 @@ void Wall_Plate::appendDummies(const std::vector<Vec3>& fluidX, double support_m
   }
 }
 
+void fluidBounds(const std::vector<Vec3>& fluidX, double margin_m, Vec3& lo, Vec3& hi) {
+  lo = Vec3::Constant(1e300);
+  hi = Vec3::Constant(-1e300);
+  for (const Vec3& p : fluidX) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  lo.array() -= margin_m;
+  hi.array() += margin_m;
+}
+
 Wall_Box::Wall_Box(const Vec3& lo, const Vec3& hi, const std::array<bool, 6>& faces,
                    double spacing_m, int layers, const Domain& domain)
     : lo_(lo), hi_(hi), faces_(faces) {
@@ -125,13 +136,8 @@ Vec3 Wall_Box::normal(const Vec3& x) const {
 
 void Wall_Box::appendDummies(const std::vector<Vec3>& fluidX, double support_m, int wallIndex,
                              WallDummies& out) const {
-  Vec3 flo = Vec3::Constant(1e300), fhi = Vec3::Constant(-1e300);
-  for (const Vec3& p : fluidX) {
-    flo = flo.cwiseMin(p);
-    fhi = fhi.cwiseMax(p);
-  }
-  flo.array() -= support_m;
-  fhi.array() += support_m;
+  Vec3 flo, fhi;
+  fluidBounds(fluidX, support_m, flo, fhi);
   for (std::size_t i = 0; i < x_.size(); ++i) {
     const Vec3& p = x_[i];
     if ((p.array() < flo.array()).any() || (p.array() > fhi.array()).any()) continue;

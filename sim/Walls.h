@@ -39,6 +39,9 @@ struct WallDummies {
   }
 };
 
+/// Bounding box of the fluid grown by margin_m on every side (which dummies can matter).
+void fluidBounds(const std::vector<Vec3>& fluidX, double margin_m, Vec3& lo, Vec3& hi);
+
 /// How fluid slides along a wall.
 struct WallContact {
   double no_slip_fraction = 0.0;  ///< 1: no slip (viscous stress of a wall at rest), 0: free slip

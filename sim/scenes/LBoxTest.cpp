@@ -35,29 +35,15 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
     throw std::invalid_argument("L-box: the fill stands higher than the vertical leg's walls");
   RegionSdf sdf = [=](const Vec3& x) { return std::min({x.x(), D - x.x(), x.y(), W - x.y(), x.z(), fillHeight - x.z()}); };
   const Vec3 lo(0, 0, 0), hi(D, W, fillHeight);
-  GeneratedParticles g;
-  if (prm.generation == "random") {
-    const int count = prm.spacing_m > 0 ? static_cast<int>(std::lround(prm.fill_volume_m3 / std::pow(prm.spacing_m, 3)))
-                                        : prm.particles;
-    g = generateRandom(sdf, lo, hi, prm.fill_volume_m3, count, prm.seed);
-  } else if (prm.generation == "lattice") {
-    const double s = prm.spacing_m > 0 ? prm.spacing_m : std::cbrt(prm.fill_volume_m3 / prm.particles);
-    g = generateLattice(sdf, lo, hi, prm.fill_volume_m3, s);
-  } else {
-    throw std::invalid_argument("unknown generation method '" + prm.generation + "' (random, lattice)");
-  }
-  Particles P;
-  P.resize(g.x.size());
-  P.x = g.x;
-  P.volume_m3 = g.volume_m3;
-  for (std::size_t i = 0; i < P.size(); ++i) P.id[i] = static_cast<int>(i);
+  Particles P = generateFluid(sdf, lo, hi, prm.fill_volume_m3, prm.generation, prm.particles, prm.spacing_m, prm.seed);
+  const double spacing = std::cbrt(P.volume_m3);
 
   SolverParams sp = prm.solver;
   sp.density_kg_m3 = prm.density_kg_m3;
   sp.plastic_viscosity_pa_s = prm.plastic_viscosity_pa_s;
   sp.yield_stress_pa = prm.yield_stress_pa;
-  sp.spacing_m = g.spacing_m;
-  const double r0 = g.spacing_m;
+  sp.spacing_m = spacing;
+  const double r0 = spacing;
   const int layers = wallLayersNeeded(sp);
   const double xEnd = D + prm.trough_length_m;
   std::vector<std::unique_ptr<Wall>> walls;

@@ -38,29 +38,15 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
   };
   const double rmax = std::max(r1, r2);
   const Vec3 lo(-rmax, -rmax, 0), hi(rmax, rmax, H);
-  GeneratedParticles g;
-  if (prm.generation == "random") {
-    const int count = prm.spacing_m > 0 ? static_cast<int>(std::lround(volume / std::pow(prm.spacing_m, 3)))
-                                        : prm.particles;
-    g = generateRandom(sdf, lo, hi, volume, count, prm.seed);
-  } else if (prm.generation == "lattice") {
-    double s = prm.spacing_m > 0 ? prm.spacing_m : std::cbrt(volume / prm.particles);
-    g = generateLattice(sdf, lo, hi, volume, s);
-  } else {
-    throw std::invalid_argument("unknown generation method '" + prm.generation + "' (random, lattice)");
-  }
-  Particles P;
-  P.resize(g.x.size());
-  P.x = g.x;
-  P.volume_m3 = g.volume_m3;
-  for (std::size_t i = 0; i < P.size(); ++i) P.id[i] = static_cast<int>(i);
+  Particles P = generateFluid(sdf, lo, hi, volume, prm.generation, prm.particles, prm.spacing_m, prm.seed);
+  const double spacing = std::cbrt(P.volume_m3);
 
   SolverParams sp = prm.solver;
   sp.density_kg_m3 = prm.density_kg_m3;
   sp.plastic_viscosity_pa_s = prm.plastic_viscosity_pa_s;
   sp.yield_stress_pa = prm.yield_stress_pa;
-  sp.spacing_m = g.spacing_m;
-  const double r0 = g.spacing_m;
+  sp.spacing_m = spacing;
+  const double r0 = spacing;
   const int layers = wallLayersNeeded(sp);
   std::vector<std::unique_ptr<Wall>> walls;
   auto plate = std::make_unique<Wall_Plate>(0.0, r0, layers);
