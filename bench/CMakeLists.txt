@@ -1,6 +1,8 @@
 # Benchmarks of the SPH engine (speed is measured here, never in tests).
 add_executable(sccmix_bench_slump slump_run.cpp)
 target_link_libraries(sccmix_bench_slump PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
+add_executable(sccmix_bench_lbox lbox_run.cpp)
+target_link_libraries(sccmix_bench_lbox PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
 add_executable(sccmix_bench_scaling slump_scaling.cpp)
 target_link_libraries(sccmix_bench_scaling PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
 

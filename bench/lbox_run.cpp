@@ -1,0 +1,63 @@
+// Timed run of the L-box test (not a test; prints figures).
+// usage: sccmix_bench_lbox [particles=59568] [until_s=0 (to the level-off)] [bars=3]
+//                          [tau_y=12] [eta=9.69] [key=value ...]
+// keys: spacing (m), gate (gate speed, m/s), layer (friction layer, m), friction, gen, v (verbose)
+#include <omp.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "sim/scenes/LBoxTest.h"
+
+using namespace sccmix::sim;
+
+int main(int argc, char** argv) {
+  LBoxParams p;
+  p.particles = argc > 1 ? std::atoi(argv[1]) : 59568;
+  p.until_s = argc > 2 ? std::atof(argv[2]) : 0.0;
+  p.bars = argc > 3 ? std::atoi(argv[3]) : 3;
+  p.yield_stress_pa = argc > 4 ? std::atof(argv[4]) : 12.0;
+  p.plastic_viscosity_pa_s = argc > 5 ? std::atof(argv[5]) : 9.69;
+  bool verbose = false;
+  for (int i = 6; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto eq = a.find('=');
+    const std::string k = a.substr(0, eq), v = eq == std::string::npos ? "" : a.substr(eq + 1);
+    if (k == "spacing") p.spacing_m = std::atof(v.c_str());
+    else if (k == "gate") p.gate_speed_m_s = std::atof(v.c_str());
+    else if (k == "layer") p.wall_friction_layer_m = std::atof(v.c_str());
+    else if (k == "friction") p.wall_friction_n_s_m = std::atof(v.c_str());
+    else if (k == "gen") p.generation = v;
+    else if (k == "v") verbose = true;
+    else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }
+  }
+  std::printf("threads %d, particles %d, bars %d, tau_y %.4g Pa, eta %.4g Pa s\n", omp_get_max_threads(), p.particles,
+              p.bars, p.yield_stress_pa, p.plastic_viscosity_pa_s);
+  double last = -1;
+  const LBoxResult r = runLBoxTest(p, [&](const SlumpProgress& g) {
+    if (verbose && g.time_s - last >= 0.1) {
+      last = g.time_s;
+      std::printf("  t %.3f s  steps %ld  dt %.2e  front %.1f mm  vmax %.3f m/s  wall %.1f s\n", g.time_s, g.steps, g.dt_s,
+                  1e3 * g.spread_m, g.max_speed_m_s, g.wall_time_s);
+      std::fflush(stdout);
+    }
+    return true;
+  });
+  const SolverStats& s = r.stats;
+  auto opt = [](const std::optional<double>& x) { return x ? *x : -1.0; };
+  std::printf("particles %d  spacing %.3f mm  steps %ld  simulated %.3f s  wall %.2f s\n", r.particles, 1e3 * r.spacing_m,
+              r.steps, r.simulated_time_s, r.wall_time_s);
+  std::printf("t200 %.3f s  t400 %.3f s  level-off %.2f s  H1 %.1f mm  H2 %.1f mm  PL %.3f  behind bars %.1f %%\n",
+              opt(r.t200_s), opt(r.t400_s), opt(r.level_off_s), 1e3 * r.h1_m, 1e3 * r.h2_m, r.passing_ratio,
+              r.behind_bars_pct);
+  std::printf("particle-steps/s %.3g  time/step %.2f ms\n",
+              static_cast<double>(r.particles) * static_cast<double>(r.steps) / s.total_s,
+              1e3 * s.total_s / static_cast<double>(r.steps));
+  std::printf("split: neighbours %.1f s, corrections+rheology %.1f s, viscosity %.1f s, pressure %.1f s, rest %.1f s\n",
+              s.neighbour_s, s.correction_s, s.viscosity_s, s.pressure_s, s.rest_s);
+  std::printf("iterations/step: pressure %.1f, viscosity %.1f\n",
+              static_cast<double>(s.pressure_iterations) / static_cast<double>(s.steps),
+              static_cast<double>(s.viscosity_iterations) / static_cast<double>(s.steps));
+  return 0;
+}
