@@ -497,7 +497,7 @@ void runSimulateLBox(const SimulateSlumpOptions& o) {
   j["bars"] = p.bars;
   j["bar_diameter_mm"] = 1e3 * p.bar_diameter_m;
   j["gate_speed_m_s"] = p.gate_speed_m_s;
-  j["fill_volume_l"] = 1e3 * p.fill_volume_m3;
+  j["fill_volume_l"] = 1e3 * r.fill_volume_m3;
   j["seed"] = p.seed;
   j["generation"] = p.generation;
   j["run_id"] = storeRun(ctx, "lbox", loaded, j,

@@ -29,13 +29,28 @@ double frontX(const Particles& P, double r0) {
 LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progress, const SnapshotCallback& snapshot) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double D = prm.leg_depth_m, W = prm.width_m;
-  const double fillHeight = prm.fill_volume_m3 / (D * W);
   if (prm.bars < 0 || prm.bars > 6) throw std::invalid_argument("L-box: 0 to 6 bars");
+  // A lattice must fit the leg: with an arbitrary spacing its last plane can sit 1 mm from the
+  // gate (59,568 particles: 6.01 mm in a 100 mm leg), and the wall safeguard then pushes a
+  // whole plane at once (at the default resolution a particle reached 68 m/s in the settling).
+  // So the spacing is fitted to the leg's depth (an integer number of spacings across it and
+  // across the width) and the fill height to the volume: the default 59,568 particles become
+  // 17 x 34 x 110 = 63,580 at 5.88 mm, 12.94 L.
+  double fillHeight = prm.fill_volume_m3 / (D * W);
+  double s0 = prm.spacing_m > 0 ? prm.spacing_m : std::cbrt(prm.fill_volume_m3 / prm.particles);
+  if (prm.generation == "lattice") {
+    const int nx = std::max(1, static_cast<int>(std::lround(D / s0)));
+    s0 = D / nx;
+    const int nz = std::max(1, static_cast<int>(std::lround(fillHeight / s0)));
+    fillHeight = nz * s0;
+  }
   if (fillHeight > prm.leg_height_m)
     throw std::invalid_argument("L-box: the fill stands higher than the vertical leg's walls");
+  const double fillVolume = D * W * fillHeight;
   RegionSdf sdf = [=](const Vec3& x) { return std::min({x.x(), D - x.x(), x.y(), W - x.y(), x.z(), fillHeight - x.z()}); };
   const Vec3 lo(0, 0, 0), hi(D, W, fillHeight);
-  Particles P = generateFluid(sdf, lo, hi, prm.fill_volume_m3, prm.generation, prm.particles, prm.spacing_m, prm.seed);
+  Particles P = generateFluid(sdf, lo, hi, prm.generation == "lattice" ? fillVolume : prm.fill_volume_m3, prm.generation,
+                              prm.particles, prm.generation == "lattice" ? s0 : prm.spacing_m, prm.seed);
   const double spacing = std::cbrt(P.volume_m3);
 
   SolverParams sp = prm.solver;
@@ -80,6 +95,7 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
   res.params = prm;
   res.particles = static_cast<int>(solver.particles().size());
   res.spacing_m = r0;
+  res.fill_volume_m3 = static_cast<double>(solver.particles().size()) * solver.particles().volume_m3;
   const double endTime = prm.until_s > 0 ? prm.until_s : prm.max_time_s;
   // H1 next to the gate in the vertical leg (its middle), H2 at the far end, both mid-width
   const double xH1 = 0.5 * D, xH2 = xEnd - 2.0 * r0, yMid = 0.5 * W;

@@ -64,6 +64,7 @@ struct LBoxResult {
   double simulated_time_s = 0, wall_time_s = 0;
   int particles = 0;
   double spacing_m = 0;
+  double fill_volume_m3 = 0;  ///< as filled (a lattice is fitted to the leg)
   long steps = 0;
   bool interrupted = false;
   std::vector<LBoxSample> history;
