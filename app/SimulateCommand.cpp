@@ -246,12 +246,12 @@ void setupSimulateCommand(CLI::App& parent) {
 
 void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>& opt) {
   cmd->add_option("RECIPE", opt->recipe, "Reference mix id (mix1 ... mix8) or recipe file")->required();
-  auto* np = cmd->add_option("--particles", opt->particles, "Number of particles (default 23581)")
+  auto* np = cmd->add_option("--particles", opt->particles, "Number of particles (default: slump and J-ring 23581, L-box 59568; data/sim/defaults.json)")
                  ->check(CLI::Range(200, 5000000));
   cmd->add_option("--spacing-mm", opt->spacing_mm, "Particle spacing in mm (instead of --particles)")
       ->check(CLI::PositiveNumber)
       ->excludes(np);
-  cmd->add_option("--until", opt->until_s, "Simulated time in s (default: until the flow stops, at most 30 s)")
+  cmd->add_option("--until", opt->until_s, "Simulated time in s (default: until the flow stops or levels off, at most 30 s; L-box 15 s)")
       ->check(CLI::PositiveNumber);
   auto* ty = cmd->add_option("--tau-y", opt->tau_y_pa, "Yield stress in Pa")->check(CLI::NonNegativeNumber);
   cmd->add_option("--spread-mm", opt->spread_mm,
@@ -262,14 +262,14 @@ void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>&
   cmd->add_option("--friction", opt->friction_n_s_m, "Wall friction coefficient in N s/m (default 0.55)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--friction-layer-mm", opt->friction_layer_mm,
-                  "Thickness of the wall-friction layer on the plate in mm (default 21, calibrated on Mix 4)")
+                  "Thickness of the wall-friction layer in mm (slump and J-ring: on the plate, default 21, calibrated on Mix 4; L-box: on the box, default none)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opt->seed, "Seed of the random particle generation")->capture_default_str();
   cmd->add_option("--generation", opt->generation, "Particle generation: lattice or random (as in the thesis)")
       ->check(CLI::IsMember({"lattice", "random"}))
       ->capture_default_str();
   cmd->add_flag("--json", opt->json, "JSON output");
-  cmd->add_option("--csv", opt->csv, "Write the spread history to this CSV file");
+  cmd->add_option("--csv", opt->csv, "Write the measured history (every 0.01 s) to this CSV file");
   auto* vtk = cmd->add_option("--vtk", opt->vtk_dir, "Write VTK snapshots (.vtp + .pvd) to this directory");
   cmd->add_option("--every", opt->every, "Steps between VTK snapshots")->check(CLI::PositiveNumber)->needs(vtk)->capture_default_str();
 }
