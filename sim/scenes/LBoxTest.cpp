@@ -51,14 +51,13 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
   const Vec3 lo(0, 0, 0), hi(D, W, fillHeight);
   Particles P = generateFluid(sdf, lo, hi, prm.generation == "lattice" ? fillVolume : prm.fill_volume_m3, prm.generation,
                               prm.particles, prm.generation == "lattice" ? s0 : prm.spacing_m, prm.seed);
-  const double spacing = std::cbrt(P.volume_m3);
+  const double r0 = std::cbrt(P.volume_m3);  // the particle spacing
 
   SolverParams sp = prm.solver;
   sp.density_kg_m3 = prm.density_kg_m3;
   sp.plastic_viscosity_pa_s = prm.plastic_viscosity_pa_s;
   sp.yield_stress_pa = prm.yield_stress_pa;
-  sp.spacing_m = spacing;
-  const double r0 = spacing;
+  sp.spacing_m = r0;
   const int layers = wallLayersNeeded(sp);
   const double xEnd = D + prm.trough_length_m;
   std::vector<std::unique_ptr<Wall>> walls;

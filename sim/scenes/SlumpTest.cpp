@@ -39,14 +39,13 @@ SlumpResult runSlumpTest(const SlumpParams& prm, const SlumpProgressCallback& pr
   const double rmax = std::max(r1, r2);
   const Vec3 lo(-rmax, -rmax, 0), hi(rmax, rmax, H);
   Particles P = generateFluid(sdf, lo, hi, volume, prm.generation, prm.particles, prm.spacing_m, prm.seed);
-  const double spacing = std::cbrt(P.volume_m3);
+  const double r0 = std::cbrt(P.volume_m3);  // the particle spacing
 
   SolverParams sp = prm.solver;
   sp.density_kg_m3 = prm.density_kg_m3;
   sp.plastic_viscosity_pa_s = prm.plastic_viscosity_pa_s;
   sp.yield_stress_pa = prm.yield_stress_pa;
-  sp.spacing_m = spacing;
-  const double r0 = spacing;
+  sp.spacing_m = r0;
   const int layers = wallLayersNeeded(sp);
   std::vector<std::unique_ptr<Wall>> walls;
   auto plate = std::make_unique<Wall_Plate>(0.0, r0, layers);
