@@ -1,7 +1,8 @@
 // Timed run of the L-box test (not a test; prints figures).
 // usage: sccmix_bench_lbox [particles=59568] [until_s=0 (to the level-off)] [bars=3]
 //                          [tau_y=12] [eta=9.69] [key=value ...]
-// keys: spacing (m), gate (gate speed, m/s), layer (friction layer, m), friction, gen, v (verbose)
+// keys: spacing (m), gate (gate speed, m/s), layer (friction layer, m), friction, a1 (CFL number),
+// coarse (PPE coarse cells in spacings, 0: Jacobi), gen, v (verbose)
 #include <omp.h>
 
 #include <cstdio>
@@ -29,6 +30,8 @@ int main(int argc, char** argv) {
     else if (k == "layer") p.wall_friction_layer_m = std::atof(v.c_str());
     else if (k == "friction") p.wall_friction_n_s_m = std::atof(v.c_str());
     else if (k == "gen") p.generation = v;
+    else if (k == "coarse") p.solver.pressure.coarse_cell_spacings = std::atof(v.c_str());
+    else if (k == "a1") p.solver.a1 = std::atof(v.c_str());
     else if (k == "v") verbose = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }
   }

@@ -4,6 +4,7 @@ add_library(sccmix_sim
   Viscosity_ImplicitMorris1997.cpp
   Viscosity_ExplicitMorris1997.cpp
   PressureSolver_ShaoLo2003.cpp
+  CoarseCorrection_Aggregation.cpp
   Shifting_Lind2012.cpp
   Walls.cpp
   Wall_Cylinders.cpp

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <vector>
 
+#include "sim/CoarseCorrection_Aggregation.h"
+
 namespace sccmix::sim {
 
 /// Dot product summed in fixed blocks, so that the result does not depend on the number
@@ -39,7 +41,9 @@ inline double deterministicDot(const std::vector<double>& a, const std::vector<d
 /// by block in a fixed order, so the result does not depend on the number of threads.
 /// Reports like Eigen's solvers: info() (Eigen::Success or Eigen::NoConvergence),
 /// iterations(), error() (relative residual |b - A x| / |b|). Non-convergence is a result,
-/// not an exception.
+/// not an exception. An optional coarse correction (CoarseCorrection_Aggregation) adds its
+/// global term to the preconditioner: z = M^-1 r + P A_c^-1 P^T r (one more region per
+/// iteration).
 class ConjugateGradient {
  public:
   void setTolerance(double tol) { tol_ = tol; }
@@ -48,6 +52,13 @@ class ConjugateGradient {
   template <class ApplyRows, class PrecondRows>
   void solve(const ApplyRows& applyRows, const PrecondRows& precondRows, int rows, int dim,
              const std::vector<double>& b, std::vector<double>& x) {
+    NoCoarseCorrection none;
+    solve(applyRows, precondRows, rows, dim, b, x, none);
+  }
+
+  template <class ApplyRows, class PrecondRows, class Coarse>
+  void solve(const ApplyRows& applyRows, const PrecondRows& precondRows, int rows, int dim,
+             const std::vector<double>& b, std::vector<double>& x, Coarse& coarse) {
     constexpr int kBlock = 512;
     const std::size_t n = b.size();
     const int nb = (rows + kBlock - 1) / kBlock;
@@ -76,15 +87,14 @@ class ConjugateGradient {
         bb += b[i] * b[i];
         rr += r_[i] * r_[i];
       }
-      precondRows(r_, z_, lo(blk), hi(blk));
-      double rz = 0;
-      for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) {
-        rz += r_[i] * z_[i];
-        p_[i] = z_[i];
-      }
       s1_[static_cast<std::size_t>(blk)] = bb;
       s2_[static_cast<std::size_t>(blk)] = rr;
-      s3_[static_cast<std::size_t>(blk)] = rz;
+      if constexpr (!Coarse::kEnabled) s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, lo(blk), hi(blk), D, true);
+    }
+    if constexpr (Coarse::kEnabled) {
+      coarse.solveCoarse(r_);
+#pragma omp parallel for schedule(static)
+      for (int blk = 0; blk < nb; ++blk) s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, lo(blk), hi(blk), D, true);
     }
     const double bnorm = std::sqrt(sum(s1_));
     iterations_ = 0;
@@ -117,11 +127,13 @@ class ConjugateGradient {
           r_[i] -= alpha * q_[i];
           rr += r_[i] * r_[i];
         }
-        precondRows(r_, z_, lo(blk), hi(blk));
-        double rzb = 0;
-        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) rzb += r_[i] * z_[i];
         s2_[static_cast<std::size_t>(blk)] = rr;
-        s3_[static_cast<std::size_t>(blk)] = rzb;
+        if constexpr (!Coarse::kEnabled) s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, lo(blk), hi(blk), D, false);
+      }
+      if constexpr (Coarse::kEnabled) {
+        coarse.solveCoarse(r_);
+#pragma omp parallel for schedule(static)
+        for (int blk = 0; blk < nb; ++blk) s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, lo(blk), hi(blk), D, false);
       }
       ++iterations_;
       error_ = std::sqrt(sum(s2_)) / bnorm;
@@ -141,6 +153,19 @@ class ConjugateGradient {
   double error() const { return error_; }
 
  private:
+  /// z = M^-1 r (+ the coarse term) on rows [r0, r1); returns their r . z; init: also p = z.
+  template <class PrecondRows, class Coarse>
+  double precondDot(const PrecondRows& precondRows, const Coarse& coarse, int r0, int r1, std::size_t D, bool init) {
+    precondRows(r_, z_, r0, r1);
+    if constexpr (Coarse::kEnabled) coarse.addCoarse(z_, r0, r1);
+    double rz = 0;
+    for (std::size_t i = static_cast<std::size_t>(r0) * D; i < static_cast<std::size_t>(r1) * D; ++i) {
+      rz += r_[i] * z_[i];
+      if (init) p_[i] = z_[i];
+    }
+    return rz;
+  }
+
   double tol_ = 1e-4;
   int maxIter_ = 500;
   int iterations_ = 0;

@@ -82,6 +82,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   // compact CSR of the off-diagonal entries between unknowns (Dirichlet columns dropped)
   rowStart_.resize(static_cast<std::size_t>(n) + 1);
   rowStart_[0] = 0;
+#pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     int c = 0;
@@ -89,8 +90,9 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
       const Pair* pr = d.nl.begin(a);
       for (int k = 0; k < d.nl.countFluid[ia]; ++k) c += dirichlet_[static_cast<std::size_t>(pr[k].j)] ? 0 : 1;
     }
-    rowStart_[ia + 1] = rowStart_[ia] + c;
+    rowStart_[ia + 1] = c;
   }
+  for (int a = 0; a < n; ++a) rowStart_[static_cast<std::size_t>(a) + 1] += rowStart_[static_cast<std::size_t>(a)];
   col_.resize(static_cast<std::size_t>(rowStart_[static_cast<std::size_t>(n)]));
   w_.resize(col_.size());
 #pragma omp parallel for schedule(static)
@@ -125,7 +127,13 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   if (pureNeumann) removeMean(rhs_, dirichlet_);  // compatible right-hand side
   cg_.setTolerance(settings.tolerance);
   cg_.setMaxIterations(settings.max_iterations);
-  cg_.solve(apply, precond, n, 1, rhs_, x_);
+  const bool twoLevel = settings.coarse_cell_spacings > 0 && !pureNeumann &&
+                        coarse_.setup(d.xAll, n, dirichlet_, diag_, rowStart_, col_, w_,
+                                      settings.coarse_cell_spacings * d.spacing_m, 0.0);
+  if (twoLevel)
+    cg_.solve(apply, precond, n, 1, rhs_, x_, coarse_);
+  else
+    cg_.solve(apply, precond, n, 1, rhs_, x_);
   if (pureNeumann) removeMean(x_, dirichlet_);  // the solution with zero mean
   p.assign(x_.begin(), x_.end());
 }

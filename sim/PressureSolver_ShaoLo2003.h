@@ -1,5 +1,6 @@
 // Projection step of incompressible SPH: pressure Poisson equation [5.29] solved by
-// Jacobi-preconditioned conjugate gradients, warm-started from the last pressure.
+// preconditioned conjugate gradients (Jacobi plus a coarse correction on aggregates of
+// particles), warm-started from the last pressure.
 //
 // References:
 //   Cummins S.J., Rudman M. (1999) An SPH projection method. J. Comput. Phys. 152, 584-607.
@@ -26,6 +27,9 @@ struct PressureSettings {
   double density_relaxation = 0.1;
   /// true: next to the free surface only compression is corrected (S is deficient there)
   bool one_sided_near_surface = false;
+  /// > 0: two-level preconditioner, Jacobi plus a coarse correction on cells of this many
+  /// spacings (CoarseCorrection_Aggregation); 0: Jacobi alone.
+  double coarse_cell_spacings = 4.0;
 };
 
 /// Solves
@@ -65,12 +69,15 @@ class PressureSolver_ShaoLo2003 {
   Eigen::ComputationInfo info() const { return cg_.info(); }
   int iterations() const { return cg_.iterations(); }
   double error() const { return cg_.error(); }
+  /// Unknowns of the coarse level of the last solve (0: Jacobi alone).
+  int coarseSize() const { return coarse_.active() ? coarse_.coarseSize() : 0; }
   /// Velocity divergence of the last solve, 1/s.
   const std::vector<double>& divergence() const { return div_; }
   PressureSettings settings;
 
  private:
   ConjugateGradient cg_;
+  CoarseCorrection_Aggregation coarse_;
   std::vector<float> w_;
   std::vector<int> col_, rowStart_;
   std::vector<double> diag_, rhs_, div_, x_;

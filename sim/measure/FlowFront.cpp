@@ -69,6 +69,21 @@ double surfaceHeightAt(const Particles& P, double x, double y, double radius_m, 
   return top[std::min(count, 3) - 1] + edge_m;
 }
 
+double columnHeightAt(const Particles& P, double x, double y, double radius_m, double edge_m, double gap_m) {
+  std::vector<double> zs;
+  for (const Vec3& p : P.x)
+    if ((p.x() - x) * (p.x() - x) + (p.y() - y) * (p.y() - y) <= radius_m * radius_m) zs.push_back(p.z());
+  std::sort(zs.begin(), zs.end());
+  double top = 0.0;
+  bool any = false;
+  for (double z : zs) {
+    if (z - top > gap_m) break;
+    top = std::max(top, z);
+    any = true;
+  }
+  return any ? top + edge_m : 0.0;
+}
+
 std::optional<double> firstCrossing(const std::vector<TimeValue>& s, double level) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i].value >= level) {

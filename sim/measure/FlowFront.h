@@ -39,6 +39,13 @@ std::vector<HeightProfilePoint> heightProfile(const Particles& P, double bin_m, 
 /// of the point (the highest if fewer) plus edge_m; 0 where no particle is that close.
 double surfaceHeightAt(const Particles& P, double x, double y, double radius_m, double edge_m);
 
+/// Height of the material standing on the floor z = 0 at (x, y): of the particles within a
+/// horizontal distance radius_m, the highest reached from the floor without a vertical gap
+/// over gap_m, plus edge_m; 0 where nothing stands within gap_m of the floor. Drops falling
+/// through the column (e.g. dripping from an L-box leg's walls) do not count, unlike in
+/// surfaceHeightAt.
+double columnHeightAt(const Particles& P, double x, double y, double radius_m, double edge_m, double gap_m);
+
 struct TimeValue {
   double time_s;
   double value;

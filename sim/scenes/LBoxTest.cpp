@@ -111,8 +111,8 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
     LBoxSample s;
     s.time_s = t;
     s.front_m = std::max(0.0, frontX(Q, r0) - D);
-    s.h1_m = surfaceHeightAt(Q, xH1, yMid, 2.0 * r0, 0.5 * r0);
-    s.h2_m = surfaceHeightAt(Q, xH2, yMid, 2.0 * r0, 0.5 * r0);
+    s.h1_m = columnHeightAt(Q, xH1, yMid, 2.0 * r0, 0.5 * r0, 2.0 * r0);
+    s.h2_m = columnHeightAt(Q, xH2, yMid, 2.0 * r0, 0.5 * r0, 2.0 * r0);
     s.max_speed_m_s = solver.maxSpeed_m_s();
     res.history.push_back(s);
     frontSeries.push_back({t, s.front_m});
@@ -144,8 +144,8 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
   res.t400_s = firstCrossing(frontSeries, 0.4);
   const Particles& Q = solver.particles();
   res.front_m = std::max(0.0, frontX(Q, r0) - D);
-  res.h1_m = surfaceHeightAt(Q, xH1, yMid, 2.0 * r0, 0.5 * r0);
-  res.h2_m = surfaceHeightAt(Q, xH2, yMid, 2.0 * r0, 0.5 * r0);
+  res.h1_m = columnHeightAt(Q, xH1, yMid, 2.0 * r0, 0.5 * r0, 2.0 * r0);
+  res.h2_m = columnHeightAt(Q, xH2, yMid, 2.0 * r0, 0.5 * r0, 2.0 * r0);
   res.passing_ratio = res.h1_m > 0 ? res.h2_m / res.h1_m : 0.0;
   std::size_t behind = 0;
   for (const Vec3& x : Q.x) behind += x.x() < xBars ? 1 : 0;

@@ -12,6 +12,7 @@ set(SCCMIX_SIM_TESTS
   EllipticalDropTest
   JRingTest
   LBoxTest
+  CoarseCorrectionTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "sim/Wall_Gate.h"
+#include "sim/measure/FlowFront.h"
 #include "sim/scenes/LBoxTest.h"
 
 using namespace sccmix::sim;
@@ -25,6 +26,18 @@ TEST(Gate, ClosedThenLiftedAtItsSpeedThenOpen) {
   gate.appendDummies({Vec3(0.05, 0.1, 0.3)}, 0.03, 0, d);
   for (const Vec3& x : d.x) EXPECT_LT(gate.signedDistance(x), 0.0);
   EXPECT_FALSE(d.x.empty());
+}
+
+TEST(LBox, ColumnHeightIgnoresDropsAboveTheColumn) {
+  // a column of 10 particles 5 mm apart on the floor, three drops 40 mm above it, one outside
+  Particles P;
+  for (int k = 0; k < 10; ++k) P.x.push_back(Vec3(0.0, 0.0, 0.0025 + 0.005 * k));
+  for (int k = 0; k < 3; ++k) P.x.push_back(Vec3(0.001, 0.0, 0.0875 + 0.005 * k));
+  P.x.push_back(Vec3(0.05, 0.0, 0.2));
+  EXPECT_NEAR(columnHeightAt(P, 0.0, 0.0, 0.01, 0.0025, 0.01), 0.05, 1e-12);
+  EXPECT_NEAR(surfaceHeightAt(P, 0.0, 0.0, 0.01, 0.0025), 0.09, 1e-12);       // the drops' height
+  EXPECT_NEAR(columnHeightAt(P, 0.0, 0.0, 0.01, 0.0025, 0.05), 0.1, 1e-12);   // a gap the criterion bridges
+  EXPECT_EQ(columnHeightAt(P, 0.05, 0.0, 0.01, 0.0025, 0.01), 0.0);           // nothing on the floor there
 }
 
 TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {

@@ -1,0 +1,64 @@
+// Two-level preconditioner for the pressure Poisson equation: the Jacobi preconditioner plus
+// a coarse-grid correction on aggregates of particles (the cells of a regular grid),
+//   M^-1 r = D^-1 r + P A_c^-1 P^T r,   A_c = P^T A P,
+// with P the piecewise-constant prolongation (P_aI = 1 if particle a lies in cell I). Jacobi
+// alone removes the short-wavelength error only: its iterations grow with the distance from
+// the free surface in spacings (a 645 mm L-box column: 100+ per step); the coarse correction
+// removes the long-wavelength part, so that the iterations depend on the cell size in
+// spacings instead. Symmetric positive definite where A is, so CG applies (additive form).
+//
+// References:
+//   Nicolaides R.A. (1987) Deflation of conjugate gradients with applications to boundary
+//   value problems. SIAM J. Numer. Anal. 24(2), 355-365.
+//   Toselli A., Widlund O. (2005) Domain Decomposition Methods - Algorithms and Theory,
+//   ch. 2 (two-level additive Schwarz). Springer.
+#pragma once
+
+#include <Eigen/SparseCholesky>
+#include <cstdint>
+#include <vector>
+
+#include "sim/Types.h"
+
+namespace sccmix::sim {
+
+class CoarseCorrection_Aggregation {
+ public:
+  static constexpr bool kEnabled = true;
+
+  /// Aggregates the unknowns (dirichlet[a] == 0) of the system whose rows a have the diagonal
+  /// diag[a] and the off-diagonal entries -w[e] in the columns col[e], e in
+  /// [rowStart[a], rowStart[a+1]), into cells of cell_m (at least the coupling range
+  /// range_m, so that coupled unknowns are in the same or adjacent cells), and factorises
+  /// the Galerkin coarse matrix. false (and no coarse correction) if that is not possible:
+  /// couplings across a periodic boundary, or a singular coarse matrix.
+  bool setup(const std::vector<Vec3>& x, int n, const std::vector<std::uint8_t>& dirichlet,
+             const std::vector<double>& diag, const std::vector<int>& rowStart, const std::vector<int>& col,
+             const std::vector<float>& w, double cell_m, double range_m);
+  /// e_c = A_c^-1 P^T r (summed in row order: deterministic).
+  void solveCoarse(const std::vector<double>& r);
+  /// z_a += (P e_c)_a for the rows [r0, r1).
+  void addCoarse(std::vector<double>& z, int r0, int r1) const {
+    for (int a = r0; a < r1; ++a) {
+      const int I = agg_[static_cast<std::size_t>(a)];
+      if (I >= 0) z[static_cast<std::size_t>(a)] += ec_[I];
+    }
+  }
+  bool active() const { return active_; }
+  int coarseSize() const { return static_cast<int>(ec_.size()); }
+
+ private:
+  bool active_ = false;
+  std::vector<int> agg_;  ///< aggregate of each row, -1 for Dirichlet rows
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  Eigen::VectorXd rc_, ec_;
+};
+
+/// No coarse correction (plain Jacobi or block preconditioner).
+struct NoCoarseCorrection {
+  static constexpr bool kEnabled = false;
+  void solveCoarse(const std::vector<double>&) {}
+  void addCoarse(std::vector<double>&, int, int) const {}
+};
+
+}  // namespace sccmix::sim
