@@ -459,6 +459,10 @@ void runSimulateLBox(const SimulateSlumpOptions& o) {
   p.max_time_s = lboxDefaults.value("max_time_s", 15.0);
   p.level_speed_m_s = 1e-3 * lboxDefaults.value("level_speed_mm_s", 1.0);
   p.level_window_s = lboxDefaults.value("level_window_s", 1.0);
+  p.late_time_step_max_s = lboxDefaults.value("late_time_step_max_s", p.late_time_step_max_s);
+  p.late_a3 = lboxDefaults.value("late_a3", p.late_a3);
+  p.late_isolated_neighbours = lboxDefaults.value("late_isolated_neighbours", p.late_isolated_neighbours);
+  p.late_a1_isolated = lboxDefaults.value("late_a1_isolated", p.late_a1_isolated);
   if (o.until_s) p.until_s = *o.until_s;
 
   const auto r = runScene<sccmix::sim::LBoxResult>(ctx, o, "front", [&](const auto& progress, const auto& snapshot) {
@@ -484,6 +488,7 @@ void runSimulateLBox(const SimulateSlumpOptions& o) {
   const auto pl = core::classify(loadClassRules(ctx), "PL", r.passing_ratio, o.bars);
   j["pl_class"] = pl ? nlohmann::json(*pl) : nlohmann::json(nullptr);
   j["front_mm"] = 1e3 * r.front_m;
+  j["late_step_from_s"] = optJson(r.late_step_from_s);
   j["behind_bars_pct"] = r.behind_bars_pct;
   j["simulated_time_s"] = r.simulated_time_s;
   j["wall_time_s"] = r.wall_time_s;

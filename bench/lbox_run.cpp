@@ -2,7 +2,8 @@
 // usage: sccmix_bench_lbox [particles=59568] [until_s=0 (to the level-off)] [bars=3]
 //                          [tau_y=12] [eta=9.69] [key=value ...]
 // keys: spacing (m), gate (gate speed, m/s), layer (friction layer, m), friction, a1 (CFL number),
-// coarse (PPE coarse cells in spacings, 0: Jacobi), gen, v (verbose)
+// coarse (PPE coarse cells in spacings, 0: Jacobi), late (levelling dt_max, 0: none),
+// iso, a1iso (levelling drop rule), gen, v (verbose)
 #include <omp.h>
 
 #include <cstdio>
@@ -32,6 +33,9 @@ int main(int argc, char** argv) {
     else if (k == "gen") p.generation = v;
     else if (k == "coarse") p.solver.pressure.coarse_cell_spacings = std::atof(v.c_str());
     else if (k == "a1") p.solver.a1 = std::atof(v.c_str());
+    else if (k == "late") p.late_time_step_max_s = std::atof(v.c_str());
+    else if (k == "iso") p.late_isolated_neighbours = std::atoi(v.c_str());
+    else if (k == "a1iso") p.late_a1_isolated = std::atof(v.c_str());
     else if (k == "v") verbose = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }
   }
@@ -51,9 +55,17 @@ int main(int argc, char** argv) {
   auto opt = [](const std::optional<double>& x) { return x ? *x : -1.0; };
   std::printf("particles %d  spacing %.3f mm  steps %ld  simulated %.3f s  wall %.2f s\n", r.particles, 1e3 * r.spacing_m,
               r.steps, r.simulated_time_s, r.wall_time_s);
+  std::printf("levelling time step from %.2f s\n", opt(r.late_step_from_s));
   std::printf("t200 %.3f s  t400 %.3f s  level-off %.2f s  H1 %.1f mm  H2 %.1f mm  PL %.3f  behind bars %.1f %%\n",
               opt(r.t200_s), opt(r.t400_s), opt(r.level_off_s), 1e3 * r.h1_m, 1e3 * r.h2_m, r.passing_ratio,
               r.behind_bars_pct);
+  std::printf("history (every 0.5 s): time_s front_mm h1_mm h2_mm vmax_m_s\n");
+  double nextPrint = 0.0;
+  for (const LBoxSample& h : r.history) {
+    if (h.time_s + 1e-9 < nextPrint) continue;
+    nextPrint += 0.5;
+    std::printf("  %.2f %.1f %.1f %.1f %.3f\n", h.time_s, 1e3 * h.front_m, 1e3 * h.h1_m, 1e3 * h.h2_m, h.max_speed_m_s);
+  }
   std::printf("particle-steps/s %.3g  time/step %.2f ms\n",
               static_cast<double>(r.particles) * static_cast<double>(r.steps) / s.total_s,
               1e3 * s.total_s / static_cast<double>(r.steps));

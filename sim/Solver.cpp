@@ -73,6 +73,13 @@ void Solver::setTimeStepCaps(double a3, double dtMax_s) {
   dt_ = computeDt();
 }
 
+void Solver::setIsolatedRule(int neighbours, double a1) {
+  if (neighbours < 0 || !(a1 > 0)) throw std::invalid_argument("drop rule: neighbours >= 0 and a1 > 0");
+  params_.isolated_neighbours = neighbours;
+  params_.a1_isolated = a1;
+  dt_ = computeDt();
+}
+
 std::size_t Solver::removeParticles(const std::vector<std::uint8_t>& remove) {
   const std::size_t before = P_.size();
   P_.erase(remove);

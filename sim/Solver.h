@@ -105,6 +105,10 @@ class Solver {
   /// Changes the body-force coefficient a3 and the cap dt_max of [5.31] from the next step
   /// on (a scene's schedule, e.g. the slow spreading after a slump's cone is gone).
   void setTimeStepCaps(double a3, double dtMax_s);
+  /// Changes the drop rule of [5.31] from the next step on: particles with fewer than
+  /// `neighbours` fluid neighbours move up to a1 r0 per step (SolverParams::isolated_neighbours,
+  /// a1_isolated).
+  void setIsolatedRule(int neighbours, double a1);
   /// Takes the particles with remove[i] != 0 out of the flow (e.g. the material that
   /// leaves with the lifted cone); returns how many. The next step rebuilds every list.
   std::size_t removeParticles(const std::vector<std::uint8_t>& remove);

@@ -115,6 +115,11 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
     s.h2_m = columnHeightAt(Q, xH2, yMid, 2.0 * r0, 0.5 * r0, 2.0 * r0);
     s.max_speed_m_s = solver.maxSpeed_m_s();
     res.history.push_back(s);
+    if (!res.late_step_from_s && prm.late_time_step_max_s > 0 && s.front_m >= prm.trough_length_m - 2.0 * r0) {
+      solver.setTimeStepCaps(prm.late_a3, prm.late_time_step_max_s);
+      solver.setIsolatedRule(prm.late_isolated_neighbours, prm.late_a1_isolated);
+      res.late_step_from_s = t;
+    }
     frontSeries.push_back({t, s.front_m});
     h1Series.push_back({t, s.h1_m});
     h2Series.push_back({t, s.h2_m});

@@ -45,6 +45,15 @@ struct LBoxParams {
   /// slope over level_window_s), once the front is 400 mm from the gate or stopped.
   double level_speed_m_s = 1e-3;
   double level_window_s = 1.0;
+  /// Levelling time step: once the front is within 2 r0 of the end wall, the time step may grow
+  /// to late_time_step_max_s (body-force coefficient late_a3), and particles with fewer than
+  /// late_isolated_neighbours fluid neighbours (drops, and the film dripping from the leg's
+  /// walls) move up to late_a1_isolated r0 per step instead of a1 r0. <= 0: none (the default:
+  /// at half resolution 20 ms / 0.7 / 30 cut the run by 34 % but moved H2 from 84.1 to 75.6 mm).
+  double late_time_step_max_s = 0.0;
+  double late_a3 = 0.7;
+  int late_isolated_neighbours = 30;
+  double late_a1_isolated = 1.0;
   SolverParams solver = SlumpParams::defaultSolver();
 };
 
@@ -57,6 +66,7 @@ struct LBoxSample {
 
 struct LBoxResult {
   std::optional<double> t200_s, t400_s, level_off_s;
+  std::optional<double> late_step_from_s;  ///< when the levelling time step began
   double front_m = 0;         ///< at the end
   double h1_m = 0, h2_m = 0;  ///< at the end
   double passing_ratio = 0;   ///< H2 / H1 at the end (0 if H1 = 0)

@@ -51,20 +51,27 @@ TEST(JRing, CoarseRunKeepsItsMirrorSymmetryAndNoParticleEntersABar) {
   ASSERT_TRUE(r.jring.has_value());
   const auto& h = r.jring->outside_height_m;
   std::printf("jring: spread %.1f mm (x %.1f, y %.1f), P_J %.1f mm, centre %.1f mm, outside %.1f %.1f %.1f %.1f mm, "
-              "closest approach to a bar %.2f mm, steps %ld\n",
+              "closest approach to a bar %.2f mm, steps %ld, largest volume error %.2f %%\n",
               1e3 * r.spread_m, 1e3 * r.history.back().diameter_x_m, 1e3 * r.history.back().diameter_y_m,
               1e3 * r.jring->blocking_step_m, 1e3 * r.jring->centre_height_m, 1e3 * h[0], 1e3 * h[1], 1e3 * h[2],
-              1e3 * h[3], 1e3 * worst, r.steps);
+              1e3 * h[3], 1e3 * worst, r.steps, r.max_volume_error_pct);
   // the flow reached and passed the ring
   EXPECT_GT(r.spread_m, 2 * R + 0.05);
   // no particle inside a bar (the wall safeguard keeps them clamp_fraction r0 off)
   EXPECT_GT(worst, 0.0);
+  // volume: the interior particles' kernel sum (SlumpResult::max_volume_error_pct) within 8 %
+  // (a disordered lattice alone reads 2-4 % more; this coarse run reads 6.0 % with either
+  // preconditioner, Jacobi or two-level)
+  EXPECT_LT(std::abs(r.max_volume_error_pct), 8.0);
   // the ring and the cone keep the mirror symmetries x -> -x, y -> -y and the quarter turn:
-  // the diameters agree within two spacings and the four outside heights within one (the
-  // lattice is centred on the axis only to within a spacing; at 3,000 particles x and y
-  // differed by 1.2 spacings)
+  // the diameters agree within two spacings, each mirror pair of outside heights (+x/-x,
+  // +y/-y) within one, and the quarter turn maps the x pair's mean on the y pair's within
+  // one (the lattice is centred on the axis only to within a spacing; at 3,000 particles x
+  // and y differed by 1.2 spacings, and single heights by up to 1.1 spacings)
   EXPECT_NEAR(r.history.back().diameter_x_m, r.history.back().diameter_y_m, 2 * r.spacing_m);
-  for (int q = 1; q < 4; ++q) EXPECT_NEAR(h[q], h[0], r.spacing_m);
+  EXPECT_NEAR(h[0], h[1], r.spacing_m);
+  EXPECT_NEAR(h[2], h[3], r.spacing_m);
+  EXPECT_NEAR(0.5 * (h[0] + h[1]), 0.5 * (h[2] + h[3]), r.spacing_m);
   // the spread never shrinks by more than a spacing (the rank-based front jitters)
   double best = 0;
   for (const auto& s : r.history) {

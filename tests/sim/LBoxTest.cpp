@@ -53,8 +53,11 @@ TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {
   long outside = 0, inGate = 0, inBars = 0;
   std::size_t count = 0;
   bool countChanged = false;
+  double maxCompression = 0;  // |mean interior kernel sum / S_ref - 1|: the particles' volume
   const LBoxResult r = runLBoxTest(p, {}, [&](const Solver& s, long) {
     const auto& X = s.particles().x;
+    if (s.interiorCount() > 0)
+      maxCompression = std::max(maxCompression, std::abs(s.meanInteriorKernelSum() / s.kernelSumRef() - 1.0));
     if (count == 0) count = X.size();
     countChanged = countChanged || X.size() != count;
     for (const Vec3& x : X) {
@@ -67,13 +70,16 @@ TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {
     }
   });
   std::printf("lbox: t200 %.3f s, t400 %.3f s, front %.0f mm, H1 %.0f mm, H2 %.0f mm, behind bars %.1f %%, steps %ld, "
-              "particles %d\n",
+              "particles %d, largest interior kernel-sum deviation %.2f %%\n",
               r.t200_s.value_or(-1), r.t400_s.value_or(-1), 1e3 * r.front_m, 1e3 * r.h1_m, 1e3 * r.h2_m,
-              r.behind_bars_pct, r.steps, r.particles);
+              r.behind_bars_pct, r.steps, r.particles, 100 * maxCompression);
   EXPECT_EQ(outside, 0);
   EXPECT_EQ(inGate, 0);
   EXPECT_EQ(inBars, 0);
   EXPECT_FALSE(countChanged);  // no particle lost or removed
+  // volume: the particles' volume is fixed, so the fluid's volume changes only with the spacing
+  // of the interior particles (their kernel sum; a disordered lattice alone reads 2-4 % more)
+  EXPECT_LT(maxCompression, 0.05);
   ASSERT_TRUE(r.t200_s.has_value());
   ASSERT_TRUE(r.t400_s.has_value());
   EXPECT_LT(*r.t200_s, *r.t400_s);
