@@ -21,10 +21,10 @@ struct SlumpParams {
   // walls
   double wall_friction_n_s_m = 0.55;      ///< slip with friction on plate and cone
   /// Thickness of the friction layer on the plate (WallContact::friction_layer_m), calibrated
-  /// on Mix 4's t500 alone (docs/sph.md): 21 mm, close to the thesis's wall support (4 r0 =
-  /// 24.6 mm of its 23,581-particle cone, which now gives t500 2.56 s). The cone
-  /// has the one-spacing contact friction.
-  double wall_friction_layer_m = 0.021;
+  /// on Mix 4's t500 alone (docs/sph.md): 21.5 mm with the two-level PPE (sixth session),
+  /// close to the thesis's wall support (4 r0 = 24.6 mm of its 23,581-particle cone). The
+  /// cone has the one-spacing contact friction.
+  double wall_friction_layer_m = 0.0215;
   double plate_no_slip_fraction = 0.0;    ///< 1 = no-slip plate (Roussel-Coussot check)
   // resolution and generation
   int particles = 23581;                  ///< used when spacing_m <= 0
