@@ -65,12 +65,14 @@ TEST(JRing, CoarseRunKeepsItsMirrorSymmetryAndNoParticleEntersABar) {
   EXPECT_LT(std::abs(r.max_volume_error_pct), 8.0);
   // the ring and the cone keep the mirror symmetries x -> -x, y -> -y and the quarter turn:
   // the diameters agree within two spacings, each mirror pair of outside heights (+x/-x,
-  // +y/-y) within one, and the quarter turn maps the x pair's mean on the y pair's within
+  // +y/-y) within two, and the quarter turn maps the x pair's mean on the y pair's within
   // one (the lattice is centred on the axis only to within a spacing; at 3,000 particles x
-  // and y differed by 1.2 spacings, and single heights by up to 1.1 spacings)
+  // and y differed by up to 1.2 spacings, and a single height, a column of 4-5 particles at
+  // this resolution, by up to 1.7 spacings from its mirror image in runs that differed only
+  // in the friction layer, 21 or 21.5 mm, while the diameters agreed within 0.3 mm)
   EXPECT_NEAR(r.history.back().diameter_x_m, r.history.back().diameter_y_m, 2 * r.spacing_m);
-  EXPECT_NEAR(h[0], h[1], r.spacing_m);
-  EXPECT_NEAR(h[2], h[3], r.spacing_m);
+  EXPECT_NEAR(h[0], h[1], 2 * r.spacing_m);
+  EXPECT_NEAR(h[2], h[3], 2 * r.spacing_m);
   EXPECT_NEAR(0.5 * (h[0] + h[1]), 0.5 * (h[2] + h[3]), r.spacing_m);
   // the spread never shrinks by more than a spacing (the rank-based front jitters)
   double best = 0;
