@@ -8,13 +8,12 @@ namespace sccmix::sim {
 
 bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n, const std::vector<std::uint8_t>& dirichlet,
                                          const std::vector<double>& diag, const std::vector<int>& rowStart,
-                                         const std::vector<int>& col, const std::vector<float>& w, double cell_m,
-                                         double range_m) {
+                                         const std::vector<int>& col, const std::vector<float>& w, double cell_m) {
   active_ = false;
   const std::size_t N = static_cast<std::size_t>(n);
   agg_.assign(N, -1);
   ec_.resize(0);
-  const double c = std::max(cell_m, range_m);
+  const double c = cell_m;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (std::size_t a = 0; a < N; ++a) {
     if (dirichlet[a]) continue;
@@ -54,7 +53,7 @@ bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n, cons
       if (J < 0) continue;
       const auto& qj = coords[static_cast<std::size_t>(J)];
       const int dx = qj[0] - qi[0], dy = qj[1] - qi[1], dz = qj[2] - qi[2];
-      if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1) return false;  // periodic wrap
+      if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1) return false;  // beyond the adjacent cells
       band[static_cast<std::size_t>(I) * 27 + static_cast<std::size_t>((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1))] -=
           static_cast<double>(w[static_cast<std::size_t>(e)]);
     }

@@ -28,13 +28,13 @@ class CoarseCorrection_Aggregation {
 
   /// Aggregates the unknowns (dirichlet[a] == 0) of the system whose rows a have the diagonal
   /// diag[a] and the off-diagonal entries -w[e] in the columns col[e], e in
-  /// [rowStart[a], rowStart[a+1]), into cells of cell_m (at least the coupling range
-  /// range_m, so that coupled unknowns are in the same or adjacent cells), and factorises
-  /// the Galerkin coarse matrix. false (and no coarse correction) if that is not possible:
-  /// couplings across a periodic boundary, or a singular coarse matrix.
+  /// [rowStart[a], rowStart[a+1]), into cells of cell_m, and factorises the Galerkin coarse
+  /// matrix. false (and no coarse correction) if that is not possible: a coupling beyond the
+  /// adjacent cells (cells smaller than the coupling range, or a periodic wrap), or a
+  /// singular coarse matrix.
   bool setup(const std::vector<Vec3>& x, int n, const std::vector<std::uint8_t>& dirichlet,
              const std::vector<double>& diag, const std::vector<int>& rowStart, const std::vector<int>& col,
-             const std::vector<float>& w, double cell_m, double range_m);
+             const std::vector<float>& w, double cell_m);
   /// e_c = A_c^-1 P^T r (summed in row order: deterministic).
   void solveCoarse(const std::vector<double>& r);
   /// z_a += (P e_c)_a for the rows [r0, r1).

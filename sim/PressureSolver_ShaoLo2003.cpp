@@ -129,7 +129,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   cg_.setMaxIterations(settings.max_iterations);
   const bool twoLevel = settings.coarse_cell_spacings > 0 && !pureNeumann &&
                         coarse_.setup(d.xAll, n, dirichlet_, diag_, rowStart_, col_, w_,
-                                      settings.coarse_cell_spacings * d.spacing_m, 0.0);
+                                      settings.coarse_cell_spacings * d.spacing_m);
   if (twoLevel)
     cg_.solve(apply, precond, n, 1, rhs_, x_, coarse_);
   else

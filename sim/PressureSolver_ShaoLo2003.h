@@ -69,8 +69,6 @@ class PressureSolver_ShaoLo2003 {
   Eigen::ComputationInfo info() const { return cg_.info(); }
   int iterations() const { return cg_.iterations(); }
   double error() const { return cg_.error(); }
-  /// Unknowns of the coarse level of the last solve (0: Jacobi alone).
-  int coarseSize() const { return coarse_.active() ? coarse_.coarseSize() : 0; }
   /// Velocity divergence of the last solve, 1/s.
   const std::vector<double>& divergence() const { return div_; }
   PressureSettings settings;

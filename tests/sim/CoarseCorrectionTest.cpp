@@ -75,7 +75,7 @@ struct Lattice {
 TEST(CoarseCorrection, SameSolutionAsJacobiInFewerIterationsOnATallColumn) {
   const Lattice L(8, 8, 80, false);  // 80 layers under the free surface
   CoarseCorrection_Aggregation coarse;
-  ASSERT_TRUE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, 4.0, 1.0));
+  ASSERT_TRUE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, 4.0));
   EXPECT_EQ(coarse.coarseSize(), 2 * 2 * 20);  // cells of 4 spacings holding unknowns
   std::vector<double> xJ, x2;
   NoCoarseCorrection none;
@@ -94,6 +94,6 @@ TEST(CoarseCorrection, SameSolutionAsJacobiInFewerIterationsOnATallColumn) {
 TEST(CoarseCorrection, NoCoarseLevelAcrossAPeriodicWrap) {
   const Lattice L(16, 4, 8, true);
   CoarseCorrection_Aggregation coarse;
-  EXPECT_FALSE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, 4.0, 1.0));
+  EXPECT_FALSE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, 4.0));
   EXPECT_FALSE(coarse.active());
 }
