@@ -3,7 +3,8 @@
 //                          [tau_y=12] [eta=9.69] [key=value ...]
 // keys: spacing (m), gate (gate speed, m/s), layer (friction layer, m), friction, a1 (CFL number),
 // coarse (PPE coarse cells in spacings, 0: Jacobi), late (levelling dt_max, 0: none),
-// iso, a1iso (levelling drop rule), gen, v (verbose)
+// iso, a1iso, la3 (levelling drop rule and body-force coefficient), siso, sa1iso (the drop rule
+// from the start), vws (viscous warm start 0/1), gen, v (verbose)
 #include <omp.h>
 
 #include <cstdio>
@@ -36,6 +37,10 @@ int main(int argc, char** argv) {
     else if (k == "late") p.late_time_step_max_s = std::atof(v.c_str());
     else if (k == "iso") p.late_isolated_neighbours = std::atoi(v.c_str());
     else if (k == "a1iso") p.late_a1_isolated = std::atof(v.c_str());
+    else if (k == "la3") p.late_a3 = std::atof(v.c_str());
+    else if (k == "vws") p.solver.viscous_warm_start = p.solver.viscous.tolerance_relative_to_viscous_force = std::atoi(v.c_str()) != 0;
+    else if (k == "siso") p.solver.isolated_neighbours = std::atoi(v.c_str());
+    else if (k == "sa1iso") p.solver.a1_isolated = std::atof(v.c_str());
     else if (k == "v") verbose = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }
   }

@@ -40,7 +40,7 @@ inline double deterministicDot(const std::vector<double>& a, const std::vector<d
 /// dot products (3 parallel regions per iteration), and the dot products are summed block
 /// by block in a fixed order, so the result does not depend on the number of threads.
 /// Reports like Eigen's solvers: info() (Eigen::Success or Eigen::NoConvergence),
-/// iterations(), error() (relative residual |b - A x| / |b|). Non-convergence is a result,
+/// iterations(), error() (relative residual |b - A x| / |b|, or / setReferenceNorm()). Non-convergence is a result,
 /// not an exception. An optional coarse correction (CoarseCorrection_Aggregation) adds its
 /// global term to the preconditioner: z = M^-1 r + P A_c^-1 P^T r (one more region per
 /// iteration).
@@ -48,6 +48,10 @@ class ConjugateGradient {
  public:
   void setTolerance(double tol) { tol_ = tol; }
   void setMaxIterations(int n) { maxIter_ = n; }
+  /// > 0: error() = |b - A x| / referenceNorm instead of / |b| (e.g. the residual of a
+  /// naive start, so that the tolerance is relative to the part of the solution that the
+  /// iterations have to find). 0: |b|.
+  void setReferenceNorm(double norm) { refNorm_ = norm; }
 
   template <class ApplyRows, class PrecondRows>
   void solve(const ApplyRows& applyRows, const PrecondRows& precondRows, int rows, int dim,
@@ -96,9 +100,10 @@ class ConjugateGradient {
 #pragma omp parallel for schedule(static)
       for (int blk = 0; blk < nb; ++blk) s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, lo(blk), hi(blk), D, true);
     }
-    const double bnorm = std::sqrt(sum(s1_));
+    const double bnorm0 = std::sqrt(sum(s1_));
+    const double bnorm = refNorm_ > 0 ? refNorm_ : bnorm0;
     iterations_ = 0;
-    if (bnorm == 0.0) {
+    if (bnorm0 == 0.0) {
       std::fill(x.begin(), x.end(), 0.0);
       error_ = 0;
       info_ = Eigen::Success;
@@ -167,6 +172,7 @@ class ConjugateGradient {
   }
 
   double tol_ = 1e-4;
+  double refNorm_ = 0;
   int maxIter_ = 500;
   int iterations_ = 0;
   double error_ = 0;

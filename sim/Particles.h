@@ -18,6 +18,8 @@ struct Particles {
   std::vector<double> p;          ///< pressure, Pa
   std::vector<double> dp;         ///< pressure increment of the last step, Pa (the PPE's warm start)
   std::vector<double> eta;        ///< effective viscosity of the last step, Pa s
+  /// viscous acceleration (div tau / rho) of the last step, m/s^2 (the viscous solve's warm start)
+  std::vector<Vec3> aVisc;
   std::vector<std::uint8_t> surface;  ///< 1 when flagged free surface (P = 0) in the last step
   std::vector<std::int32_t> tag;  ///< user tag (0 = continuum; e.g. aggregate classes)
   std::vector<std::int32_t> id;   ///< original index
@@ -31,6 +33,7 @@ struct Particles {
     p.resize(n, 0.0);
     dp.resize(n, 0.0);
     eta.resize(n, 0.0);
+    aVisc.resize(n, Vec3::Zero());
     surface.resize(n, 0);
     tag.resize(n, 0);
     id.resize(n, 0);
@@ -52,6 +55,7 @@ struct Particles {
     permuteOne(p, order);
     permuteOne(dp, order);
     permuteOne(eta, order);
+    permuteOne(aVisc, order);
     permuteOne(surface, order);
     permuteOne(tag, order);
     permuteOne(id, order);

@@ -40,11 +40,14 @@ Solver::Solver(const SolverParams& params, Particles fluid, std::vector<std::uni
                 params.eta_max_pa_s),
       viscosity_(makeViscositySolver(params.viscosity)),
       time_(startTime_s) {
+  if (params.viscous_warm_start && !params.viscous.tolerance_relative_to_viscous_force)
+    throw std::invalid_argument("viscous_warm_start needs viscous.tolerance_relative_to_viscous_force");
   if (params.shifting != "lind2012" && params.shifting != "none")
     throw std::invalid_argument("unknown shifting method '" + params.shifting + "'");
   if (P_.volume_m3 <= 0) throw std::invalid_argument("particle volume must be positive");
   for (auto& w : walls_) wallPtrs_.push_back(w.get());
   P_.dp.resize(P_.size(), 0.0);
+  P_.aVisc.resize(P_.size(), Vec3::Zero());
   viscosity_->settings = params.viscous;
   pressure_.settings = params.pressure;
   d_.volume_m3 = P_.volume_m3;
@@ -254,8 +257,17 @@ void Solver::step() {
   interiorCount_ = sCount;
   const auto t2 = Clock::now();
 
-  // --- predictor [5.23] (implicit viscosity)
+  // --- predictor [5.23] (implicit viscosity), warm-started from the last step's viscous
+  // acceleration; v* - v_n = dt (g + accel + div tau / rho) gives the next one
+  d_.viscousAccelGuess = params_.viscous_warm_start ? &P_.aVisc : nullptr;
   viscosity_->predict(d_, eta, P_.v, vStar_);
+  if (params_.viscous_warm_start) {
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      const std::size_t ia = static_cast<std::size_t>(a);
+      P_.aVisc[ia] = (vStar_[ia] - P_.v[ia]) / dt - d_.gravity - d_.accel[ia];
+    }
+  }
   const auto t3 = Clock::now();
 
   // --- pressure Poisson equation [5.29]

@@ -55,6 +55,12 @@ struct SolverParams {
   double clamp_fraction = 0.25;        ///< safeguard: no particle closer than this * r0 to a wall
   double max_pressure_shift = 0.5;     ///< safeguard: |dt^2 grad P / rho| <= this * r0 per step
   int reorder_every = 20;              ///< steps between reorderings of the particles by cell
+  /// Warm start of the viscous solve from the last step's viscous acceleration (false: from
+  /// v_n + (g + accel) dt). Only with ViscositySettings::tolerance_relative_to_viscous_force
+  /// (else a start that carries the last viscous force over may pass unchanged for a
+  /// solution, step after step): for viscous-dominated flows (the SCC scenes), where it cuts
+  /// the viscous iterations by 5-6x; off for water-like flows (docs/sph.md, seventh session).
+  bool viscous_warm_start = false;
   /// Incremental pressure projection (predictor with -grad P_n / rho, PPE for the
   /// increment; Goda 1979 / Van Kan 1986): removes the splitting error at rest.
   bool incremental_projection = true;

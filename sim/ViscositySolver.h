@@ -10,7 +10,11 @@
 namespace sccmix::sim {
 
 struct ViscositySettings {
+  /// CG stops at |b - A v*| <= tolerance * reference; reference = the residual of the naive
+  /// start v_n + (g + accel) dt (the viscous and wall forces) when
+  /// tolerance_relative_to_viscous_force, else |b| (dominated by rho v / dt).
   double tolerance = 1e-4;
+  bool tolerance_relative_to_viscous_force = false;
   int max_iterations = 300;
   double friction_reference_spacing_m = 0.006152;  ///< r0 at which friction_n_s_m applies
 };

@@ -1,6 +1,7 @@
 #include "sim/Viscosity_ImplicitMorris1997.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "sim/ViscosityCommon.h"
@@ -13,6 +14,8 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
   const double V = d.volume_m3;
   const double rhoDt = d.density_kg_m3 / d.dt_s;
   const double refSpacing = settings.friction_reference_spacing_m;
+  const std::vector<Vec3>* guess =
+      d.viscousAccelGuess && d.viscousAccelGuess->size() == static_cast<std::size_t>(n) ? d.viscousAccelGuess : nullptr;
   rowStart_.resize(static_cast<std::size_t>(n) + 1);
   rowStart_[0] = 0;
   for (int a = 0; a < n; ++a)
@@ -23,6 +26,8 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
   Dinv_.resize(static_cast<std::size_t>(n));
   rhs_.resize(3 * static_cast<std::size_t>(n));
   x_.resize(3 * static_cast<std::size_t>(n));
+  xNaive_.resize(3 * static_cast<std::size_t>(n));
+  yNaive_.resize(3 * static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
@@ -45,10 +50,14 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
     detail::wallTerms(d, a, eta[ia], refSpacing, D, rhs);
     D_[ia] = D;
     Dinv_[ia] = D.inverse();
+    // warm start: v_n + (g + accel + the last step's viscous acceleration) dt. Without the
+    // last term a plug at rest starts g dt away from its solution, an error as smooth as the
+    // plug is large, which Jacobi-preconditioned CG removes slowly.
+    const Vec3 x0 = vIn[ia] + d.dt_s * (guess ? Vec3(acc + (*guess)[ia]) : acc);
     for (int c = 0; c < 3; ++c) {
       rhs_[3 * ia + static_cast<std::size_t>(c)] = rhs[c];
-      // warm start: v_n + g dt
-      x_[3 * ia + static_cast<std::size_t>(c)] = vIn[ia][c] + acc[c] * d.dt_s;
+      x_[3 * ia + static_cast<std::size_t>(c)] = x0[c];
+      xNaive_[3 * ia + static_cast<std::size_t>(c)] = vIn[ia][c] + acc[c] * d.dt_s;
     }
   }
   auto apply = [&](const std::vector<double>& x, std::vector<double>& y, int r0, int r1) {
@@ -82,6 +91,23 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
       z[3 * ia + 2] = za[2];
     }
   };
+  // Optionally the tolerance is relative to the residual of the naive start v_n + (g + accel)
+  // dt, i.e. to the viscous and wall forces themselves: relative to |b| (dominated by
+  // rho v / dt) it would let a warm start that carries the last step's viscous force over
+  // unchanged pass for a solution (the dam break then blew up at T = 3.7 with no iterations).
+  double refNorm = 0;
+  if (settings.tolerance_relative_to_viscous_force) {
+    constexpr int kBlock = 512;
+    const int nb = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static)
+    for (int blk = 0; blk < nb; ++blk) {
+      const int r0 = blk * kBlock, r1 = std::min(n, r0 + kBlock);
+      apply(xNaive_, yNaive_, r0, r1);
+      for (std::size_t i = 3 * static_cast<std::size_t>(r0); i < 3 * static_cast<std::size_t>(r1); ++i) yNaive_[i] = rhs_[i] - yNaive_[i];
+    }
+    refNorm = std::sqrt(deterministicDot(yNaive_, yNaive_, blockSums_));
+  }
+  cg_.setReferenceNorm(refNorm);
   cg_.setTolerance(settings.tolerance);
   cg_.setMaxIterations(settings.max_iterations);
   cg_.solve(apply, precond, n, 3, rhs_, x_);

@@ -46,6 +46,7 @@ class Viscosity_ImplicitMorris1997 : public ViscositySolver {
   std::vector<int> col_, rowStart_;
   std::vector<Mat3> D_, Dinv_;
   std::vector<double> rhs_, x_;
+  std::vector<double> xNaive_, yNaive_, blockSums_;  // the naive start and its residual
 };
 
 }  // namespace sccmix::sim

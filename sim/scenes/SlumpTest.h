@@ -81,11 +81,17 @@ struct SlumpParams {
   /// slow spreading. At 11,688 particles a 10 ms step moved the spread at 5 s / 8 s by
   /// +1.1 / +1.4 % and t500 by -0.2 % against 5 ms (docs/sph.md); the body-force limit is
   /// Monaghan's for explicit schemes, here the viscous step is implicit.
+  /// The viscous solve is warm-started from the last step's viscous acceleration, with its
+  /// tolerance relative to the viscous and wall forces (the leading forces of a flow at
+  /// Re < 10): L-box at 17,182 particles, first 3 s, 20.4 -> 3.6 CG iterations per step
+  /// (docs/sph.md, seventh session).
   static SolverParams defaultSolver() {
     SolverParams s;
     s.a1 = 0.3;
     s.a3 = 0.35;
     s.dt_max_s = 0.01;
+    s.viscous_warm_start = true;
+    s.viscous.tolerance_relative_to_viscous_force = true;
     return s;
   }
 };
