@@ -262,7 +262,7 @@ void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>&
   cmd->add_option("--friction", opt->friction_n_s_m, "Wall friction coefficient in N s/m (default 0.55)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--friction-layer-mm", opt->friction_layer_mm,
-                  "Thickness of the wall-friction layer in mm (slump and J-ring: on the plate, default 21, calibrated on Mix 4; L-box: on the box, default none)")
+                  "Thickness of the wall-friction layer in mm (slump and J-ring: on the plate, default from data/sim/defaults.json (21.5), calibrated on Mix 4; L-box: on the box, default none)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opt->seed, "Seed of the random particle generation")->capture_default_str();
   cmd->add_option("--generation", opt->generation, "Particle generation: lattice or random (as in the thesis)")
