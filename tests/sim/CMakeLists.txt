@@ -13,6 +13,7 @@ set(SCCMIX_SIM_TESTS
   JRingTest
   LBoxTest
   CoarseCorrectionTest
+  ViscousWarmStartTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
