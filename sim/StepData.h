@@ -23,7 +23,7 @@ struct StepData {
   /// Extra per-particle acceleration of the predictor (incremental projection: -grad P_n / rho).
   std::vector<Vec3> accel;
   /// The viscous solve's warm start: the last step's viscous acceleration per fluid particle
-  /// (empty: v_n + (g + accel) dt).
+  /// (null: v_n + (g + accel) dt).
   const std::vector<Vec3>* viscousAccelGuess = nullptr;
   std::vector<Vec3> xAll;     ///< positions: fluid, then dummies
   std::vector<Vec3> vAll;     ///< velocities: fluid (current), then dummies (wall velocity)
