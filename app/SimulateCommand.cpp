@@ -459,6 +459,8 @@ void runSimulateLBox(const SimulateSlumpOptions& o) {
   p.max_time_s = lboxDefaults.value("max_time_s", 15.0);
   p.level_speed_m_s = 1e-3 * lboxDefaults.value("level_speed_mm_s", 1.0);
   p.level_window_s = lboxDefaults.value("level_window_s", 1.0);
+  p.depth_region_length_m = 1e-3 * lboxDefaults.value("depth_region_length_mm", 1e3 * p.depth_region_length_m);
+  p.depth_wall_margin_spacings = lboxDefaults.value("depth_wall_margin_spacings", p.depth_wall_margin_spacings);
   p.late_time_step_max_s = lboxDefaults.value("late_time_step_max_s", p.late_time_step_max_s);
   p.late_a3 = lboxDefaults.value("late_a3", p.late_a3);
   p.late_isolated_neighbours = lboxDefaults.value("late_isolated_neighbours", p.late_isolated_neighbours);
@@ -503,6 +505,8 @@ void runSimulateLBox(const SimulateSlumpOptions& o) {
   j["bar_diameter_mm"] = 1e3 * p.bar_diameter_m;
   j["gate_speed_m_s"] = p.gate_speed_m_s;
   j["fill_volume_l"] = 1e3 * r.fill_volume_m3;
+  j["depth_region_length_mm"] = 1e3 * p.depth_region_length_m;  // where H1 and H2 are read
+  j["depth_wall_margin_mm"] = 1e3 * p.depth_wall_margin_spacings * r.spacing_m;
   j["seed"] = p.seed;
   j["generation"] = p.generation;
   j["run_id"] = storeRun(ctx, "lbox", loaded, j,

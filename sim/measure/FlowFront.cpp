@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <utility>
 
 namespace sccmix::sim {
 
@@ -82,6 +83,30 @@ double columnHeightAt(const Particles& P, double x, double y, double radius_m, d
     any = true;
   }
   return any ? top + edge_m : 0.0;
+}
+
+double meanDepthIn(const Particles& P, double x0, double x1, double y0, double y1, double gap_m) {
+  const double area = (x1 - x0) * (y1 - y0);
+  if (!(area > 0) || !(P.volume_m3 > 0)) return 0.0;
+  // each particle stands for a cube of side r0 around it: it counts with the share of that
+  // cube's footprint inside the rectangle (so a lattice gives its depth for any rectangle)
+  const double r0 = std::cbrt(P.volume_m3), half = 0.5 * r0;
+  auto share = [&](double c, double lo, double hi) {
+    return std::max(0.0, std::min(c + half, hi) - std::max(c - half, lo)) / r0;
+  };
+  std::vector<std::pair<double, double>> zw;  // (z, footprint share)
+  for (const Vec3& p : P.x) {
+    const double w = share(p.x(), x0, x1) * share(p.y(), y0, y1);
+    if (w > 0) zw.emplace_back(p.z(), w);
+  }
+  std::sort(zw.begin(), zw.end());
+  double top = 0.0, standing = 0.0;
+  for (const auto& [z, w] : zw) {
+    if (z - top > gap_m) break;
+    top = std::max(top, z);
+    standing += w;
+  }
+  return standing * P.volume_m3 / area;
 }
 
 std::optional<double> firstCrossing(const std::vector<TimeValue>& s, double level) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
+#include <sstream>
+#include <string>
 
 #include "sim/ParticleGenerator.h"
 #include "sim/Wall_Cylinders.h"
@@ -53,6 +55,17 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
                               prm.particles, prm.generation == "lattice" ? s0 : prm.spacing_m, prm.seed);
   const double r0 = std::cbrt(P.volume_m3);  // the particle spacing
 
+  // H1 next to the gate in the vertical leg, H2 at the far end: mean depths across the width
+  // (the region is shortened where the margins leave less of the leg's depth: coarse runs)
+  const double margin = prm.depth_wall_margin_spacings * r0;
+  const double regionLength = std::min(prm.depth_region_length_m, D - 2 * margin);
+  if (!(prm.depth_region_length_m > 0) || margin < 0 || !(regionLength > 0) || 2 * margin >= W) {
+    std::ostringstream m;
+    m << "L-box: depth_region_length_mm " << 1e3 * prm.depth_region_length_m << " and depth_wall_margin_spacings "
+      << prm.depth_wall_margin_spacings << " (" << 1e3 * margin << " mm) leave no region to read H1 and H2 in the "
+      << 1e3 * D << " mm leg (the length must be > 0, the margins less than half the leg)";
+    throw std::invalid_argument(m.str());
+  }
   SolverParams sp = prm.solver;
   sp.density_kg_m3 = prm.density_kg_m3;
   sp.plastic_viscosity_pa_s = prm.plastic_viscosity_pa_s;
@@ -96,8 +109,12 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
   res.spacing_m = r0;
   res.fill_volume_m3 = static_cast<double>(solver.particles().size()) * solver.particles().volume_m3;
   const double endTime = prm.until_s > 0 ? prm.until_s : prm.max_time_s;
-  // H1 next to the gate in the vertical leg (its middle), H2 at the far end, both mid-width
-  const double xH1 = 0.5 * D, xH2 = xEnd - 2.0 * r0, yMid = 0.5 * W;
+  auto depthH1 = [&](const Particles& Q) {
+    return meanDepthIn(Q, D - margin - regionLength, D - margin, margin, W - margin, 2.0 * r0);
+  };
+  auto depthH2 = [&](const Particles& Q) {
+    return meanDepthIn(Q, xEnd - margin - regionLength, xEnd - margin, margin, W - margin, 2.0 * r0);
+  };
   std::vector<TimeValue> frontSeries, h1Series, h2Series;
   double nextSample = 0.0;
   bool interrupted = false;
@@ -111,8 +128,8 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
     LBoxSample s;
     s.time_s = t;
     s.front_m = std::max(0.0, frontX(Q, r0) - D);
-    s.h1_m = columnHeightAt(Q, xH1, yMid, 2.0 * r0, 0.5 * r0, 2.0 * r0);
-    s.h2_m = columnHeightAt(Q, xH2, yMid, 2.0 * r0, 0.5 * r0, 2.0 * r0);
+    s.h1_m = depthH1(Q);
+    s.h2_m = depthH2(Q);
     s.max_speed_m_s = solver.maxSpeed_m_s();
     res.history.push_back(s);
     if (!res.late_step_from_s && prm.late_time_step_max_s > 0 && s.front_m >= prm.trough_length_m - 2.0 * r0) {
@@ -149,8 +166,8 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
   res.t400_s = firstCrossing(frontSeries, 0.4);
   const Particles& Q = solver.particles();
   res.front_m = std::max(0.0, frontX(Q, r0) - D);
-  res.h1_m = columnHeightAt(Q, xH1, yMid, 2.0 * r0, 0.5 * r0, 2.0 * r0);
-  res.h2_m = columnHeightAt(Q, xH2, yMid, 2.0 * r0, 0.5 * r0, 2.0 * r0);
+  res.h1_m = depthH1(Q);
+  res.h2_m = depthH2(Q);
   res.passing_ratio = res.h1_m > 0 ? res.h2_m / res.h1_m : 0.0;
   std::size_t behind = 0;
   for (const Vec3& x : Q.x) behind += x.x() < xBars ? 1 : 0;

@@ -41,6 +41,13 @@ struct LBoxParams {
   double until_s = 0.0;                ///< > 0: run to this time; 0: to the level-off or max_time_s
   double max_time_s = 15.0;
   double sample_interval_s = 0.01;
+  /// H1 and H2: mean depths (meanDepthIn) over the whole width but depth_wall_margin_spacings
+  /// r0 from each wall, over depth_region_length_m along x ending that margin before the gate
+  /// (H1, in the vertical leg) and before the end wall (H2); shorter where the margins leave
+  /// less of the leg (coarse runs). The margin keeps out the film
+  /// that the walls' friction holds above the column (within 1-2 r0 of the wall, measured).
+  double depth_region_length_m = 0.040;
+  double depth_wall_margin_spacings = 2.0;
   /// Level-off: H1, H2 and the front all change slower than level_speed_m_s (least-squares
   /// slope over level_window_s), once the front is 400 mm from the gate or stopped.
   double level_speed_m_s = 1e-3;

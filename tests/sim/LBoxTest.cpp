@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "sim/Wall_Gate.h"
 #include "sim/measure/FlowFront.h"
@@ -38,6 +40,45 @@ TEST(LBox, ColumnHeightIgnoresDropsAboveTheColumn) {
   EXPECT_NEAR(surfaceHeightAt(P, 0.0, 0.0, 0.01, 0.0025), 0.09, 1e-12);       // the drops' height
   EXPECT_NEAR(columnHeightAt(P, 0.0, 0.0, 0.01, 0.0025, 0.05), 0.1, 1e-12);   // a gap the criterion bridges
   EXPECT_EQ(columnHeightAt(P, 0.05, 0.0, 0.01, 0.0025, 0.01), 0.0);           // nothing on the floor there
+}
+
+TEST(LBox, MeanDepthIsTheStandingVolumePerArea) {
+  // a lattice block 60 x 40 mm, 30 mm deep, spacing 5 mm (particle volume 125 mm^3)
+  const double s = 0.005;
+  Particles P;
+  P.volume_m3 = s * s * s;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 6; ++k) P.x.push_back(Vec3((i + 0.5) * s, (j + 0.5) * s, (k + 0.5) * s));
+  // a region on the lattice's cell boundaries holds whole columns: the depth exactly
+  EXPECT_NEAR(meanDepthIn(P, 0.01, 0.05, 0.005, 0.035, 2 * s), 0.030, 1e-12);
+  // a drop 20 mm above the block does not count; the same drop resting on it (on a column
+  // inside the rectangle) adds V / A
+  const double area = 0.04 * 0.03;
+  P.x.push_back(Vec3(0.0275, 0.0175, 0.0525));
+  EXPECT_NEAR(meanDepthIn(P, 0.01, 0.05, 0.005, 0.035, 2 * s), 0.030, 1e-12);
+  P.x.back().z() = 0.0325;
+  EXPECT_NEAR(meanDepthIn(P, 0.01, 0.05, 0.005, 0.035, 2 * s), 0.030 + P.volume_m3 / area, 1e-12);
+  // a region off the lattice's cell boundaries: each particle counts with its footprint's share
+  P.x.pop_back();
+  EXPECT_NEAR(meanDepthIn(P, 0.0123, 0.0471, 0.0061, 0.0339, 2 * s), 0.030, 1e-12);
+  // nothing standing there; an empty rectangle
+  EXPECT_EQ(meanDepthIn(P, 0.07, 0.09, 0.0, 0.04, 2 * s), 0.0);
+  EXPECT_EQ(meanDepthIn(P, 0.02, 0.02, 0.0, 0.04, 2 * s), 0.0);
+}
+
+TEST(LBox, RefusesDepthRegionsThatDoNotFitAndSaysWhich) {
+  LBoxParams p;
+  p.spacing_m = 0.02;
+  p.until_s = 0.01;
+  p.depth_wall_margin_spacings = 3.0;  // 2 x 60 mm > the 100 mm leg
+  try {
+    runLBoxTest(p);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("depth_wall_margin_spacings 3 (60 mm)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("100 mm leg"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {
