@@ -4,7 +4,8 @@
 // keys: spacing (m), gate (gate speed, m/s), layer (friction layer, m), friction, a1 (CFL number),
 // coarse (PPE coarse cells in spacings, 0: Jacobi), late (levelling dt_max, 0: none),
 // iso, a1iso, la3 (levelling drop rule and body-force coefficient), siso, sa1iso (the drop rule
-// from the start), vws (viscous warm start 0/1), gen, v (verbose)
+// from the start), vws (viscous warm start 0/1), drel (PPE density relaxation per step),
+// drate (the same per second: alpha = rate dt), gen, v (verbose)
 #include <omp.h>
 
 #include <cstdio>
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
     else if (k == "vws") p.solver.viscous_warm_start = p.solver.viscous.tolerance_relative_to_viscous_force = std::atoi(v.c_str()) != 0;
     else if (k == "siso") p.solver.isolated_neighbours = std::atoi(v.c_str());
     else if (k == "sa1iso") p.solver.a1_isolated = std::atof(v.c_str());
+    else if (k == "drel") p.solver.pressure.density_relaxation = std::atof(v.c_str());
+    else if (k == "drate") p.solver.pressure.density_relaxation_rate_per_s = std::atof(v.c_str());
     else if (k == "v") verbose = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }
   }

@@ -39,6 +39,9 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   // solution's mean removed below. (Pinning one pressure instead turns that particle into a
   // sink that the fluid collapses into.)
   const bool pureNeumann = !anyDirichlet;
+  const double alpha = settings.density_relaxation_rate_per_s > 0
+                           ? std::min(1.0, settings.density_relaxation_rate_per_s * dt)
+                           : settings.density_relaxation;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
@@ -70,7 +73,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
     // density deviation (two-sided): keeps the particle volumes from drifting
     double compression = d.corrAll.S[ia] / d.kernelSumRef - 1.0;
     if (settings.one_sided_near_surface && d.nearSurface[ia]) compression = std::max(compression, 0.0);
-    rhs_[ia] = -rho / dt * div_[ia] + wallTerm + settings.density_relaxation * rho * compression / (dt * dt);
+    rhs_[ia] = -rho / dt * div_[ia] + wallTerm + alpha * rho * compression / (dt * dt);
     if (dirichlet_[ia] || sum <= 0) {
       dirichlet_[ia] = 1;
       rhs_[ia] = 0;

@@ -25,6 +25,12 @@ struct PressureSettings {
   /// Relaxed density-invariance term (Asai et al. 2012), alpha. 0.1 with the surface threshold
   /// 0.9 (0.02 let the dam break expand by 4.5 %; 0.3 and more make it unstable).
   double density_relaxation = 0.1;
+  /// > 0: alpha = min(1, rate * dt) instead of density_relaxation, so that the share of the
+  /// density error corrected per second, not per step, is fixed (with a fixed alpha the
+  /// correction runs twice as fast when the step halves: at 17,182 particles the L-box's t400
+  /// moved from 0.579 to 0.605 s when alpha doubled at the same step, docs/sph.md eighth
+  /// session). 0: the fixed alpha.
+  double density_relaxation_rate_per_s = 0.0;
   /// true: next to the free surface only compression is corrected (S is deficient there)
   bool one_sided_near_surface = false;
   /// > 0: two-level preconditioner, Jacobi plus a coarse correction on cells of this many
