@@ -55,17 +55,17 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
                               prm.particles, prm.generation == "lattice" ? s0 : prm.spacing_m, prm.seed);
   const double r0 = std::cbrt(P.volume_m3);  // the particle spacing
 
-  // H1 next to the gate in the vertical leg, H2 at the far end: mean depths across the width
-  // (the region is shortened where the margins leave less of the leg's depth: coarse runs)
-  const double margin = prm.depth_wall_margin_spacings * r0;
-  const double regionLength = std::min(prm.depth_region_length_m, D - 2 * margin);
-  if (!(prm.depth_region_length_m > 0) || margin < 0 || !(regionLength > 0) || 2 * margin >= W) {
+  // H1 next to the gate in the vertical leg, H2 at the far end: mean depths across the width.
+  // Coarse runs (a few spacings across the leg) take a margin of at most a quarter of the leg
+  // and a region of at most what the margins leave.
+  if (!(prm.depth_region_length_m > 0) || !(prm.depth_wall_margin_spacings >= 0)) {
     std::ostringstream m;
-    m << "L-box: depth_region_length_mm " << 1e3 * prm.depth_region_length_m << " and depth_wall_margin_spacings "
-      << prm.depth_wall_margin_spacings << " (" << 1e3 * margin << " mm) leave no region to read H1 and H2 in the "
-      << 1e3 * D << " mm leg (the length must be > 0, the margins less than half the leg)";
+    m << "L-box: depth_region_length_mm " << 1e3 * prm.depth_region_length_m << " must be > 0 and "
+      << "depth_wall_margin_spacings " << prm.depth_wall_margin_spacings << " >= 0 (where H1 and H2 are read)";
     throw std::invalid_argument(m.str());
   }
+  const double margin = std::min(prm.depth_wall_margin_spacings * r0, 0.25 * D);
+  const double regionLength = std::min(prm.depth_region_length_m, D - 2 * margin);
   SolverParams sp = prm.solver;
   sp.density_kg_m3 = prm.density_kg_m3;
   sp.plastic_viscosity_pa_s = prm.plastic_viscosity_pa_s;

@@ -67,17 +67,24 @@ TEST(LBox, MeanDepthIsTheStandingVolumePerArea) {
   EXPECT_EQ(meanDepthIn(P, 0.02, 0.02, 0.0, 0.04, 2 * s), 0.0);
 }
 
-TEST(LBox, RefusesDepthRegionsThatDoNotFitAndSaysWhich) {
+TEST(LBox, RefusesABadDepthRegionAndNamesTheField) {
   LBoxParams p;
   p.spacing_m = 0.02;
   p.until_s = 0.01;
-  p.depth_wall_margin_spacings = 3.0;  // 2 x 60 mm > the 100 mm leg
+  p.depth_wall_margin_spacings = -1.0;
   try {
     runLBoxTest(p);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("depth_wall_margin_spacings 3 (60 mm)"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("100 mm leg"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("depth_wall_margin_spacings -1 >= 0"), std::string::npos) << e.what();
+  }
+  p.depth_wall_margin_spacings = 2.0;
+  p.depth_region_length_m = 0.0;
+  try {
+    runLBoxTest(p);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("depth_region_length_mm 0 must be > 0"), std::string::npos) << e.what();
   }
 }
 
