@@ -96,7 +96,6 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
       std::vector<int> cidx;
       std::vector<Vec3> cpos;
       std::vector<float> r2c;  // squared distance to each candidate
-      std::vector<int> hits;   // the candidates within the support, in candidate order
 #pragma omp for schedule(dynamic, 64)
       for (long cell = 0; cell < ncell; ++cell) {
         const int s0 = cellStart_[static_cast<std::size_t>(cell)], s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
@@ -142,7 +141,6 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
         }
         const int nc = static_cast<int>(cidx.size());
         r2c.resize(cidx.size());
-        hits.resize(cidx.size());
         for (int s = s0; s < s1; ++s) {
           const int a = sorted_[static_cast<std::size_t>(s)];
           if (a >= nQuery) continue;
@@ -172,15 +170,8 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
               pr[q] = ex * ex + ey * ey + ez * ez;
             }
           }
-          // compact the hits first (a branch-free pass: about 1 candidate in 6 is a neighbour,
-          // and a branch per candidate is mispredicted often), then build their pairs
-          int nh = 0;
           for (int q = 0; q < nc; ++q) {
-            hits[static_cast<std::size_t>(nh)] = q;
-            nh += r2c[static_cast<std::size_t>(q)] < support2f ? 1 : 0;
-          }
-          for (int h = 0; h < nh; ++h) {
-            const int q = hits[static_cast<std::size_t>(h)];
+            if (r2c[static_cast<std::size_t>(q)] >= support2f) continue;
             const int b = cidx[static_cast<std::size_t>(q)];
             if (b == a) continue;
             Vec3 d = cpos[static_cast<std::size_t>(q)] - da;
