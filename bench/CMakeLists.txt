@@ -18,3 +18,8 @@ target_link_libraries(bench_cli PRIVATE benchmark::benchmark)
 target_compile_definitions(bench_cli PRIVATE SCCMIX_EXE="$<TARGET_FILE:sccmix>"
                                              SCCMIX_DATA_DIR="${SCCMIX_SOURCE_DATA_DIR}")
 add_dependencies(bench_cli sccmix)
+
+# neighbour search alone (sim): the L-box fill at the default resolution
+add_executable(bench_neighbours bench_neighbours.cpp)
+target_link_libraries(bench_neighbours PRIVATE sccmix::sim benchmark::benchmark sccmix::warnings sccmix::optimise)
+target_include_directories(bench_neighbours PRIVATE ${PROJECT_SOURCE_DIR})
