@@ -50,10 +50,11 @@ double columnHeightAt(const Particles& P, double x, double y, double radius_m, d
 /// [y0, y1]: the particles above it that are reached from the floor without a vertical gap
 /// over gap_m (drops falling through do not count, as in columnHeightAt), each with the share
 /// of its cube (side r0 = cbrt(volume)) whose footprint lies in the rectangle, times the
-/// particle volume, over the rectangle's area (exact for a lattice, whatever the rectangle). A volume per area rather than a top particle: it moves
-/// smoothly as particles come and go (a drop landing on the surface adds V / A, not up to
-/// gap_m), and it averages the surface across the box as EN 12350-10's readings across the
-/// width do. 0 where nothing stands within gap_m of the floor.
+/// particle volume, over the rectangle's area (exact for a lattice, whatever the rectangle).
+/// A volume per area rather than a top particle: it moves smoothly as particles come and go
+/// (a drop landing on the surface adds V / A, not up to gap_m), and it averages the surface
+/// across the box as EN 12350-10's readings across the width do. 0 where nothing stands
+/// within gap_m of the floor.
 double meanDepthIn(const Particles& P, double x0, double x1, double y0, double y1, double gap_m);
 
 struct TimeValue {

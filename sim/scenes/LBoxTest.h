@@ -44,8 +44,9 @@ struct LBoxParams {
   /// H1 and H2: mean depths (meanDepthIn) over the whole width but depth_wall_margin_spacings
   /// r0 from each wall, over depth_region_length_m along x ending that margin before the gate
   /// (H1, in the vertical leg) and before the end wall (H2). Coarse runs: the margin at most a
-  /// quarter of the leg's depth, the region at most what the margins leave. The margin keeps out the film
-  /// that the walls' friction holds above the column (within 1-2 r0 of the wall, measured).
+  /// quarter of the leg's depth, the region at most what the margins leave. The margin keeps
+  /// out the film that the walls' friction holds above the column (within 1-2 r0 of the wall,
+  /// measured).
   double depth_region_length_m = 0.040;
   double depth_wall_margin_spacings = 2.0;
   /// Level-off: H1, H2 and the front all change slower than level_speed_m_s (least-squares
