@@ -505,8 +505,8 @@ void runSimulateLBox(const SimulateSlumpOptions& o) {
   j["bar_diameter_mm"] = 1e3 * p.bar_diameter_m;
   j["gate_speed_m_s"] = p.gate_speed_m_s;
   j["fill_volume_l"] = 1e3 * r.fill_volume_m3;
-  j["depth_region_length_mm"] = 1e3 * p.depth_region_length_m;  // where H1 and H2 are read
-  j["depth_wall_margin_mm"] = 1e3 * p.depth_wall_margin_spacings * r.spacing_m;
+  j["depth_region_length_mm"] = 1e3 * r.depth_region_length_m;  // where H1 and H2 were read
+  j["depth_wall_margin_mm"] = 1e3 * r.depth_wall_margin_m;
   j["seed"] = p.seed;
   j["generation"] = p.generation;
   j["run_id"] = storeRun(ctx, "lbox", loaded, j,

@@ -108,6 +108,8 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
   res.particles = static_cast<int>(solver.particles().size());
   res.spacing_m = r0;
   res.fill_volume_m3 = static_cast<double>(solver.particles().size()) * solver.particles().volume_m3;
+  res.depth_region_length_m = regionLength;
+  res.depth_wall_margin_m = margin;
   const double endTime = prm.until_s > 0 ? prm.until_s : prm.max_time_s;
   auto depthH1 = [&](const Particles& Q) {
     return meanDepthIn(Q, D - margin - regionLength, D - margin, margin, W - margin, 2.0 * r0);

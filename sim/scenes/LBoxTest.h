@@ -83,6 +83,7 @@ struct LBoxResult {
   int particles = 0;
   double spacing_m = 0;
   double fill_volume_m3 = 0;  ///< as filled (a lattice is fitted to the leg)
+  double depth_region_length_m = 0, depth_wall_margin_m = 0;  ///< where H1 and H2 were read
   long steps = 0;
   bool interrupted = false;
   std::vector<LBoxSample> history;
