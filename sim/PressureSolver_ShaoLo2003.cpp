@@ -40,7 +40,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   // sink that the fluid collapses into.)
   const bool pureNeumann = !anyDirichlet;
   const double alpha = settings.density_relaxation_rate_per_s > 0
-                           ? std::min(1.0, settings.density_relaxation_rate_per_s * dt)
+                           ? std::min(settings.density_relaxation_max, settings.density_relaxation_rate_per_s * dt)
                            : settings.density_relaxation;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {

@@ -21,10 +21,10 @@ struct SlumpParams {
   // walls
   double wall_friction_n_s_m = 0.55;      ///< slip with friction on plate and cone
   /// Thickness of the friction layer on the plate (WallContact::friction_layer_m), calibrated
-  /// on Mix 4's t500 alone (docs/sph.md): 21.5 mm with the two-level PPE (sixth session),
-  /// close to the thesis's wall support (4 r0 = 24.6 mm of its 23,581-particle cone). The
-  /// cone has the one-spacing contact friction.
-  double wall_friction_layer_m = 0.0215;
+  /// on Mix 4's t500 alone (docs/sph.md): 21 mm with the ninth session's numerics (21.5 mm
+  /// before), close to the thesis's wall support (4 r0 = 24.6 mm of its 23,581-particle cone).
+  /// The cone has the one-spacing contact friction.
+  double wall_friction_layer_m = 0.021;
   double plate_no_slip_fraction = 0.0;    ///< 1 = no-slip plate (Roussel-Coussot check)
   // resolution and generation
   int particles = 23581;                  ///< used when spacing_m <= 0
@@ -74,20 +74,32 @@ struct SlumpParams {
   double ring_outside_offset_m = 0.010;
   SolverParams solver = defaultSolver();  ///< numerics; material and spacing are overwritten
 
-  /// The scene's numerics: a1 = 0.3 (the flow is viscous, a Courant number of 0.3 per
-  /// spacing is stable; measured in docs/sph.md). Once the cone is away the flow is slow
-  /// (under 0.06 m/s) and the caps set the time step: dt_max 10 ms and a3 = 0.35 (10 ms at
-  /// the default resolution) instead of the solver's 5 ms and 0.25, half the steps of the
-  /// slow spreading. At 11,688 particles a 10 ms step moved the spread at 5 s / 8 s by
-  /// +1.1 / +1.4 % and t500 by -0.2 % against 5 ms (docs/sph.md); the body-force limit is
-  /// Monaghan's for explicit schemes, here the viscous step is implicit.
+  /// The scene's numerics. The PPE's density relaxation corrects a fixed share of the density
+  /// error per second, alpha = min(0.1, 50/s x dt) (PressureSettings::
+  /// density_relaxation_rate_per_s, density_relaxation_max), not per step: with the per-step
+  /// alpha the L-box's t400 spanned 8.2 % over a1 = 0.15-0.5, with the per-second one 2.8 %
+  /// over a1 = 0.15-1.0 (17,182 particles, docs/sph.md eighth and ninth sessions). The cap
+  /// 0.1 is the per-step value it replaces: uncapped, the slump's 10-20 ms late steps got
+  /// alpha 0.5-1, and the stronger pull on the thin sheet's deficient kernel sums held the
+  /// spread at 695 mm at 20 s (cap 0.2: 725 mm; 0.1: 741 mm; docs/sph.md ninth session).
+  /// That makes a1 = 0.75 affordable (a particle moves at most 0.75 spacings per step): the
+  /// slump's t500 moved by under 1.3 % from a1 = 0.3 to 1.0 (uncapped rate), the L-box's
+  /// t400 by under 2 %, for half the steps of a1 = 0.3 or fewer.
+  /// Once the cone is away the flow is slow (under 0.06 m/s) and the caps set the time step:
+  /// dt_max 10 ms and a3 = 0.35 (10 ms at the default resolution) instead of the solver's
+  /// 5 ms and 0.25, half the steps of the slow spreading. At 11,688 particles a 10 ms step
+  /// moved the spread at 5 s / 8 s by +1.1 / +1.4 % and t500 by -0.2 % against 5 ms
+  /// (docs/sph.md); the body-force limit is Monaghan's for explicit schemes, here the viscous
+  /// step is implicit.
   /// The viscous solve is warm-started from the last step's viscous acceleration, with its
   /// tolerance relative to the viscous and wall forces (the leading forces of a flow at
   /// Re < 10): L-box at 17,182 particles, first 3 s, 20.4 -> 3.6 CG iterations per step
   /// (docs/sph.md, seventh session).
   static SolverParams defaultSolver() {
     SolverParams s;
-    s.a1 = 0.3;
+    s.a1 = 0.75;
+    s.pressure.density_relaxation_rate_per_s = 50.0;
+    s.pressure.density_relaxation_max = 0.1;
     s.a3 = 0.35;
     s.dt_max_s = 0.01;
     s.viscous_warm_start = true;

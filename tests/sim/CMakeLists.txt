@@ -14,6 +14,7 @@ set(SCCMIX_SIM_TESTS
   LBoxTest
   CoarseCorrectionTest
   ViscousWarmStartTest
+  DensityRelaxationTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

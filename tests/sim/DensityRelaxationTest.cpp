@@ -1,0 +1,68 @@
+// The PPE's relaxed density-invariance term (Asai et al. 2012) as a rate per second:
+// alpha = min(density_relaxation_max, rate * dt) (PressureSettings). A compressed block at
+// rest is stepped once with a set dt; the rate form must give exactly what the per-step
+// alpha it amounts to gives, and the cap must bind at large steps.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "SceneHelpers.h"
+
+using namespace sccmix::sim;
+
+namespace {
+
+/// One step of a lattice block squeezed to 0.97 of its spacing (particle volume s^3), in a
+/// box open at the top, at the time step dt_s; returns the positions after the step.
+std::vector<Vec3> oneStep(double dt_s, const PressureSettings& pressure) {
+  const double s = 0.01, W = 0.08, H = 0.08;
+  SolverParams p;
+  p.density_kg_m3 = 1000;
+  p.plastic_viscosity_pa_s = 1.0;
+  p.spacing_m = s;
+  p.a3 = 0.0;  // at rest, dt = dt_max
+  p.dt_max_s = dt_s;
+  p.pressure = pressure;
+  Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(W, W, H), s);
+  for (Vec3& x : P.x) x *= 0.97;
+  std::vector<std::unique_ptr<Wall>> walls;
+  walls.push_back(std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(W, W, 1.0),
+                                             std::array<bool, 6>{true, true, true, true, true, false}, s,
+                                             scenes::wallLayers(p), p.domain));
+  walls[0]->setContact({1.0, 0.0});
+  Solver solver(p, std::move(P), std::move(walls));
+  solver.step();
+  EXPECT_DOUBLE_EQ(solver.time_s(), dt_s);
+  return solver.particles().x;
+}
+
+double maxDifference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a[i] - b[i]).norm());
+  return d;
+}
+
+}  // namespace
+
+TEST(DensityRelaxation, RateTimesStepIsThePerStepAlphaUpToItsCap) {
+  PressureSettings perStep05, perStep10, perStep30, rate;
+  perStep05.density_relaxation = 0.05;
+  perStep10.density_relaxation = 0.1;
+  perStep30.density_relaxation = 0.3;
+  rate.density_relaxation_rate_per_s = 50.0;
+  rate.density_relaxation_max = 0.1;
+  // 1 ms: 50/s x 1 ms = 0.05, below the cap
+  const auto r1 = oneStep(1e-3, rate);
+  EXPECT_EQ(maxDifference(r1, oneStep(1e-3, perStep05)), 0.0);
+  EXPECT_GT(maxDifference(r1, oneStep(1e-3, perStep10)), 0.0);  // the term does act
+  // 6 ms: 0.3, capped at 0.1
+  const auto r6 = oneStep(6e-3, rate);
+  EXPECT_EQ(maxDifference(r6, oneStep(6e-3, perStep10)), 0.0);
+  EXPECT_GT(maxDifference(r6, oneStep(6e-3, perStep30)), 0.0);
+  // without the cap (1 by default) 6 ms gives 0.3
+  PressureSettings uncapped;
+  uncapped.density_relaxation_rate_per_s = 50.0;
+  EXPECT_EQ(maxDifference(oneStep(6e-3, uncapped), oneStep(6e-3, perStep30)), 0.0);
+}
