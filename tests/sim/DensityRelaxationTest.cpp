@@ -27,12 +27,7 @@ std::vector<Vec3> oneStep(double dt_s, const PressureSettings& pressure) {
   p.pressure = pressure;
   Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(W, W, H), s);
   for (Vec3& x : P.x) x *= 0.97;
-  std::vector<std::unique_ptr<Wall>> walls;
-  walls.push_back(std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(W, W, 1.0),
-                                             std::array<bool, 6>{true, true, true, true, true, false}, s,
-                                             scenes::wallLayers(p), p.domain));
-  walls[0]->setContact({1.0, 0.0});
-  Solver solver(p, std::move(P), std::move(walls));
+  Solver solver(p, std::move(P), scenes::openTopBox(W, s, p));
   solver.step();
   EXPECT_DOUBLE_EQ(solver.time_s(), dt_s);
   return solver.particles().x;

@@ -16,12 +16,7 @@ TEST(Hydrostatic, PressureMatchesRhoGDepth) {
   p.plastic_viscosity_pa_s = 5.0;  // Newtonian, damps the start-up
   p.spacing_m = s;
   Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(W, W, H), s);
-  std::vector<std::unique_ptr<Wall>> walls;
-  walls.push_back(std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(W, W, 1.0),
-                                             std::array<bool, 6>{true, true, true, true, true, false}, s,
-                                             scenes::wallLayers(p), p.domain));
-  walls[0]->setContact({1.0, 0.0});
-  Solver solver(p, std::move(P), std::move(walls));
+  Solver solver(p, std::move(P), scenes::openTopBox(W, s, p));
   while (solver.time_s() < 0.5) solver.step();
   const Particles& Q = solver.particles();
   // free-surface level of the column's volume, and the mean height of the top layer

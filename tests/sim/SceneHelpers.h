@@ -31,4 +31,14 @@ inline Particles latticeBlock(const Vec3& lo, const Vec3& hi, double s) {
 
 inline int wallLayers(const SolverParams& p) { return wallLayersNeeded(p); }
 
+/// A no-slip box W x W in plan, open at the top (1 m high), dummies at spacing s.
+inline std::vector<std::unique_ptr<Wall>> openTopBox(double W, double s, const SolverParams& p) {
+  std::vector<std::unique_ptr<Wall>> walls;
+  walls.push_back(std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(W, W, 1.0),
+                                             std::array<bool, 6>{true, true, true, true, true, false}, s,
+                                             wallLayers(p), p.domain));
+  walls[0]->setContact({1.0, 0.0});
+  return walls;
+}
+
 }  // namespace sccmix::sim::scenes
