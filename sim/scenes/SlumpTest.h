@@ -84,7 +84,8 @@ struct SlumpParams {
   /// spread at 695 mm at 20 s (cap 0.2: 725 mm; 0.1: 741 mm; docs/sph.md ninth session).
   /// That makes a1 = 0.75 affordable (a particle moves at most 0.75 spacings per step): the
   /// slump's t500 moved by under 1.3 % from a1 = 0.3 to 1.0 (uncapped rate), the L-box's
-  /// t400 by under 2 %, for half the steps of a1 = 0.3 or fewer.
+  /// t400 by under 2 %; with the cap, L-box at 17,182 particles to 1 s, t400 0.575 s in 459
+  /// steps at a1 = 0.3 and 0.577 s in 177 steps at 0.75.
   /// Once the cone is away the flow is slow (under 0.06 m/s) and the caps set the time step:
   /// dt_max 10 ms and a3 = 0.35 (10 ms at the default resolution) instead of the solver's
   /// 5 ms and 0.25, half the steps of the slow spreading. At 11,688 particles a 10 ms step
