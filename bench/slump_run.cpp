@@ -3,7 +3,7 @@
 //                           [eta=9.69] [key=value ...]
 // keys: a1, threads-independent; gen=random|lattice, visc=implicit|explicit, etamax,
 //       ppetol, visctol, shift=lind2012|none, shiftA (shifting coefficient), surf, settle, noslip, seed, inverted, lift, rho,
-//       dens (PPE density relaxation per step), drate (the same per second), dmax (its largest alpha), onesided (0/1), hr, max, layer, dtmax, a3,
+//       dens (PPE density relaxation per step), drate (the same per second), dmax (its largest alpha), hr, max, layer, dtmax, a3,
 //       removal (cone removal height, m)
 #include <omp.h>
 
@@ -46,7 +46,6 @@ int main(int argc, char** argv) {
     else if (k == "dens") p.solver.pressure.density_relaxation = std::atof(v.c_str());
     else if (k == "drate") p.solver.pressure.density_relaxation_rate_per_s = std::atof(v.c_str());
     else if (k == "dmax") p.solver.pressure.density_relaxation_max = std::atof(v.c_str());
-    else if (k == "onesided") p.solver.pressure.one_sided_near_surface = std::atoi(v.c_str()) != 0;
     else if (k == "hr") p.solver.h_over_spacing = std::atof(v.c_str());
     else if (k == "max") p.max_time_s = std::atof(v.c_str());
     else if (k == "layer") p.wall_friction_layer_m = std::atof(v.c_str());
