@@ -21,10 +21,10 @@ struct SlumpParams {
   // walls
   double wall_friction_n_s_m = 0.55;      ///< slip with friction on plate and cone
   /// Thickness of the friction layer on the plate (WallContact::friction_layer_m), calibrated
-  /// on Mix 4's t500 alone (docs/sph.md): 21 mm with the ninth session's numerics (21.5 mm
-  /// before), close to the thesis's wall support (4 r0 = 24.6 mm of its 23,581-particle cone).
-  /// The cone has the one-spacing contact friction.
-  double wall_friction_layer_m = 0.021;
+  /// on Mix 4's t500 alone (docs/sph.md): 21.5 mm with the two-level PPE (sixth session),
+  /// close to the thesis's wall support (4 r0 = 24.6 mm of its 23,581-particle cone). The
+  /// cone has the one-spacing contact friction.
+  double wall_friction_layer_m = 0.0215;
   double plate_no_slip_fraction = 0.0;    ///< 1 = no-slip plate (Roussel-Coussot check)
   // resolution and generation
   int particles = 23581;                  ///< used when spacing_m <= 0
@@ -74,18 +74,13 @@ struct SlumpParams {
   double ring_outside_offset_m = 0.010;
   SolverParams solver = defaultSolver();  ///< numerics; material and spacing are overwritten
 
-  /// The scene's numerics. The PPE's density relaxation corrects a fixed share of the density
-  /// error per second, alpha = min(0.1, 50/s x dt) (PressureSettings::
-  /// density_relaxation_rate_per_s, density_relaxation_max), not per step: with the per-step
-  /// alpha the L-box's t400 spanned 8.2 % over a1 = 0.15-0.5, with the per-second one 2.8 %
-  /// over a1 = 0.15-1.0 (17,182 particles, docs/sph.md eighth and ninth sessions). The cap
-  /// 0.1 is the per-step value it replaces: uncapped, the slump's 10-20 ms late steps got
-  /// alpha 0.5-1, and the stronger pull on the thin sheet's deficient kernel sums held the
-  /// spread at 695 mm at 20 s (cap 0.2: 725 mm; 0.1: 741 mm; docs/sph.md ninth session).
-  /// That makes a1 = 0.75 affordable (a particle moves at most 0.75 spacings per step): the
-  /// slump's t500 moved by under 1.3 % from a1 = 0.3 to 1.0 (uncapped rate), the L-box's
-  /// t400 by under 2 %; with the cap, L-box at 17,182 particles to 1 s, t400 0.575 s in 459
-  /// steps at a1 = 0.3 and 0.577 s in 177 steps at 0.75.
+  /// The scene's numerics: a1 = 0.3 (the flow is viscous, a Courant number of 0.3 per
+  /// spacing is stable; measured in docs/sph.md) and the PPE's density relaxation alpha = 0.1
+  /// per step. A candidate that halves the L-box's steps, a1 = 0.75 with alpha = min(0.1,
+  /// 50/s x dt) and a 21 mm plate layer (L-box at the default resolution 2,150 instead of
+  /// 4,728 steps, slump t500 2.241 s, docs/sph.md ninth session), is not the default: with it
+  /// the coarse J-ring run's volume error reached 11.7 % (bound 8 %) and the coarse L-box
+  /// run's compression 5.8 % (bound 5 %).
   /// Once the cone is away the flow is slow (under 0.06 m/s) and the caps set the time step:
   /// dt_max 10 ms and a3 = 0.35 (10 ms at the default resolution) instead of the solver's
   /// 5 ms and 0.25, half the steps of the slow spreading. At 11,688 particles a 10 ms step
@@ -98,9 +93,7 @@ struct SlumpParams {
   /// (docs/sph.md, seventh session).
   static SolverParams defaultSolver() {
     SolverParams s;
-    s.a1 = 0.75;
-    s.pressure.density_relaxation_rate_per_s = 50.0;
-    s.pressure.density_relaxation_max = 0.1;
+    s.a1 = 0.3;
     s.a3 = 0.35;
     s.dt_max_s = 0.01;
     s.viscous_warm_start = true;
