@@ -31,10 +31,10 @@ struct PressureSettings {
   /// moved from 0.579 to 0.605 s when alpha doubled at the same step, docs/sph.md eighth
   /// session). 0: the fixed alpha.
   double density_relaxation_rate_per_s = 0.0;
-  /// The largest alpha the rate form may give, alpha = min(this, rate * dt). At alpha 0.5-1
-  /// (the slump's 10-20 ms late steps at 50/s) the pull on the thin spreading sheet's
-  /// deficient kernel sums held Mix 4's slump at 695 instead of 741 mm at 20 s with a cap of
-  /// 0.1 (docs/sph.md, ninth session).
+  /// The largest alpha the rate form may give, alpha = min(this, rate * dt). Uncapped, 50/s
+  /// gave the slump's 10-20 ms late steps alpha 0.5-1, and the pull on the thin spreading
+  /// sheet's deficient kernel sums held Mix 4's spread at 695 mm at 20 s; capped at 0.1,
+  /// 741 mm (docs/sph.md, ninth session).
   double density_relaxation_max = 1.0;
   /// true: next to the free surface only compression is corrected (S is deficient there)
   bool one_sided_near_surface = false;

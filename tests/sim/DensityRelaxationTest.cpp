@@ -4,6 +4,7 @@
 // alpha it amounts to gives, and the cap must bind at large steps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <vector>
