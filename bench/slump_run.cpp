@@ -4,7 +4,7 @@
 // keys: a1, threads-independent; gen=random|lattice, visc=implicit|explicit, etamax,
 //       ppetol, visctol, shift=lind2012|none, shiftA (shifting coefficient), surf, settle, noslip, seed, inverted, lift, rho,
 //       dens (PPE density relaxation per step), drate (the same per second), dmax (its largest alpha), hr, max, layer, dtmax, a3,
-//       removal (cone removal height, m)
+//       removal (cone removal height, m), ring (J-ring bars), ringd (their diameter, m), maxstep (largest step length, m)
 #include <omp.h>
 
 #include <cmath>
@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
     else if (k == "dtmax") p.solver.dt_max_s = std::atof(v.c_str());
     else if (k == "a3") p.solver.a3 = std::atof(v.c_str());
     else if (k == "removal") p.cone_removal_height_m = std::atof(v.c_str());
+    else if (k == "ring") p.ring_bars = std::atoi(v.c_str());
+    else if (k == "ringd") p.ring_bar_diameter_m = std::atof(v.c_str());
+    else if (k == "maxstep") p.solver.max_step_length_m = std::atof(v.c_str());
     else if (k == "v") verbose = true;
     else if (k == "dbg") debug = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }
@@ -111,6 +114,10 @@ int main(int argc, char** argv) {
               static_cast<double>(s.pressure_iterations) / static_cast<double>(s.steps),
               static_cast<double>(s.viscosity_iterations) / static_cast<double>(s.steps), s.pressure_nonconverged,
               s.viscosity_nonconverged, s.clamps, s.limited, s.mean_neighbours, s.wall_dummies, s.surface_particles);
+  const SpreadSample* worst = nullptr;
+  for (const auto& h : r.history)
+    if (std::isfinite(h.volume_error) && (!worst || std::abs(h.volume_error) > std::abs(worst->volume_error))) worst = &h;
+  if (worst) std::printf("largest volume error %.2f %% at %.2f s\n", 100 * worst->volume_error, worst->time_s);
   const auto s17 = r.spreadAt(17.0);
   if (s17) std::printf("spread at 17 s: %.1f mm\n", 1e3 * *s17);
   return 0;

@@ -113,6 +113,7 @@ double Solver::computeDt() const {
   const double r0 = params_.spacing_m;
   double dt = params_.dt_max_s;
   if (vmax > 0) dt = std::min(dt, params_.a1 * r0 / vmax);
+  if (vmax > 0 && params_.max_step_length_m > 0) dt = std::min(dt, params_.max_step_length_m / vmax);
   if (vIso > 0) dt = std::min(dt, params_.a1_isolated * r0 / vIso);
   if (params_.a2 > 0)
     dt = std::min(dt, params_.a2 * r0 * r0 * params_.density_kg_m3 / params_.plastic_viscosity_pa_s);

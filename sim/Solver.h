@@ -34,13 +34,20 @@ struct SolverParams {
   double spacing_m = 0.006;            ///< r0 (particle spacing, cube root of the volume)
   double h_over_spacing = 1.3;         ///< h / r0; support 2h
   Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);
-  // Time step [5.31]: dt = min(a1 r0 / v_max, a2 r0^2 rho / eta, a3 sqrt(h/|g|), dt_max)
+  // Time step [5.31]: dt = min(a1 r0 / v_max, a2 r0^2 rho / eta, a3 sqrt(h/|g|), dt_max), and
+  // max_step_length_m / v_max
   double a1 = 0.2;
   double a2 = 0.0;                     ///< 0: no viscous limit (the viscous solve is implicit)
   double a3 = 0.25;                    ///< body-force limit (Monaghan 1992), not in the thesis
   double dt_max_s = 5e-3;
   int isolated_neighbours = 8;         ///< fewer fluid neighbours: an isolated droplet (dt only)
   double a1_isolated = 1.0;            ///< an isolated droplet moves at most this * r0 per step
+  /// > 0: no particle but isolated droplets moves more than this per step, whatever the
+  /// spacing: dt <= max_step_length_m / v_max beside a1 r0 / v_max. a1 bounds the step by the
+  /// spacing (the neighbour search, stability); this bounds it by the flow's own length scales,
+  /// which do not shrink as the spacing grows, so that a coarse run does not take coarser
+  /// steps in time than a fine one (see SlumpParams::defaultSolver). 0: none.
+  double max_step_length_m = 0.0;
   std::string viscosity = "implicit";  ///< see Methods.h
   std::string shifting = "lind2012";   ///< "lind2012" or "none"
   /// A of D = A h |v| dt. 1.0: with 2.0 the dam break's geometric volume grew by 1.37 % by

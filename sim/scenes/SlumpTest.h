@@ -21,10 +21,10 @@ struct SlumpParams {
   // walls
   double wall_friction_n_s_m = 0.55;      ///< slip with friction on plate and cone
   /// Thickness of the friction layer on the plate (WallContact::friction_layer_m), calibrated
-  /// on Mix 4's t500 alone (docs/sph.md): 21.5 mm with the two-level PPE (sixth session),
-  /// close to the thesis's wall support (4 r0 = 24.6 mm of its 23,581-particle cone). The
-  /// cone has the one-spacing contact friction.
-  double wall_friction_layer_m = 0.0215;
+  /// on Mix 4's t500 alone (docs/sph.md): 21 mm with the tenth session's numerics (21.5 mm
+  /// before), close to the thesis's wall support (4 r0 = 24.6 mm of its 23,581-particle cone).
+  /// The cone has the one-spacing contact friction.
+  double wall_friction_layer_m = 0.021;
   double plate_no_slip_fraction = 0.0;    ///< 1 = no-slip plate (Roussel-Coussot check)
   // resolution and generation
   int particles = 23581;                  ///< used when spacing_m <= 0
@@ -74,13 +74,20 @@ struct SlumpParams {
   double ring_outside_offset_m = 0.010;
   SolverParams solver = defaultSolver();  ///< numerics; material and spacing are overwritten
 
-  /// The scene's numerics: a1 = 0.3 (the flow is viscous, a Courant number of 0.3 per
-  /// spacing is stable; measured in docs/sph.md) and the PPE's density relaxation alpha = 0.1
-  /// per step. A candidate that halves the L-box's steps, a1 = 0.75 with alpha = min(0.1,
-  /// 50/s x dt) and a 21 mm plate layer (L-box at the default resolution 2,150 instead of
-  /// 4,728 steps, slump t500 2.241 s, docs/sph.md ninth session), is not the default: with it
-  /// the coarse J-ring run's volume error reached 11.7 % (bound 8 %) and the coarse L-box
-  /// run's compression 5.8 % (bound 5 %).
+  /// The scene's numerics (docs/sph.md, ninth and tenth sessions). The PPE's density
+  /// relaxation corrects a fixed share of the density error per second, alpha = min(0.1,
+  /// 50/s x dt) (PressureSettings::density_relaxation_rate_per_s, density_relaxation_max), not
+  /// per step: with the per-step alpha the L-box's t400 spanned 8.2 % over a1 = 0.15-0.5, with
+  /// the per-second one 2.8 % over a1 = 0.15-1.0 (17,182 particles). The cap 0.1 is the
+  /// per-step value it replaced: uncapped, the slump's 10-20 ms late steps got alpha 0.5-1 and
+  /// the pull on the thin sheet's deficient kernel sums held the spread at 695 mm at 20 s
+  /// (0.1: 741 mm). That makes a1 = 0.75 affordable, but a particle then moves 0.75 spacings per
+  /// step at every spacing, 9-12 mm in the coarse CI runs, and they lost volume: the coarse
+  /// slump 14.5 % in the cone's collapse (a1 = 0.3: 5.9 %). So the step is also bounded in
+  /// length, max_step_length_m = 3.75 mm (a1 = 0.62-0.64 at the default resolutions, 5.9-6.1
+  /// mm): the coarse J-ring's largest volume error is 6.2 % with it (4.5 / 4 mm: 8.0 / 7.3-7.7
+  /// %, bound 8 %, and at 4 mm the diameters 2.0 spacings apart, the bound; 3.5 mm: 4.7 %, but
+  /// its spread shrank by more than a spacing once), the coarse L-box's compression 1.0 %.
   /// Once the cone is away the flow is slow (under 0.06 m/s) and the caps set the time step:
   /// dt_max 10 ms and a3 = 0.35 (10 ms at the default resolution) instead of the solver's
   /// 5 ms and 0.25, half the steps of the slow spreading. At 11,688 particles a 10 ms step
@@ -93,7 +100,10 @@ struct SlumpParams {
   /// (docs/sph.md, seventh session).
   static SolverParams defaultSolver() {
     SolverParams s;
-    s.a1 = 0.3;
+    s.a1 = 0.75;
+    s.pressure.density_relaxation_rate_per_s = 50.0;
+    s.pressure.density_relaxation_max = 0.1;
+    s.max_step_length_m = 0.00375;
     s.a3 = 0.35;
     s.dt_max_s = 0.01;
     s.viscous_warm_start = true;

@@ -15,6 +15,8 @@ set(SCCMIX_SIM_TESTS
   CoarseCorrectionTest
   ViscousWarmStartTest
   DensityRelaxationTest
+  TimeStepTest
+  FallingFilmTest
 )
 foreach(t ${SCCMIX_SIM_TESTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -60,8 +60,9 @@ TEST(JRing, CoarseRunKeepsItsMirrorSymmetryAndNoParticleEntersABar) {
   // no particle inside a bar (the wall safeguard keeps them clamp_fraction r0 off)
   EXPECT_GT(worst, 0.0);
   // volume: the interior particles' kernel sum (SlumpResult::max_volume_error_pct) within 8 %
-  // (a disordered lattice alone reads 2-4 % more; this coarse run reads 6.0 % with either
-  // preconditioner, Jacobi or two-level)
+  // (a disordered lattice alone reads 2-4 % more; this coarse run read 6.0 % with either
+  // preconditioner, Jacobi or two-level, at a1 = 0.3, and reads 6.2 % with a1 = 0.75 and the
+  // 3.75 mm step bound, SlumpParams::defaultSolver)
   EXPECT_LT(std::abs(r.max_volume_error_pct), 8.0);
   // the ring and the cone keep the mirror symmetries x -> -x, y -> -y and the quarter turn:
   // the diameters agree within two spacings, each mirror pair of outside heights (+x/-x,
