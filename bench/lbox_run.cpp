@@ -6,6 +6,7 @@
 // iso, a1iso, la3 (levelling drop rule and body-force coefficient), siso, sa1iso (the drop rule
 // from the start), vws (viscous warm start 0/1), drel (PPE density relaxation per step),
 // drate (the same per second: alpha = min(dmax, rate dt)), dmax, maxstep (largest step length, m),
+// fsurf (1: friction's slip law at the wall surface, WallContact::friction_at_surface),
 // gen, v (verbose)
 #include <omp.h>
 
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     else if (k == "drel") p.solver.pressure.density_relaxation = std::atof(v.c_str());
     else if (k == "drate") p.solver.pressure.density_relaxation_rate_per_s = std::atof(v.c_str());
     else if (k == "dmax") p.solver.pressure.density_relaxation_max = std::atof(v.c_str());
+    else if (k == "fsurf") p.wall_friction_at_surface = std::atoi(v.c_str()) != 0;
     else if (k == "maxstep") p.solver.max_step_length_m = std::atof(v.c_str());
     else if (k == "v") verbose = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }

@@ -1,6 +1,7 @@
 // Shared wall and friction terms of the Morris (1997) viscous operator (internal).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/StepData.h"
@@ -44,8 +45,13 @@ inline void wallTerms(const StepData& d, int a, double etaA, double refSpacing, 
     if (c.wall[q] < 0) continue;
     const Wall* wall = walls[static_cast<std::size_t>(c.wall[q])];
     const double layer = wall->contact().friction_layer_m > 0 ? wall->contact().friction_layer_m : d.spacing_m;
-    const double cf = wall->contact().friction_n_s_m / (refSpacing * refSpacing * layer);
+    double cf = wall->contact().friction_n_s_m / (refSpacing * refSpacing * layer);
     if (cf <= 0) continue;
+    if (wall->contact().friction_at_surface && wall->contact().friction_layer_m <= 0 && etaA > 0) {
+      const double k = wall->contact().friction_n_s_m / (refSpacing * refSpacing);
+      const double dist = std::max(0.0, d.wallDistance[static_cast<std::size_t>(a) * static_cast<std::size_t>(d.nWalls) + static_cast<std::size_t>(c.wall[q])]);
+      cf /= 1.0 + k * dist / etaA;
+    }
     const Mat3 Pt = Mat3::Identity() - c.n[q] * c.n[q].transpose();
     D += cf * Pt;
     rhs += cf * (Pt * wall->velocity());

@@ -49,6 +49,12 @@ struct WallContact {
   /// > 0: the friction acts on the fluid within this distance of the wall (a friction layer,
   /// see detail::wallTerms); 0: within SolverParams::contact_fraction r0.
   double friction_layer_m = 0.0;
+  /// Contact friction only (friction_layer_m 0): true reads the slip law tau_w = k u_wall
+  /// (k = c / r0_ref^2) at the wall surface instead of at the contact particle's centre, the
+  /// particle at distance d then sees k / (1 + k d / eta) (the film between it and the wall
+  /// sheared at tau_w / eta). false: the thesis's law, F = -c v on the contact particle, which
+  /// holds a film back by about d / h (FallingFilm test, docs/sph.md tenth session).
+  bool friction_at_surface = false;
 };
 
 class Wall {

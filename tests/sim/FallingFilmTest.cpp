@@ -32,8 +32,9 @@ struct FilmResult {
   double worstLayer = 0;  ///< largest |u - u_analytic| / u_analytic(h) over the layers
 };
 
-/// A film of kFilm_m in `layers` lattice layers, run to kUntil_s; noSlip: a no-slip wall instead.
-FilmResult runFilm(int layers, bool noSlip) {
+/// A film of kFilm_m in `layers` lattice layers, run to kUntil_s; noSlip: a no-slip wall
+/// instead; atSurface: the friction's slip law read at the wall surface (WallContact).
+FilmResult runFilm(int layers, bool noSlip, bool atSurface = false) {
   const double h = kFilm_m, s = h / layers, L = 8 * s;
   SolverParams p = SlumpParams::defaultSolver();
   p.density_kg_m3 = kRho;
@@ -50,7 +51,7 @@ FilmResult runFilm(int layers, bool noSlip) {
                                              std::array<bool, 6>{false, false, true, false, false, false}, s,
                                              scenes::wallLayers(p), p.domain));
   // the scenes' walls: free slip with the thesis's friction; or no slip
-  walls[0]->setContact({noSlip ? 1.0 : 0.0, noSlip ? 0.0 : kFriction, 0.0});
+  walls[0]->setContact({noSlip ? 1.0 : 0.0, noSlip ? 0.0 : kFriction, 0.0, atSurface});
   Solver solver(p, std::move(P), std::move(walls));
   while (solver.time_s() < kUntil_s) solver.step();
 
@@ -78,9 +79,9 @@ FilmResult runFilm(int layers, bool noSlip) {
   }
   r.surface_m_s = byLayer.rbegin()->second.first / byLayer.rbegin()->second.second;
   r.analyticSurface_m_s = analytic(h - 0.5 * s);
-  std::printf("%s film of %d layers (h %.1f mm): flux %.4g m^2/s (analytic %.4g, %+.2f %%), top layer %.4f m/s "
+  std::printf("%s%s film of %d layers (h %.1f mm): flux %.4g m^2/s (analytic %.4g, %+.2f %%), top layer %.4f m/s "
               "(analytic %.4f), slip %.4f m/s, worst layer %.2f %% of the surface speed, steps %ld\n",
-              noSlip ? "no-slip" : "friction", layers, 1e3 * h, r.flux_m2_s, r.analyticFlux_m2_s, 100 * (r.flux_m2_s / r.analyticFlux_m2_s - 1),
+              noSlip ? "no-slip" : "friction", atSurface ? " (at the surface)" : "", layers, 1e3 * h, r.flux_m2_s, r.analyticFlux_m2_s, 100 * (r.flux_m2_s / r.analyticFlux_m2_s - 1),
               r.surface_m_s, r.analyticSurface_m_s, us, 100 * r.worstLayer, solver.stats().steps);
   return r;
 }
@@ -104,4 +105,16 @@ TEST(FallingFilm, DrainsAtTheAnalyticRateToFirstOrderInTheSpacing) {
     EXPECT_LT(std::abs(e16), 0.07) << (noSlip ? "no slip" : "friction");
     EXPECT_LT(r16.worstLayer, 0.07) << (noSlip ? "no slip" : "friction");  // the profile, layer by layer
   }
+}
+
+// The same slip law read at the wall surface (WallContact::friction_at_surface: the contact
+// particle at distance d sees k / (1 + k d / eta)) removes the half-spacing lag: measured
+// +4.8 / +3.5 % at 8 / 16 layers, the no-slip wall's remaining overshoot, against -12.1 / -5.5 %.
+// Not the scenes' default: it is a weaker wall for the same c (L-box at 17,182 particles: t400
+// 0.575 -> 0.438 s, level-off 5.47 -> 2.86 s; docs/sph.md tenth session).
+TEST(FallingFilm, FrictionReadAtTheWallSurfaceRemovesTheHalfSpacingLag) {
+  const double thesis8 = fluxError(runFilm(8, false));
+  const double surface8 = fluxError(runFilm(8, false, true)), surface16 = fluxError(runFilm(16, false, true));
+  EXPECT_LT(std::abs(surface8), 0.5 * std::abs(thesis8));
+  EXPECT_LT(std::abs(surface16), 0.05);
 }
