@@ -53,7 +53,8 @@ struct WallContact {
   /// (k = c / r0_ref^2) at the wall surface instead of at the contact particle's centre, the
   /// particle at distance d then sees k / (1 + k d / eta) (the film between it and the wall
   /// sheared at tau_w / eta). false: the thesis's law, F = -c v on the contact particle, which
-  /// holds a film back by about d / h (FallingFilm test, docs/sph.md tenth session).
+  /// holds a film back by about d / h (FallingFilm test, docs/sph.md tenth session). Needs the
+  /// particle's viscosity: the explicit operator's friction-only pass keeps the thesis's law.
   bool friction_at_surface = false;
 };
 

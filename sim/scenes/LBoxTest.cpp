@@ -77,10 +77,10 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
   // the box: back wall, end wall, side walls, floor (open top)
   auto box = std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(xEnd, W, prm.leg_height_m),
                                         std::array<bool, 6>{true, true, true, true, true, false}, r0, layers, sp.domain);
-  box->setContact({0.0, prm.wall_friction_n_s_m, prm.wall_friction_layer_m, prm.wall_friction_at_surface});
+  box->setContact({prm.wall_no_slip_fraction, prm.wall_friction_n_s_m, prm.wall_friction_layer_m, prm.wall_friction_at_surface});
   auto gate = std::make_unique<Wall_Gate>(D, 0.0, W, prm.leg_height_m, prm.opening_height_m, r0, layers,
                                           prm.gate_speed_m_s, 0.0);
-  gate->setContact({0.0, prm.wall_friction_n_s_m, 0.0, prm.wall_friction_at_surface});
+  gate->setContact({prm.wall_no_slip_fraction, prm.wall_friction_n_s_m, 0.0, prm.wall_friction_at_surface});
   const double xBars = gate->downstreamX() + prm.bar_offset_m;
   Wall_Gate* gatePtr = gate.get();
   walls.push_back(std::move(box));
@@ -98,7 +98,7 @@ LBoxResult runLBoxTest(const LBoxParams& prm, const SlumpProgressCallback& progr
       bars.push_back(c);
     }
     auto w = std::make_unique<Wall_Cylinders>(std::move(bars), r0, layers);
-    w->setContact({0.0, prm.wall_friction_n_s_m, 0.0, prm.wall_friction_at_surface});
+    w->setContact({prm.wall_no_slip_fraction, prm.wall_friction_n_s_m, 0.0, prm.wall_friction_at_surface});
     walls.push_back(std::move(w));
   }
   Solver solver(sp, std::move(P), std::move(walls), -prm.settle_s);

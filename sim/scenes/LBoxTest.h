@@ -21,6 +21,7 @@ struct LBoxParams {
   double wall_friction_n_s_m = 0.55;   ///< slip with friction on every wall (one-spacing contact)
   double wall_friction_layer_m = 0.0;  ///< > 0: friction layer on the box (floor and sides)
   bool wall_friction_at_surface = false;  ///< WallContact::friction_at_surface on every wall (not the default)
+  double wall_no_slip_fraction = 0.0;     ///< WallContact::no_slip_fraction on every wall (1: no slip; not the default)
   // apparatus (EN 12350-10; standards.md)
   double leg_depth_m = 0.100;          ///< front to back
   double width_m = 0.200;
