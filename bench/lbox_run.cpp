@@ -7,7 +7,8 @@
 // from the start), vws (viscous warm start 0/1), drel (PPE density relaxation per step),
 // drate (the same per second: alpha = min(dmax, rate dt)), dmax, maxstep (largest step length, m),
 // fsurf (1: friction's slip law at the wall surface, WallContact::friction_at_surface),
-// noslip (no-slip fraction of every wall; with friction=0 for a no-slip box),
+// noslip (no-slip fraction of every wall; with friction=0 for a no-slip box), ppetol, visctol
+// (the PPE's and the viscous solve's CG tolerances),
 // gen, v (verbose)
 #include <omp.h>
 
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
     else if (k == "drel") p.solver.pressure.density_relaxation = std::atof(v.c_str());
     else if (k == "drate") p.solver.pressure.density_relaxation_rate_per_s = std::atof(v.c_str());
     else if (k == "dmax") p.solver.pressure.density_relaxation_max = std::atof(v.c_str());
+    else if (k == "ppetol") p.solver.pressure.tolerance = std::atof(v.c_str());
+    else if (k == "visctol") p.solver.viscous.tolerance = std::atof(v.c_str());
     else if (k == "noslip") p.wall_no_slip_fraction = std::atof(v.c_str());
     else if (k == "fsurf") p.wall_friction_at_surface = std::atoi(v.c_str()) != 0;
     else if (k == "maxstep") p.solver.max_step_length_m = std::atof(v.c_str());
