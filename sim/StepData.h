@@ -43,6 +43,9 @@ struct StepData {
   /// Signed distance of fluid particle a from wall w: wallDistance[a * nWalls + w].
   std::vector<double> wallDistance;
   int nWalls = 0;
+  double distanceToWall(int a, int w) const {
+    return wallDistance[static_cast<std::size_t>(a) * static_cast<std::size_t>(nWalls) + static_cast<std::size_t>(w)];
+  }
 };
 
 }  // namespace sccmix::sim

@@ -34,7 +34,7 @@ inline void wallTerms(const StepData& d, int a, double etaA, double refSpacing, 
     // v_a - v_w = f (v_a - v_wall), f = min(1.5, 1 + d_w / d_a), so that the no-slip
     // condition holds at the wall surface, not at the dummies.
     const int wi = d.dummies.wall[w];
-    const double da = std::max(d.wallDistance[static_cast<std::size_t>(a) * static_cast<std::size_t>(d.nWalls) + static_cast<std::size_t>(wi)], 1e-3 * d.spacing_m);
+    const double da = std::max(d.distanceToWall(a, wi), 1e-3 * d.spacing_m);
     const double dw = std::max(0.0, -(static_cast<double>(p[k].rx) * nw[0] + static_cast<double>(p[k].ry) * nw[1] + static_cast<double>(p[k].rz) * nw[2]) - da);
     const double f = std::min(1.5, 1.0 + dw / da);
     D += (kaw * f) * M;
@@ -49,7 +49,7 @@ inline void wallTerms(const StepData& d, int a, double etaA, double refSpacing, 
     if (cf <= 0) continue;
     if (wall->contact().friction_at_surface && wall->contact().friction_layer_m <= 0 && etaA > 0) {
       const double k = wall->contact().friction_n_s_m / (refSpacing * refSpacing);
-      const double dist = std::max(0.0, d.wallDistance[static_cast<std::size_t>(a) * static_cast<std::size_t>(d.nWalls) + static_cast<std::size_t>(c.wall[q])]);
+      const double dist = std::max(0.0, d.distanceToWall(a, c.wall[q]));
       cf /= 1.0 + k * dist / etaA;
     }
     const Mat3 Pt = Mat3::Identity() - c.n[q] * c.n[q].transpose();

@@ -84,7 +84,7 @@ struct SlumpParams {
   /// (0.1: 741 mm). That makes a1 = 0.75 affordable, but a particle then moves 0.75 spacings per
   /// step at every spacing, 9-12 mm in the coarse CI runs, and they lost volume: the coarse
   /// slump 14.5 % in the cone's collapse (a1 = 0.3: 5.9 %). So the step is also bounded in
-  /// length, max_step_length_m = 3.75 mm (a1 = 0.62-0.64 at the default resolutions, 5.9-6.1
+  /// length, max_step_length_m = 3.75 mm (a1 = 0.61-0.64 at the default resolutions, 5.88-6.17
   /// mm): the coarse J-ring's largest volume error is 6.2 % with it (4.5 / 4 mm: 8.0 / 7.3-7.7
   /// %, bound 8 %, and at 4 mm the diameters 2.0 spacings apart, the bound; 3.5 mm: 4.7 %, but
   /// its spread shrank by more than a spacing once), the coarse L-box's compression 1.0 %.

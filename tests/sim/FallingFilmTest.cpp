@@ -81,14 +81,15 @@ FilmResult runFilm(int layers, bool noSlip, bool atSurface = false) {
   r.analyticSurface_m_s = analytic(h - 0.5 * s);
   std::printf("%s%s film of %d layers (h %.1f mm): flux %.4g m^2/s (analytic %.4g, %+.2f %%), top layer %.4f m/s "
               "(analytic %.4f), slip %.4f m/s, worst layer %.2f %% of the surface speed, steps %ld\n",
-              noSlip ? "no-slip" : "friction", atSurface ? " (at the surface)" : "", layers, 1e3 * h, r.flux_m2_s, r.analyticFlux_m2_s, 100 * (r.flux_m2_s / r.analyticFlux_m2_s - 1),
-              r.surface_m_s, r.analyticSurface_m_s, us, 100 * r.worstLayer, solver.stats().steps);
+              noSlip ? "no-slip" : "friction", atSurface ? " (at the surface)" : "", layers, 1e3 * h, r.flux_m2_s,
+              r.analyticFlux_m2_s, 100 * (r.flux_m2_s / r.analyticFlux_m2_s - 1), r.surface_m_s,
+              r.analyticSurface_m_s, us, 100 * r.worstLayer, solver.stats().steps);
   return r;
 }
 
-}  // namespace
-
 double fluxError(const FilmResult& r) { return r.flux_m2_s / r.analyticFlux_m2_s - 1.0; }
+
+}  // namespace
 
 // Both walls converge at first order: the error halves with the spacing (measured: friction
 // -25.0 / -12.1 / -5.5 %, no slip +21.5 / +9.6 / +5.4 % at 4 / 8 / 16 layers). The friction,
