@@ -39,6 +39,7 @@ void finish(const Sums& u, int m, std::size_t a, CorrectionSet& out) {
   const Mat3 M = (u.G - gamma * u.w1.transpose()) / u.S;
   out.S[a] = u.S;
   out.gamma[a] = gamma;
+  out.gradSum[a] = u.gS;
   out.L[a] = regularisedInverse(M, m);
 }
 }  // namespace
@@ -48,6 +49,7 @@ void Correction_BonetLok1999::computeBoth(const NeighbourLists& nl, int n, doubl
   for (CorrectionSet* c : {&all, &fluid}) {
     c->S.resize(static_cast<std::size_t>(n));
     c->gamma.resize(static_cast<std::size_t>(n));
+    c->gradSum.resize(static_cast<std::size_t>(n));
     c->L.resize(static_cast<std::size_t>(n));
   }
   const double V = volume_m3;
@@ -78,6 +80,7 @@ void Correction_BonetLok1999::compute(const NeighbourLists& nl, int n, double vo
                                       bool fluidOnly, CorrectionSet& out) {
   out.S.resize(static_cast<std::size_t>(n));
   out.gamma.resize(static_cast<std::size_t>(n));
+  out.gradSum.resize(static_cast<std::size_t>(n));
   out.L.resize(static_cast<std::size_t>(n));
   const double V = volume_m3;
 #pragma omp parallel for schedule(static)
@@ -101,6 +104,7 @@ void Correction_BonetLok1999::compute(const NeighbourLists& nl, int n, double vo
     const Mat3 L = regularisedInverse(M, m);
     out.S[static_cast<std::size_t>(a)] = S;
     out.gamma[static_cast<std::size_t>(a)] = gamma;
+    out.gradSum[static_cast<std::size_t>(a)] = gS;
     out.L[static_cast<std::size_t>(a)] = L;
   }
 }

@@ -27,6 +27,7 @@ namespace sccmix::sim {
 struct CorrectionSet {
   std::vector<double> S;
   std::vector<Vec3> gamma;
+  std::vector<Vec3> gradSum;  ///< sum_b V_b grad_a W_ab over the same neighbours (shifting's grad C)
   std::vector<Mat3> L;
 };
 

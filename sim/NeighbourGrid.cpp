@@ -91,6 +91,7 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
     {
       std::vector<Pair> wallBuf;
       wallBuf.reserve(64);
+      Pair scratch{};  // target of the pairs beyond the stride (counted, then the search redone)
       // candidates of the current cell: positions (float, relative to the cell) and indices
       std::vector<float> cx, cy, cz;
       std::vector<int> cidx;
@@ -187,23 +188,26 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
             if (r2 >= support * support) continue;
             const double r = std::sqrt(r2);
             const double dw = kernel.dWdr(r);
-            Pair pr;
-            pr.j = b;
-            pr.W = static_cast<float>(kernel.W(r));
-            // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
-            const double g = r > 0 ? -dw / r : 0.0;
-            pr.G = static_cast<float>(g);
-            pr.rx = static_cast<float>(d[0]);
-            pr.ry = static_cast<float>(d[1]);
-            pr.rz = static_cast<float>(d[2]);
-            // r_ab . grad_a W_ab = r dW/dr
-            pr.F = static_cast<float>(r * dw / (r2 + eta2));
+            // fields written in place: a Pair assembled on the stack and copied stalled on
+            // store forwarding (a fifth of the search's time, perf annotate)
+            Pair* pr = &scratch;
             if (b < nFluid) {
-              if (nf < out.stride) dst[nf] = pr;
+              if (nf < out.stride) pr = dst + nf;
               ++nf;
             } else {
-              wallBuf.push_back(pr);
+              wallBuf.emplace_back();
+              pr = &wallBuf.back();
             }
+            pr->j = b;
+            pr->W = static_cast<float>(kernel.W(r));
+            // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
+            const double g = r > 0 ? -dw / r : 0.0;
+            pr->G = static_cast<float>(g);
+            pr->rx = static_cast<float>(d[0]);
+            pr->ry = static_cast<float>(d[1]);
+            pr->rz = static_cast<float>(d[2]);
+            // r_ab . grad_a W_ab = r dW/dr
+            pr->F = static_cast<float>(r * dw / (r2 + eta2));
           }
           // the order is deterministic: cells and their contents are scanned in a fixed order
           const int total = nf + static_cast<int>(wallBuf.size());

@@ -42,6 +42,10 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   const double alpha = settings.density_relaxation_rate_per_s > 0
                            ? std::min(settings.density_relaxation_max, settings.density_relaxation_rate_per_s * dt)
                            : settings.density_relaxation;
+  rowStart_.resize(static_cast<std::size_t>(n) + 1);
+  rowStart_[0] = 0;
+  // an off-diagonal entry: a fluid neighbour off the free surface with a nonzero weight
+  const auto couples = [&](const Pair& q) { return !d.surface[static_cast<std::size_t>(q.j)] && q.F != 0.0f; };
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
@@ -61,7 +65,11 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
     const Mat3 grad = Correction_BonetLok1999::gradient(d.corrFluid, a, B, c0);
     div_[ia] = grad.trace();
     double sum = 0;
-    for (int k = 0; k < nf; ++k) sum += -2.0 * V * static_cast<double>(pr[k].F);
+    int couplings = 0;
+    for (int k = 0; k < nf; ++k) {
+      sum += -2.0 * V * static_cast<double>(pr[k].F);
+      couplings += couples(pr[k]) ? 1 : 0;
+    }
     // wall dummies: P_w = P_a + dP_aw (Neumann condition of the projection), a known
     // term of the Laplacian: sum_w w_aw (P_w - P_a) = sum_w w_aw dP_aw
     double wallTerm = 0;
@@ -78,23 +86,16 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
       dirichlet_[ia] = 1;
       rhs_[ia] = 0;
       x_[ia] = 0;
+      couplings = 0;
     } else {
       x_[ia] = p[ia];
     }
+    rowStart_[ia + 1] = couplings;
   }
-  // compact CSR of the off-diagonal entries between unknowns (Dirichlet columns dropped)
-  rowStart_.resize(static_cast<std::size_t>(n) + 1);
-  rowStart_[0] = 0;
-#pragma omp parallel for schedule(static)
-  for (int a = 0; a < n; ++a) {
-    const std::size_t ia = static_cast<std::size_t>(a);
-    int c = 0;
-    if (!dirichlet_[ia]) {
-      const Pair* pr = d.nl.begin(a);
-      for (int k = 0; k < d.nl.countFluid[ia]; ++k) c += dirichlet_[static_cast<std::size_t>(pr[k].j)] ? 0 : 1;
-    }
-    rowStart_[ia + 1] = c;
-  }
+  // compact CSR of the off-diagonal entries between unknowns (Dirichlet columns dropped):
+  // the row lengths are counted in the pass above (a coupling needs a free-surface-free
+  // neighbour and F != 0; a particle that is Dirichlet for want of any F != 0 is then in no
+  // row), so only the fill streams the pairs again
   for (int a = 0; a < n; ++a) rowStart_[static_cast<std::size_t>(a) + 1] += rowStart_[static_cast<std::size_t>(a)];
   col_.resize(static_cast<std::size_t>(rowStart_[static_cast<std::size_t>(n)]));
   w_.resize(col_.size());
@@ -105,7 +106,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
     const Pair* pr = d.nl.begin(a);
     std::size_t e = static_cast<std::size_t>(rowStart_[ia]);
     for (int k = 0; k < d.nl.countFluid[ia]; ++k) {
-      if (dirichlet_[static_cast<std::size_t>(pr[k].j)]) continue;
+      if (!couples(pr[k])) continue;
       col_[e] = pr[k].j;
       w_[e] = static_cast<float>(-2.0 * V * static_cast<double>(pr[k].F));
       ++e;

@@ -8,14 +8,13 @@ void Shifting_Lind2012::compute(const StepData& d, double h_m, const std::vector
                                 std::vector<Vec3>& dr) const {
   const int n = d.nF;
   dr.resize(static_cast<std::size_t>(n));
-  const double V = d.volume_m3;
   const double maxShift = maxFrac_ * d.spacing_m;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
-    const Pair* p = d.nl.begin(a);
-    Vec3 gC = Vec3::Zero();
-    for (int k = 0; k < d.nl.count[ia]; ++k) gC += V * p[k].grad();
+    // grad C_a = sum_b V_b grad_a W_ab over fluid and wall neighbours: the Bonet-Lok pass
+    // summed it over the same list in the same order (one pass over the pairs fewer)
+    const Vec3& gC = d.corrAll.gradSum[ia];
     const double D = A_ * h_m * v[ia].norm() * d.dt_s;
     Vec3 s = -D * gC;
     if (d.surface[ia]) {

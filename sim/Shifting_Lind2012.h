@@ -21,6 +21,7 @@ namespace sccmix::sim {
 /// Fickian shifting (Lind et al. 2012):  dr_a = -D grad C_a,  grad C_a = sum_b V_b grad_a W_ab
 /// over fluid and wall neighbours, D = A h |v_a| dt (Skillen et al. 2013), |dr| <= max_fraction r0;
 /// on the free surface only the tangential part is kept (normal n = -grad C / |grad C|).
+/// grad C_a is read from StepData::corrAll.gradSum (the Bonet-Lok pass sums it).
 class Shifting_Lind2012 {
  public:
   Shifting_Lind2012(double coefficient, double maxFraction) : A_(coefficient), maxFrac_(maxFraction) {}
