@@ -8,11 +8,16 @@
 // drate (the same per second: alpha = min(dmax, rate dt)), dmax, maxstep (largest step length, m),
 // fsurf (1: friction's slip law at the wall surface, WallContact::friction_at_surface),
 // noslip (no-slip fraction of every wall; with friction=0 for a no-slip box), ppetol, visctol
-// (the PPE's and the viscous solve's CG tolerances),
-// gen, v (verbose)
+// (the PPE's and the viscous solve's CG tolerances), onesided (1: the PPE's density term
+// corrects only compression next to the free surface),
+// diag (seconds between prints of the five fastest particles: speed, position, fluid
+// neighbours, distance to the nearest wall), track (comma-separated particle ids whose state
+// is printed with each diag line), gen, v (verbose)
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <numeric>
 #include <cstdlib>
 #include <string>
 
@@ -28,6 +33,8 @@ int main(int argc, char** argv) {
   p.yield_stress_pa = argc > 4 ? std::atof(argv[4]) : 12.0;
   p.plastic_viscosity_pa_s = argc > 5 ? std::atof(argv[5]) : 9.69;
   bool verbose = false;
+  double diagEvery = 0;
+  std::vector<int> track;
   for (int i = 6; i < argc; ++i) {
     const std::string a = argv[i];
     const auto eq = a.find('=');
@@ -53,13 +60,52 @@ int main(int argc, char** argv) {
     else if (k == "visctol") p.solver.viscous.tolerance = std::atof(v.c_str());
     else if (k == "noslip") p.wall_no_slip_fraction = std::atof(v.c_str());
     else if (k == "fsurf") p.wall_friction_at_surface = std::atoi(v.c_str()) != 0;
+    else if (k == "onesided") p.solver.pressure.one_sided_near_surface = std::atoi(v.c_str()) != 0;
     else if (k == "maxstep") p.solver.max_step_length_m = std::atof(v.c_str());
+    else if (k == "diag") diagEvery = std::atof(v.c_str());
+    else if (k == "track") {
+      for (std::size_t q = 0; q < v.size();) {
+        const std::size_t e = std::min(v.find(',', q), v.size());
+        track.push_back(std::atoi(v.substr(q, e - q).c_str()));
+        q = e + 1;
+      }
+    }
     else if (k == "v") verbose = true;
     else { std::fprintf(stderr, "unknown key %s\n", k.c_str()); return 2; }
   }
   std::printf("threads %d, particles %d, bars %d, tau_y %.4g Pa, eta %.4g Pa s\n", omp_get_max_threads(), p.particles,
               p.bars, p.yield_stress_pa, p.plastic_viscosity_pa_s);
-  double last = -1;
+  double last = -1, lastDiag = -1e9;
+  auto diag = [&](const Solver& sv, long) {
+    if (diagEvery <= 0 || sv.time_s() < 0 || sv.time_s() - lastDiag < diagEvery) return;
+    lastDiag = sv.time_s();
+    const Particles& P = sv.particles();
+    const StepData& d = sv.stepData();
+    const double r0 = sv.params().spacing_m;
+    std::vector<int> idx(P.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    const std::size_t k = std::min<std::size_t>(5, idx.size());
+    std::partial_sort(idx.begin(), idx.begin() + static_cast<long>(k), idx.end(),
+                      [&](int a, int b) { return P.v[static_cast<std::size_t>(a)].squaredNorm() > P.v[static_cast<std::size_t>(b)].squaredNorm(); });
+    long fast = 0;
+    for (const Vec3& v : P.v) fast += v.norm() > 0.5 ? 1 : 0;
+    std::printf("  diag t %.3f dt %.2e  |v|>0.5: %ld\n", sv.time_s(), sv.dt_s(), fast);
+    auto show = [&](std::size_t a) {
+      double wmin = 1e9;
+      for (int w = 0; w < d.nWalls; ++w) wmin = std::min(wmin, d.distanceToWall(static_cast<int>(a), w));
+      const bool have = a < d.nl.countFluid.size();
+      std::printf("    id %d v %.3f (%.3f %.3f %.3f) x %.1f y %.1f z %.1f mm  nbrs %d/%d  wall %.2f r0  surf %d  eta %.3g  p %.3g\n",
+                  P.id[a], P.v[a].norm(), P.v[a].x(), P.v[a].y(), P.v[a].z(), 1e3 * P.x[a].x(), 1e3 * P.x[a].y(),
+                  1e3 * P.x[a].z(), have ? d.nl.countFluid[a] : -1, have ? d.nl.count[a] : -1, wmin / r0,
+                  int(P.surface[a]), P.eta[a], P.p[a]);
+    };
+    if (track.empty())
+      for (std::size_t q = 0; q < k; ++q) show(static_cast<std::size_t>(idx[q]));
+    for (int id : track)
+      for (std::size_t a = 0; a < P.size(); ++a)
+        if (P.id[a] == id) show(a);
+    std::fflush(stdout);
+  };
   const LBoxResult r = runLBoxTest(p, [&](const SlumpProgress& g) {
     if (verbose && g.time_s - last >= 0.1) {
       last = g.time_s;
@@ -68,7 +114,7 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     return true;
-  });
+  }, diag);
   const SolverStats& s = r.stats;
   auto opt = [](const std::optional<double>& x) { return x ? *x : -1.0; };
   std::printf("particles %d  spacing %.3f mm  steps %ld  simulated %.3f s  wall %.2f s\n", r.particles, 1e3 * r.spacing_m,
