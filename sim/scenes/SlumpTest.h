@@ -21,10 +21,11 @@ struct SlumpParams {
   // walls
   double wall_friction_n_s_m = 0.55;      ///< slip with friction on plate and cone
   /// Thickness of the friction layer on the plate (WallContact::friction_layer_m), calibrated
-  /// on Mix 4's t500 alone (docs/sph.md): 21 mm with the tenth session's numerics (21.5 mm
-  /// before), close to the thesis's wall support (4 r0 = 24.6 mm of its 23,581-particle cone).
+  /// on Mix 4's t500 alone (docs/sph.md): 28 mm with the eleventh session's numerics (the
+  /// density term one-sided next to the free surface; 21 mm before it, 21.5 mm before the
+  /// tenth session's), 4.5 spacings at the default resolution.
   /// The cone has the one-spacing contact friction.
-  double wall_friction_layer_m = 0.021;
+  double wall_friction_layer_m = 0.028;
   double plate_no_slip_fraction = 0.0;    ///< 1 = no-slip plate (Roussel-Coussot check)
   // resolution and generation
   int particles = 23581;                  ///< used when spacing_m <= 0
@@ -94,6 +95,12 @@ struct SlumpParams {
   /// moved the spread at 5 s / 8 s by +1.1 / +1.4 % and t500 by -0.2 % against 5 ms
   /// (docs/sph.md); the body-force limit is Monaghan's for explicit schemes, here the viscous
   /// step is implicit.
+  /// Next to the free surface the density term corrects compression only
+  /// (PressureSettings::one_sided_near_surface): there the kernel sum is deficient because the
+  /// support is cut, and the two-sided term read that as stretching and pulled the surface in,
+  /// a tension that peeled the film off the L-box leg's walls as drops falling at 1.3-2.3 m/s
+  /// (17,182 particles: 1,908 -> 1,172 steps to the level-off; default resolution: 2,451 ->
+  /// 1,983 steps, level-off 7.70 -> 5.85 s; docs/sph.md, eleventh session).
   /// The viscous solve is warm-started from the last step's viscous acceleration, with its
   /// tolerance relative to the viscous and wall forces (the leading forces of a flow at
   /// Re < 10): L-box at 17,182 particles, first 3 s, 20.4 -> 3.6 CG iterations per step
@@ -103,6 +110,7 @@ struct SlumpParams {
     s.a1 = 0.75;
     s.pressure.density_relaxation_rate_per_s = 50.0;
     s.pressure.density_relaxation_max = 0.1;
+    s.pressure.one_sided_near_surface = true;
     s.max_step_length_m = 0.00375;
     s.a3 = 0.35;
     s.dt_max_s = 0.01;

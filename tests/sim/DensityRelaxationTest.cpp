@@ -1,15 +1,19 @@
 // The PPE's relaxed density-invariance term (Asai et al. 2012) as a rate per second:
 // alpha = min(density_relaxation_max, rate * dt) (PressureSettings). A compressed block at
 // rest is stepped once with a set dt; the rate form must give exactly what the per-step
-// alpha it amounts to gives, and the cap must bind at large steps.
+// alpha it amounts to gives, and the cap must bind at large steps. Last, the scenes' term is
+// one-sided next to the free surface: a block at rest keeps its top layer where it is.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
 #include "SceneHelpers.h"
+#include "sim/scenes/SlumpTest.h"
 
 using namespace sccmix::sim;
 
@@ -61,4 +65,50 @@ TEST(DensityRelaxation, RateTimesStepIsThePerStepAlphaUpToItsCap) {
   PressureSettings uncapped;
   uncapped.density_relaxation_rate_per_s = 50.0;
   EXPECT_EQ(maxDifference(oneStep(6e-3, uncapped), oneStep(6e-3, perStep30)), 0.0);
+}
+
+namespace {
+/// Mean vertical shift in one step of the top layer of a lattice block at rest without
+/// gravity (8 x 8 x 8 spacings in an open-top box), SCC scenes' numerics, Mix 4's material.
+double topLayerShift(bool oneSided) {
+  const double s = 0.01, W = 0.08, H = 0.08;
+  SolverParams p = SlumpParams::defaultSolver();
+  p.density_kg_m3 = 2454.0;
+  p.plastic_viscosity_pa_s = 9.69;
+  p.yield_stress_pa = 12.0;
+  p.spacing_m = s;
+  p.gravity_m_s2 = Vec3::Zero();  // at rest: dt = dt_max (10 ms), alpha = min(0.1, 50/s dt) = 0.1
+  p.pressure.one_sided_near_surface = oneSided;
+  Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(W, W, H), s);
+  const std::vector<Vec3> x0 = P.x;
+  const std::vector<std::int32_t> id0 = P.id;
+  Solver solver(p, std::move(P), scenes::openTopBox(W, s, p));
+  solver.step();
+  double shift = 0;
+  int n = 0;
+  const Particles& Q = solver.particles();
+  for (std::size_t i = 0; i < Q.size(); ++i) {
+    const Vec3& start = x0[static_cast<std::size_t>(Q.id[i])];
+    if (start.z() < H - s) continue;
+    shift += Q.x[i].z() - start.z();
+    ++n;
+  }
+  EXPECT_EQ(n, 64);
+  return shift / n;
+}
+}  // namespace
+
+// At the free surface the kernel sum is deficient because the support is cut, not because the
+// material expanded: a two-sided density term reads that as stretching and pulls the surface
+// in, a tension that the free surface cannot carry. On the L-box leg's walls it peeled the film
+// off as drops that fell at 1.3-2.3 m/s and set the time step for seconds (docs/sph.md,
+// eleventh session). The scenes correct only compression next to the surface.
+TEST(DensityRelaxation, ScenesDoNotPullAFreeSurfaceAtRestInward) {
+  EXPECT_TRUE(SlumpParams::defaultSolver().pressure.one_sided_near_surface);
+  const double twoSided = topLayerShift(false), oneSided = topLayerShift(true);
+  std::printf("top layer of a block at rest, one step: %.3g mm (two-sided), %.3g mm (one-sided)\n", 1e3 * twoSided,
+              1e3 * oneSided);
+  // measured: -7.7e-3 mm (two-sided) against 1.1e-7 mm (one-sided), spacing 10 mm
+  EXPECT_LT(twoSided, -1e-6);  // the two-sided term pulls the skin in (by more than 1e-4 spacings)
+  EXPECT_LT(std::abs(oneSided), 0.01 * std::abs(twoSided));
 }
