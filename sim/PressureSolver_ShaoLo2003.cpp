@@ -93,9 +93,9 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
     rowStart_[ia + 1] = couplings;
   }
   // compact CSR of the off-diagonal entries between unknowns (Dirichlet columns dropped):
-  // the row lengths are counted in the pass above (a coupling needs a free-surface-free
-  // neighbour and F != 0; a particle that is Dirichlet for want of any F != 0 is then in no
-  // row), so only the fill streams the pairs again
+  // the row lengths are counted in the pass above, so only the fill streams the pairs again.
+  // A column is a neighbour off the free surface with F != 0: the other Dirichlet particles,
+  // those without any F != 0 (sum <= 0), have no such neighbour and are in no row.
   for (int a = 0; a < n; ++a) rowStart_[static_cast<std::size_t>(a) + 1] += rowStart_[static_cast<std::size_t>(a)];
   col_.resize(static_cast<std::size_t>(rowStart_[static_cast<std::size_t>(n)]));
   w_.resize(col_.size());
