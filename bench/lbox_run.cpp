@@ -10,8 +10,9 @@
 // noslip (no-slip fraction of every wall; with friction=0 for a no-slip box), ppetol, visctol
 // (the PPE's and the viscous solve's CG tolerances), onesided (1: the PPE's density term
 // corrects only compression next to the free surface),
-// diag (seconds between prints of the five fastest particles: speed, position, fluid
-// neighbours, distance to the nearest wall), track (comma-separated particle ids whose state
+// diag (seconds between prints of the five particles with the smallest own step bound: speed,
+// position, fluid / all neighbours, distance to the nearest wall, the bound, the size of the
+// cluster connected through the neighbour lists, "5000+" for the bulk), track (comma-separated particle ids whose state
 // is printed with each diag line), gen, v (verbose)
 #include <omp.h>
 
@@ -82,11 +83,41 @@ int main(int argc, char** argv) {
     const Particles& P = sv.particles();
     const StepData& d = sv.stepData();
     const double r0 = sv.params().spacing_m;
+    // each particle's own step bound (SolverParams: a1 r0 and max_step_length_m, or the
+    // isolated droplets' a1_isolated r0, over its speed); the five smallest are shown
+    const SolverParams& sp = sv.params();
+    const bool haveLists = d.nl.countFluid.size() == P.size();
+    auto bound = [&](std::size_t a) {
+      const double v = P.v[a].norm();
+      if (v <= 0) return 1e30;
+      const bool iso = haveLists && d.nl.countFluid[a] < sp.isolated_neighbours;
+      const double reach = sp.max_step_length_m > 0 ? std::min(sp.a1 * r0, sp.max_step_length_m) : sp.a1 * r0;
+      return (iso ? sp.a1_isolated * r0 : reach) / v;
+    };
     std::vector<int> idx(P.size());
     std::iota(idx.begin(), idx.end(), 0);
     const std::size_t k = std::min<std::size_t>(5, idx.size());
-    std::partial_sort(idx.begin(), idx.begin() + static_cast<long>(k), idx.end(),
-                      [&](int a, int b) { return P.v[static_cast<std::size_t>(a)].squaredNorm() > P.v[static_cast<std::size_t>(b)].squaredNorm(); });
+    std::partial_sort(idx.begin(), idx.begin() + static_cast<long>(k), idx.end(), [&](int a, int b) {
+      return bound(static_cast<std::size_t>(a)) < bound(static_cast<std::size_t>(b));
+    });
+    // the particle's cluster: fluid particles connected through the step's neighbour lists
+    std::vector<std::uint8_t> seen;
+    std::vector<int> queue;
+    auto clusterSize = [&](std::size_t a) -> long {
+      if (!haveLists) return -1;
+      seen.assign(P.size(), 0);
+      queue.assign(1, static_cast<int>(a));
+      seen[a] = 1;
+      for (std::size_t q = 0; q < queue.size() && queue.size() < 5000; ++q) {
+        const Pair* pr = d.nl.begin(queue[q]);
+        for (int j = 0; j < d.nl.countFluid[static_cast<std::size_t>(queue[q])]; ++j)
+          if (!seen[static_cast<std::size_t>(pr[j].j)]) {
+            seen[static_cast<std::size_t>(pr[j].j)] = 1;
+            queue.push_back(pr[j].j);
+          }
+      }
+      return static_cast<long>(queue.size());
+    };
     long fast = 0;
     for (const Vec3& v : P.v) fast += v.norm() > 0.5 ? 1 : 0;
     std::printf("  diag t %.3f dt %.2e  |v|>0.5: %ld\n", sv.time_s(), sv.dt_s(), fast);
@@ -94,10 +125,11 @@ int main(int argc, char** argv) {
       double wmin = 1e9;
       for (int w = 0; w < d.nWalls; ++w) wmin = std::min(wmin, d.distanceToWall(static_cast<int>(a), w));
       const bool have = a < d.nl.countFluid.size();
-      std::printf("    id %d v %.3f (%.3f %.3f %.3f) x %.1f y %.1f z %.1f mm  nbrs %d/%d  wall %.2f r0  surf %d  eta %.3g  p %.3g\n",
+      std::printf("    id %d v %.3f (%.3f %.3f %.3f) x %.1f y %.1f z %.1f mm  nbrs %d/%d  wall %.2f r0  surf %d  eta %.3g  p %.3g"
+                  "  bound %.2f ms  cluster %ld%s\n",
                   P.id[a], P.v[a].norm(), P.v[a].x(), P.v[a].y(), P.v[a].z(), 1e3 * P.x[a].x(), 1e3 * P.x[a].y(),
                   1e3 * P.x[a].z(), have ? d.nl.countFluid[a] : -1, have ? d.nl.count[a] : -1, wmin / r0,
-                  int(P.surface[a]), P.eta[a], P.p[a]);
+                  int(P.surface[a]), P.eta[a], P.p[a], 1e3 * bound(a), clusterSize(a), clusterSize(a) >= 5000 ? "+" : "");
     };
     if (track.empty())
       for (std::size_t q = 0; q < k; ++q) show(static_cast<std::size_t>(idx[q]));
