@@ -125,11 +125,12 @@ int main(int argc, char** argv) {
       double wmin = 1e9;
       for (int w = 0; w < d.nWalls; ++w) wmin = std::min(wmin, d.distanceToWall(static_cast<int>(a), w));
       const bool have = a < d.nl.countFluid.size();
+      const long cluster = clusterSize(a);
       std::printf("    id %d v %.3f (%.3f %.3f %.3f) x %.1f y %.1f z %.1f mm  nbrs %d/%d  wall %.2f r0  surf %d  eta %.3g  p %.3g"
                   "  bound %.2f ms  cluster %ld%s\n",
                   P.id[a], P.v[a].norm(), P.v[a].x(), P.v[a].y(), P.v[a].z(), 1e3 * P.x[a].x(), 1e3 * P.x[a].y(),
                   1e3 * P.x[a].z(), have ? d.nl.countFluid[a] : -1, have ? d.nl.count[a] : -1, wmin / r0,
-                  int(P.surface[a]), P.eta[a], P.p[a], 1e3 * bound(a), clusterSize(a), clusterSize(a) >= 5000 ? "+" : "");
+                  int(P.surface[a]), P.eta[a], P.p[a], 1e3 * bound(a), cluster, cluster >= 5000 ? "+" : "");
     };
     if (track.empty())
       for (std::size_t q = 0; q < k; ++q) show(static_cast<std::size_t>(idx[q]));
