@@ -12,15 +12,16 @@
 // corrects only compression next to the free surface),
 // diag (seconds between prints of the five particles with the smallest own step bound: speed,
 // position, fluid / all neighbours, distance to the nearest wall, the bound, the size of the
-// cluster connected through the neighbour lists, "5000+" for the bulk), track (comma-separated particle ids whose state
-// is printed with each diag line), gen, v (verbose)
+// cluster connected through the neighbour lists, "5000+" for the bulk), track (comma-separated
+// particle ids whose state is printed with each diag line instead), gen, v (verbose)
 #include <omp.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <numeric>
 #include <cstdlib>
+#include <numeric>
 #include <string>
+#include <vector>
 
 #include "sim/scenes/LBoxTest.h"
 
@@ -124,12 +125,11 @@ int main(int argc, char** argv) {
     auto show = [&](std::size_t a) {
       double wmin = 1e9;
       for (int w = 0; w < d.nWalls; ++w) wmin = std::min(wmin, d.distanceToWall(static_cast<int>(a), w));
-      const bool have = a < d.nl.countFluid.size();
       const long cluster = clusterSize(a);
       std::printf("    id %d v %.3f (%.3f %.3f %.3f) x %.1f y %.1f z %.1f mm  nbrs %d/%d  wall %.2f r0  surf %d  eta %.3g  p %.3g"
                   "  bound %.2f ms  cluster %ld%s\n",
                   P.id[a], P.v[a].norm(), P.v[a].x(), P.v[a].y(), P.v[a].z(), 1e3 * P.x[a].x(), 1e3 * P.x[a].y(),
-                  1e3 * P.x[a].z(), have ? d.nl.countFluid[a] : -1, have ? d.nl.count[a] : -1, wmin / r0,
+                  1e3 * P.x[a].z(), haveLists ? d.nl.countFluid[a] : -1, haveLists ? d.nl.count[a] : -1, wmin / r0,
                   int(P.surface[a]), P.eta[a], P.p[a], 1e3 * bound(a), cluster, cluster >= 5000 ? "+" : "");
     };
     if (track.empty())

@@ -39,7 +39,7 @@ void finish(const Sums& u, int m, std::size_t a, CorrectionSet& out) {
   const Mat3 M = (u.G - gamma * u.w1.transpose()) / u.S;
   out.S[a] = u.S;
   out.gamma[a] = gamma;
-  out.gradSum[a] = u.gS;
+  if (!out.gradSum.empty()) out.gradSum[a] = u.gS;  // kept only where it is read
   out.L[a] = regularisedInverse(M, m);
 }
 }  // namespace
@@ -49,9 +49,10 @@ void Correction_BonetLok1999::computeBoth(const NeighbourLists& nl, int n, doubl
   for (CorrectionSet* c : {&all, &fluid}) {
     c->S.resize(static_cast<std::size_t>(n));
     c->gamma.resize(static_cast<std::size_t>(n));
-    c->gradSum.resize(static_cast<std::size_t>(n));
     c->L.resize(static_cast<std::size_t>(n));
   }
+  all.gradSum.resize(static_cast<std::size_t>(n));  // shifting's grad C; no reader of the fluid set's
+  fluid.gradSum.clear();
   const double V = volume_m3;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {

@@ -27,7 +27,9 @@ namespace sccmix::sim {
 struct CorrectionSet {
   std::vector<double> S;
   std::vector<Vec3> gamma;
-  std::vector<Vec3> gradSum;  ///< sum_b V_b grad_a W_ab over the same neighbours (shifting's grad C)
+  /// sum_b V_b grad_a W_ab over the same neighbours (shifting's grad C); computeBoth fills it
+  /// for the set over all neighbours only
+  std::vector<Vec3> gradSum;
   std::vector<Mat3> L;
 };
 
