@@ -262,7 +262,7 @@ void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>&
   cmd->add_option("--friction", opt->friction_n_s_m, "Wall friction coefficient in N s/m (default 0.55)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--friction-layer-mm", opt->friction_layer_mm,
-                  "Thickness of the wall-friction layer in mm (slump and J-ring: on the plate, default from data/sim/defaults.json (28), calibrated on Mix 4; L-box: on the box, default none)")
+                  "Thickness of the wall-friction layer in mm (slump and J-ring: on the plate, default from data/sim/defaults.json (30), calibrated on Mix 4; L-box: on the box, default none)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opt->seed, "Seed of the random particle generation")->capture_default_str();
   cmd->add_option("--generation", opt->generation, "Particle generation: lattice or random (as in the thesis)")
@@ -289,7 +289,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
   p.particles = o.particles.value_or(defaults.value("particles", 23581));
   if (o.spacing_mm) p.spacing_m = *o.spacing_mm * 1e-3;
   p.wall_friction_n_s_m = o.friction_n_s_m.value_or(defaults.value("wall_friction_n_s_m", 0.55));
-  p.wall_friction_layer_m = 1e-3 * o.friction_layer_mm.value_or(defaults.value("wall_friction_layer_mm", 28.0));
+  p.wall_friction_layer_m = 1e-3 * o.friction_layer_mm.value_or(defaults.value("wall_friction_layer_mm", 30.0));
   p.lift_speed_m_s = defaults.value("lift_speed_m_s", 0.15);
   p.cone_removal_height_m = 1e-3 * defaults.value("cone_removal_height_mm", 300.0);
   p.max_time_s = defaults.value("max_time_s", 30.0);

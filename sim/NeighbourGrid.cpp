@@ -97,6 +97,7 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
       std::vector<int> cidx;
       std::vector<Vec3> cpos;
       std::vector<float> r2c;  // squared distance to each candidate
+      std::vector<int> hits;   // candidates within the support
 #pragma omp for schedule(dynamic, 64)
       for (long cell = 0; cell < ncell; ++cell) {
         const int s0 = cellStart_[static_cast<std::size_t>(cell)], s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
@@ -142,6 +143,7 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
         }
         const int nc = static_cast<int>(cidx.size());
         r2c.resize(cidx.size());
+        hits.resize(cidx.size() + 1);
         for (int s = s0; s < s1; ++s) {
           const int a = sorted_[static_cast<std::size_t>(s)];
           if (a >= nQuery) continue;
@@ -171,8 +173,19 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
               pr[q] = ex * ex + ey * ey + ez * ez;
             }
           }
-          for (int q = 0; q < nc; ++q) {
-            if (r2c[static_cast<std::size_t>(q)] >= support2f) continue;
+          // the candidates within the support, compacted without a branch (about one in six
+          // is a neighbour, a branch on it mispredicted at every neighbour)
+          int nh = 0;
+          {
+            const float* pr = r2c.data();
+            int* ph = hits.data();
+            for (int q = 0; q < nc; ++q) {
+              ph[nh] = q;
+              nh += pr[q] < support2f ? 1 : 0;
+            }
+          }
+          for (int h = 0; h < nh; ++h) {
+            const int q = hits[static_cast<std::size_t>(h)];
             const int b = cidx[static_cast<std::size_t>(q)];
             if (b == a) continue;
             Vec3 d = cpos[static_cast<std::size_t>(q)] - da;

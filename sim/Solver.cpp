@@ -94,10 +94,13 @@ std::size_t Solver::removeParticles(const std::vector<std::uint8_t>& remove) {
 }
 
 double Solver::computeDt() const {
-  // Isolated particles (droplets with fewer than isolated_neighbours fluid neighbours, e.g.
-  // dropping off the rising cone) fly ballistically and interact with nothing: they may
-  // move up to a1_isolated r0 per step instead of a1 r0, so that a few of them in free fall
-  // do not set the time step of the whole flow.
+  // Thin parts (fewer than isolated_neighbours fluid neighbours: droplets, e.g. dropping off
+  // the rising cone, strands and sheets a few spacings thick) lie on the free surface, where
+  // P = 0: no pressure couples them, only gravity and the implicit viscous terms, which hold at
+  // any step. They may move up to a1_isolated r0 per step instead of a1 r0 (and
+  // max_step_length_m), so that a few of them in free fall do not set the time step of the
+  // whole flow; the bound is the neighbour lists' (a thin particle coming from outside the
+  // support of a slow one stays (2 h / r0 - a1_isolated) r0 clear of it after the step).
   double vmax = 0, vIso = 0;
   const bool haveCounts = d_.nl.countFluid.size() == P_.size();
   for (std::size_t i = 0; i < P_.size(); ++i) {

@@ -40,9 +40,9 @@ struct SolverParams {
   double a2 = 0.0;                     ///< 0: no viscous limit (the viscous solve is implicit)
   double a3 = 0.25;                    ///< body-force limit (Monaghan 1992), not in the thesis
   double dt_max_s = 5e-3;
-  int isolated_neighbours = 8;         ///< fewer fluid neighbours: an isolated droplet (dt only)
-  double a1_isolated = 1.0;            ///< an isolated droplet moves at most this * r0 per step
-  /// > 0: no particle but isolated droplets moves more than this per step, whatever the
+  int isolated_neighbours = 8;         ///< fewer fluid neighbours: a thin part, e.g. a droplet (dt only)
+  double a1_isolated = 1.0;            ///< a thin part moves at most this * r0 per step
+  /// > 0: no particle but thin parts moves more than this per step, whatever the
   /// spacing: dt <= max_step_length_m / v_max beside a1 r0 / v_max. a1 bounds the step by the
   /// spacing (the neighbour search, stability); this bounds it by the flow's own length scales,
   /// which do not shrink as the spacing grows, so that a coarse run does not take coarser
@@ -118,7 +118,7 @@ class Solver {
   /// Changes the body-force coefficient a3 and the cap dt_max of [5.31] from the next step
   /// on (a scene's schedule, e.g. the slow spreading after a slump's cone is gone).
   void setTimeStepCaps(double a3, double dtMax_s);
-  /// Changes the drop rule of [5.31] from the next step on: particles with fewer than
+  /// Changes the thin-part rule of [5.31] from the next step on: particles with fewer than
   /// `neighbours` fluid neighbours move up to a1 r0 per step (SolverParams::isolated_neighbours,
   /// a1_isolated).
   void setIsolatedRule(int neighbours, double a1);

@@ -58,7 +58,9 @@ struct LBoxParams {
   /// Levelling time step: once the front is within 2 r0 of the end wall, the time step may grow
   /// to late_time_step_max_s (body-force coefficient late_a3), and particles with fewer than
   /// late_isolated_neighbours fluid neighbours (drops, and the film dripping from the leg's
-  /// walls) move up to late_a1_isolated r0 per step instead of a1 r0. <= 0: none (the default:
+  /// walls) move up to late_a1_isolated r0 per step (replacing the solver's thin-part rule,
+  /// SlumpParams::defaultSolver: 36 neighbours, 1.5 r0; the values here are those the rule was
+  /// measured with before it). <= 0: none (the default:
   /// at half resolution 20 ms / 0.7 / 30 cut the run by 34 % but moved H2 from 84.1 to 75.6 mm).
   double late_time_step_max_s = 0.0;
   double late_a3 = 0.7;

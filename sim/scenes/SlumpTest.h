@@ -21,11 +21,12 @@ struct SlumpParams {
   // walls
   double wall_friction_n_s_m = 0.55;      ///< slip with friction on plate and cone
   /// Thickness of the friction layer on the plate (WallContact::friction_layer_m), calibrated
-  /// on Mix 4's t500 alone (docs/sph.md): 28 mm with the eleventh session's numerics (the
-  /// density term one-sided next to the free surface; 21 mm before it, 21.5 mm before the
-  /// tenth session's), 4.5 spacings at the default resolution.
+  /// on Mix 4's t500 alone (docs/sph.md): 30 mm with the twelfth session's time step (thin
+  /// parts 1.5 r0 per step, steps of at most 4.5 mm), 4.9 spacings at the default resolution;
+  /// 28 mm with the eleventh session's numerics (the density term one-sided next to the free
+  /// surface), 21 mm before it, 21.5 mm before the tenth session's.
   /// The cone has the one-spacing contact friction.
-  double wall_friction_layer_m = 0.028;
+  double wall_friction_layer_m = 0.030;
   double plate_no_slip_fraction = 0.0;    ///< 1 = no-slip plate (Roussel-Coussot check)
   // resolution and generation
   int particles = 23581;                  ///< used when spacing_m <= 0
@@ -85,10 +86,11 @@ struct SlumpParams {
   /// (0.1: 741 mm). That makes a1 = 0.75 affordable, but a particle then moves 0.75 spacings per
   /// step at every spacing, 9-12 mm in the coarse CI runs, and they lost volume: the coarse
   /// slump 14.5 % in the cone's collapse (a1 = 0.3: 5.9 %). So the step is also bounded in
-  /// length, max_step_length_m = 3.75 mm (a1 = 0.61-0.64 at the default resolutions, 5.88-6.17
-  /// mm): the coarse J-ring's largest volume error is 6.2 % with it (4.5 / 4 mm: 8.0 / 7.3-7.7
-  /// %, bound 8 %, and at 4 mm the diameters 2.0 spacings apart, the bound; 3.5 mm: 4.7 %, but
-  /// its spread shrank by more than a spacing once), the coarse L-box's compression 1.0 %.
+  /// length, max_step_length_m = 4.5 mm (twelfth session: at the L-box's default 5.88 mm a1 r0
+  /// = 4.41 mm binds, at the slump's 6.17 mm the 4.5 mm): the coarse J-ring's largest volume
+  /// error is 4.3 % with it (3.75 mm: 2.9 %; bound 8 %), the coarse L-box's compression 1.8 %
+  /// (1.6 %). The tenth session's 3.75 mm was set with the two-sided density term, which lost
+  /// more volume (coarse J-ring 6.2 %; 4.5 / 4 mm: 8.0 / 7.3-7.7 %).
   /// Once the cone is away the flow is slow (under 0.06 m/s) and the caps set the time step:
   /// dt_max 10 ms and a3 = 0.35 (10 ms at the default resolution) instead of the solver's
   /// 5 ms and 0.25, half the steps of the slow spreading. At 11,688 particles a 10 ms step
@@ -101,6 +103,13 @@ struct SlumpParams {
   /// a tension that peeled the film off the L-box leg's walls as drops falling at 1.3-2.3 m/s
   /// (17,182 particles: 1,908 -> 1,172 steps to the level-off; default resolution: 2,451 ->
   /// 1,983 steps, level-off 7.70 -> 5.85 s; docs/sph.md, eleventh session).
+  /// Thin parts, fewer than 36 fluid neighbours (half a full support's 73: sheets two spacings
+  /// thick, strands, drops), move up to 1.5 r0 per step (SolverParams::isolated_neighbours,
+  /// a1_isolated; the solver's default 8 / 1.0): they lie on the free surface (P = 0), coupled
+  /// by gravity and the implicit viscous terms only, and at the default resolution the strands
+  /// and drops that the L-box leg's film sheds set its late step at 2-3 ms (1.2-2 m/s). With
+  /// both changes `sccmix simulate lbox mix4 --bars 3` takes 925 steps to the level-off instead
+  /// of 1,983 (docs/sph.md, twelfth session).
   /// The viscous solve is warm-started from the last step's viscous acceleration, with its
   /// tolerance relative to the viscous and wall forces (the leading forces of a flow at
   /// Re < 10): L-box at 17,182 particles, first 3 s, 20.4 -> 3.6 CG iterations per step
@@ -111,7 +120,9 @@ struct SlumpParams {
     s.pressure.density_relaxation_rate_per_s = 50.0;
     s.pressure.density_relaxation_max = 0.1;
     s.pressure.one_sided_near_surface = true;
-    s.max_step_length_m = 0.00375;
+    s.max_step_length_m = 0.0045;
+    s.isolated_neighbours = 36;
+    s.a1_isolated = 1.5;
     s.a3 = 0.35;
     s.dt_max_s = 0.01;
     s.viscous_warm_start = true;

@@ -62,8 +62,9 @@ TEST(JRing, CoarseRunKeepsItsMirrorSymmetryAndNoParticleEntersABar) {
   // volume: the interior particles' kernel sum (SlumpResult::max_volume_error_pct) within 8 %
   // (a disordered lattice alone reads 2-4 % more; this coarse run read 6.0 % with either
   // preconditioner, Jacobi or two-level, at a1 = 0.3, 6.2 % with a1 = 0.75 and the 3.75 mm
-  // step bound, and reads 1.8 % with the density term one-sided next to the free surface,
-  // SlumpParams::defaultSolver)
+  // step bound, 1.8 % with the density term one-sided next to the free surface, and reads
+  // 5.2 % with thin parts at 1.5 r0 per step, the 4.5 mm step bound and the 30 mm plate
+  // layer, SlumpParams::defaultSolver)
   EXPECT_LT(std::abs(r.max_volume_error_pct), 8.0);
   // the ring and the cone keep the mirror symmetries x -> -x, y -> -y and the quarter turn:
   // the diameters agree within two spacings, each mirror pair of outside heights (+x/-x,

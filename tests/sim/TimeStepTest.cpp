@@ -1,7 +1,8 @@
-// The time step's two length bounds (SolverParams, [5.31]): a particle moves at most a1 r0
+// The time step's length bounds (SolverParams, [5.31]): a particle moves at most a1 r0
 // per step (bound by the spacing) and at most max_step_length_m (bound by the flow's length
-// scales, the same at every spacing). A block translating at a set speed, without gravity or
-// walls, so that only these bounds act.
+// scales, the same at every spacing); a thin part (fewer than isolated_neighbours fluid
+// neighbours) moves at most a1_isolated r0. A block or sheet translating at a set speed,
+// without gravity or walls, so that only these bounds act.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -15,17 +16,23 @@ namespace {
 
 constexpr double kSpeed_m_s = 2.0;
 
-/// The step the solver would take for a lattice block of spacing s moving at kSpeed_m_s.
-double stepFor(double s, double a1, double maxStepLength_m) {
+/// The step the solver would take for a lattice block of spacing s moving at kSpeed_m_s
+/// (layers: its thickness in spacings); afterSteps: steps taken first (the first step's
+/// bound knows no neighbour counts yet).
+double stepFor(double s, double a1, double maxStepLength_m, int layers = 8, int afterSteps = 0,
+               int thinNeighbours = 8, double a1Thin = 1.0) {
   SolverParams p;
+  p.isolated_neighbours = thinNeighbours;
+  p.a1_isolated = a1Thin;
   p.spacing_m = s;
   p.gravity_m_s2 = Vec3::Zero();
   p.dt_max_s = 1.0;
   p.a1 = a1;
   p.max_step_length_m = maxStepLength_m;
-  Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(8 * s, 8 * s, 8 * s), s);
+  Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(8 * s, 8 * s, layers * s), s);
   for (Vec3& v : P.v) v = Vec3(0, kSpeed_m_s, 0);
-  const Solver solver(p, std::move(P), {});
+  Solver solver(p, std::move(P), {});
+  for (int i = 0; i < afterSteps; ++i) solver.step();
   return solver.dt_s();
 }
 
@@ -44,4 +51,20 @@ TEST(TimeStep, LengthBoundSetsTheSameStepAtEverySpacingWhereItIsTheSmaller) {
   EXPECT_DOUBLE_EQ(stepFor(0.012, 0.75, L), L / kSpeed_m_s);
   EXPECT_DOUBLE_EQ(stepFor(0.016, 0.75, L), stepFor(0.012, 0.75, L));
   EXPECT_LT(stepFor(0.016, 0.75, L), stepFor(0.016, 0.75, 0.0));
+}
+
+TEST(TimeStep, ThinPartsMoveA1IsolatedSpacingsThickOnesTheLengthBound) {
+  const double s = 0.006, L = 0.00375;
+  // a sheet one spacing thick: at most 21 fluid neighbours (support 2.6 r0), a thin part
+  // under the scenes' rule (36 neighbours, 1.5 r0): 9 mm per step instead of 3.75 mm
+  const double sheet = stepFor(s, 0.75, L, 1, 1, 36, 1.5);
+  EXPECT_NEAR(sheet, 1.5 * s / kSpeed_m_s, 0.01 * sheet);
+  // the same sheet under the solver's default rule (8 neighbours): the length bound
+  const double sheetDefault = stepFor(s, 0.75, L, 1, 1);
+  EXPECT_NEAR(sheetDefault, L / kSpeed_m_s, 0.01 * sheetDefault);
+  // a block 8 spacings thick: its interior has full supports, so the length bound sets the
+  // step (within 1 %: its corners have sped up by 0.1 % in the step, the pressure at the
+  // free surface)
+  const double block = stepFor(s, 0.75, L, 8, 1, 36, 1.5);
+  EXPECT_NEAR(block, L / kSpeed_m_s, 0.01 * block);
 }
