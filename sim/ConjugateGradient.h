@@ -82,7 +82,7 @@ class ConjugateGradient {
     };
     const std::size_t D = static_cast<std::size_t>(dim);
     // r = b - A x, z = M^-1 r, |b|^2, r.z, |r|^2
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 4)
     for (int blk = 0; blk < nb; ++blk) {
       applyRows(x, q_, lo(blk), hi(blk));
       double bb = 0, rr = 0;
@@ -113,7 +113,7 @@ class ConjugateGradient {
     double rz = sum(s3_);
     while (error_ > tol_ && iterations_ < maxIter_) {
       // q = A p, p.q
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 4)
       for (int blk = 0; blk < nb; ++blk) {
         applyRows(p_, q_, lo(blk), hi(blk));
         double pq = 0;

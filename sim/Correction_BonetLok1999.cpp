@@ -54,7 +54,7 @@ void Correction_BonetLok1999::computeBoth(const NeighbourLists& nl, int n, doubl
   all.gradSum.resize(static_cast<std::size_t>(n));  // shifting's grad C; no reader of the fluid set's
   fluid.gradSum.clear();
   const double V = volume_m3;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 512)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     const Pair* p = nl.begin(a);

@@ -46,7 +46,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   rowStart_[0] = 0;
   // an off-diagonal entry: a fluid neighbour off the free surface with a nonzero weight
   const auto couples = [&](const Pair& q) { return !d.surface[static_cast<std::size_t>(q.j)] && q.F != 0.0f; };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 512)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     const Pair* pr = d.nl.begin(a);
@@ -99,7 +99,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   for (int a = 0; a < n; ++a) rowStart_[static_cast<std::size_t>(a) + 1] += rowStart_[static_cast<std::size_t>(a)];
   col_.resize(static_cast<std::size_t>(rowStart_[static_cast<std::size_t>(n)]));
   w_.resize(col_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 512)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     if (dirichlet_[ia]) continue;

@@ -192,7 +192,7 @@ void Solver::step() {
   d_.accel.resize(static_cast<std::size_t>(n));
   // One pass over the fluid neighbours for wall contact, rheology, the near-surface flag and
   // the incremental projection's old pressure gradient (each pass streams the whole list).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 512)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     StepData::ContactInfo& c = d_.contact[ia];
@@ -285,7 +285,7 @@ void Solver::step() {
 
   long limited = 0;
   // --- corrector [5.26]: v = v* - dt grad P / rho (corrected gradient, walls with P_w = P_a + dP_aw)
-#pragma omp parallel for schedule(static) reduction(+ : limited)
+#pragma omp parallel for schedule(dynamic, 512) reduction(+ : limited)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     const Pair* p = d_.nl.begin(a);

@@ -28,7 +28,7 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
   x_.resize(3 * static_cast<std::size_t>(n));
   xNaive_.resize(3 * static_cast<std::size_t>(n));
   yNaive_.resize(3 * static_cast<std::size_t>(n));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 512)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     const Pair* p = d.nl.begin(a);
