@@ -1,10 +1,12 @@
 // The L-box scene (EN 12350-10) at a coarse resolution, and its gate.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/Wall_Gate.h"
 #include "sim/measure/FlowFront.h"
@@ -137,4 +139,37 @@ TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {
     EXPECT_GT(s.front_m, best - r.spacing_m) << "at " << s.time_s << " s";
     best = std::max(best, s.front_m);
   }
+}
+
+// Reproducible: the same input gives the same output whatever the number of threads and
+// however OpenMP hands out the particles (the pair loops are scheduled dynamically, the
+// solvers' dot products are summed block by block in a fixed order). A coarse L-box through
+// the gate and the bars to 0.3 s: every position and velocity the same to the bit.
+TEST(LBox, SameResultToTheBitOnOneAndTwoThreads) {
+  LBoxParams p;
+  p.spacing_m = 0.016;
+  p.until_s = 0.3;
+  auto run = [&](int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    std::vector<Vec3> x, v;
+    const LBoxResult r = runLBoxTest(p, {}, [&](const Solver& s, long) {
+      x = s.particles().x;
+      v = s.particles().v;
+    });
+    omp_set_num_threads(before);
+    EXPECT_GT(r.steps, 50);
+    x.insert(x.end(), v.begin(), v.end());
+    return x;
+  };
+  const std::vector<Vec3> one = run(1), two = run(2), twoAgain = run(2);
+  ASSERT_EQ(one.size(), two.size());
+  ASSERT_EQ(two.size(), twoAgain.size());
+  std::size_t differ = 0, differAgain = 0;
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    differ += one[i] != two[i] ? 1 : 0;
+    differAgain += two[i] != twoAgain[i] ? 1 : 0;
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(differAgain, 0u);
 }
