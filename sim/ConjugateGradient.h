@@ -81,7 +81,8 @@ class ConjugateGradient {
       return t;
     };
     const std::size_t D = static_cast<std::size_t>(dim);
-    // r = b - A x, z = M^-1 r, |b|^2, r.z, |r|^2
+    // r = b - A x, z = M^-1 r, |b|^2, r.z, |r|^2 (blocks of A x handed out dynamically: the
+    // rows' lengths differ; each block's sums land in its own slot, so the order is fixed)
 #pragma omp parallel for schedule(dynamic, 4)
     for (int blk = 0; blk < nb; ++blk) {
       applyRows(x, q_, lo(blk), hi(blk));

@@ -192,6 +192,9 @@ void Solver::step() {
   d_.accel.resize(static_cast<std::size_t>(n));
   // One pass over the fluid neighbours for wall contact, rheology, the near-surface flag and
   // the incremental projection's old pressure gradient (each pass streams the whole list).
+  // The pair loops are scheduled dynamically: a particle's work is its neighbour count (full
+  // supports at the bottom of the cell order, surfaces at the top), and its result does not
+  // depend on which thread computes it (LBox.SameResultToTheBitOnOneAndTwoThreads).
 #pragma omp parallel for schedule(dynamic, 512)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
