@@ -143,7 +143,7 @@ void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kep
         }
         const int nc = static_cast<int>(cidx.size());
         r2c.resize(cidx.size());
-        hits.resize(cidx.size() + 1);
+        hits.resize(cidx.size());
         for (int s = s0; s < s1; ++s) {
           const int a = sorted_[static_cast<std::size_t>(s)];
           if (a >= nQuery) continue;

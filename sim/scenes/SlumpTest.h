@@ -89,8 +89,9 @@ struct SlumpParams {
   /// length, max_step_length_m = 4.5 mm (twelfth session: at the L-box's default 5.88 mm a1 r0
   /// = 4.41 mm binds, at the slump's 6.17 mm the 4.5 mm): the coarse J-ring's largest volume
   /// error is 5.2 % with it and the 30 mm plate layer (4.3 % at 28 mm; 3.75 mm: 2.9 %; bound
-  /// 8 %), the coarse L-box's compression 1.8 % (1.6 %). The tenth session's 3.75 mm was set with the two-sided density term, which lost
-  /// more volume (coarse J-ring 6.2 %; 4.5 / 4 mm: 8.0 / 7.3-7.7 %).
+  /// 8 %), the coarse L-box's compression 1.8 % (1.6 %). The tenth session's 3.75 mm was set
+  /// with the two-sided density term, which lost more volume (coarse J-ring 6.2 %; 4.5 / 4 mm:
+  /// 8.0 / 7.3-7.7 %).
   /// Once the cone is away the flow is slow (under 0.06 m/s) and the caps set the time step:
   /// dt_max 10 ms and a3 = 0.35 (10 ms at the default resolution) instead of the solver's
   /// 5 ms and 0.25, half the steps of the slow spreading. At 11,688 particles a 10 ms step

@@ -55,7 +55,7 @@ TEST(TimeStep, LengthBoundSetsTheSameStepAtEverySpacingWhereItIsTheSmaller) {
 
 TEST(TimeStep, ThinPartsMoveA1IsolatedSpacingsThickOnesTheLengthBound) {
   const double s = 0.006, L = 0.00375;
-  // a sheet one spacing thick: at most 21 fluid neighbours (support 2.6 r0), a thin part
+  // a sheet one spacing thick: at most 20 fluid neighbours (support 2.6 r0), a thin part
   // under the scenes' rule (36 neighbours, 1.5 r0): 9 mm per step instead of 3.75 mm
   const double sheet = stepFor(s, 0.75, L, 1, 1, 36, 1.5);
   EXPECT_NEAR(sheet, 1.5 * s / kSpeed_m_s, 0.01 * sheet);
