@@ -28,7 +28,7 @@ const std::string& AppContext::dataDir() const {
               : SCCMIX_SOURCE_DATA_DIR;
   }
   if (!fs::exists(fs::path(dir) / "materials.json"))
-    throw FileError("cannot find data directory " + dir + " (no materials.json there); give --data-dir");
+    throw core::FileError("cannot find data directory " + dir + " (no materials.json there); give --data-dir");
   data_dir_ = dir;
   return data_dir_;
 }
@@ -105,21 +105,6 @@ const core::PasteViscosityModel* AppContext::pasteModel() const {
   paste_model_ = core::makePasteViscosityModel(name, p);
   paste_model_loaded_ = true;
   return paste_model_.get();
-}
-
-namespace {
-const GlobalOptions* g_options = nullptr;
-std::unique_ptr<AppContext> g_context;
-}  // namespace
-
-void setGlobalOptions(const GlobalOptions* options) {
-  g_options = options;
-  g_context.reset();
-}
-
-AppContext& context() {
-  if (!g_context) g_context = std::make_unique<AppContext>(g_options ? *g_options : GlobalOptions{});
-  return *g_context;
 }
 
 }  // namespace app

@@ -1,26 +1,17 @@
 #pragma once
-// What every subcommand shares: where data/ is, the material library and the
-// paste model read from it, the database path. Loaded lazily, once.
+// What every subcommand shares: the global options, where data/ is, the
+// material library and the paste model read from it, the database path.
+// main() owns the one AppContext and hands it to every subcommand; what it
+// reads is loaded lazily, once.
 #include <memory>
-#include <stdexcept>
+#include <utility>
 #include <string>
 
+#include "core/Errors.h"
 #include "core/Materials.h"
 #include "core/PasteViscosity.h"
 
 namespace app {
-
-/// An error at the application edge (files, arguments): exit code 2.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// A file that cannot be read or written: exit code 3.
-class FileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct GlobalOptions {
   std::string data_dir;  ///< empty: $SCCMIX_DATA_DIR, then the built-in default
@@ -30,9 +21,12 @@ struct GlobalOptions {
 
 class AppContext {
  public:
-  explicit AppContext(GlobalOptions options) : options_(std::move(options)) {}
+  explicit AppContext(GlobalOptions options = {}) : options_(std::move(options)) {}
 
   const GlobalOptions& options() const { return options_; }
+  /// For the argument parser, which fills the options before any command runs
+  /// (nothing is read from them before then).
+  GlobalOptions& parsedOptions() { return options_; }
   /// The data directory in use (resolved once).
   const std::string& dataDir() const;
   /// The project database path in use.
@@ -48,10 +42,5 @@ class AppContext {
   mutable std::unique_ptr<core::PasteViscosityModel> paste_model_;
   mutable bool paste_model_loaded_ = false;
 };
-
-/// The process-wide context, built on first use from the global options that
-/// main registered (filled by the argument parser by then).
-AppContext& context();
-void setGlobalOptions(const GlobalOptions* options);
 
 }  // namespace app

@@ -4,15 +4,17 @@
 // library function). main() calls every setup function listed here.
 #include <CLI/CLI.hpp>
 
+#include "AppContext.h"
+
 namespace app {
 
-void setupRecipeCommand(CLI::App& parent);     // recipe show
-void setupViscosityCommand(CLI::App& parent);  // viscosity
-void setupDbCommand(CLI::App& parent);         // db list|show|export|import
-void setupExportCommand(CLI::App& parent);     // export
-void setupProportionCommand(CLI::App& parent); // proportion
-void setupDesignCommand(CLI::App& parent);     // design
-void setupMixTableCommand(CLI::App& parent);   // mix-table
-void setupSimulateCommand(CLI::App& parent);   // simulate slump
+void setupRecipeCommand(CLI::App& parent, AppContext& ctx);     // recipe show
+void setupViscosityCommand(CLI::App& parent, AppContext& ctx);  // viscosity
+void setupDbCommand(CLI::App& parent, AppContext& ctx);         // db list|show|export|import
+void setupExportCommand(CLI::App& parent, AppContext& ctx);     // export
+void setupProportionCommand(CLI::App& parent, AppContext& ctx); // proportion
+void setupDesignCommand(CLI::App& parent, AppContext& ctx);     // design
+void setupMixTableCommand(CLI::App& parent, AppContext& ctx);   // mix-table
+void setupSimulateCommand(CLI::App& parent, AppContext& ctx);   // simulate slump
 
 }  // namespace app

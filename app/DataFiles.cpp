@@ -215,14 +215,14 @@ core::CorrelationTable loadCorrelationTableFile(const std::string& path) {
 core::CorrelationTable correlationTableFromDb(const Database& db, const std::string& name) {
   const auto rec = name.empty() ? db.defaultCorrelationTable() : db.correlationTable(name);
   if (!rec)
-    throw FileError("database " + db.path() + ": no correlation table " +
+    throw core::FileError("database " + db.path() + ": no correlation table " +
                     (name.empty() ? std::string("(default)") : name) +
                     "; import one with `sccmix db import FILE --kind table`");
   json j;
   try {
     j = json::parse(rec->json);
   } catch (const json::exception& e) {
-    throw FileError("database " + db.path() + ": correlation table " + rec->name +
+    throw core::FileError("database " + db.path() + ": correlation table " + rec->name +
                     " is not valid JSON");
   }
   core::CorrelationTable t = correlationTableFromJson(j, db.path() + ": table:" + rec->name);

@@ -29,7 +29,7 @@ const core::ClassRules& loadClassRules(const AppContext& ctx);
 core::CorrelationTable loadCorrelationTableFile(const std::string& path);
 
 /// A correlation table of the database: by name, or the default one
-/// (seeded: thesis_mix4). Throws FileError when there is none.
+/// (seeded: thesis_mix4). Throws core::FileError when there is none.
 core::CorrelationTable correlationTableFromDb(const Database& db, const std::string& name = "");
 
 }  // namespace app

@@ -15,8 +15,9 @@
 //    process killed mid-write leaves either all or none of its batch
 //    (tests/app/test_database.cpp kills a writer with SIGKILL to check).
 //
-// Errors are app::DatabaseError (a FileError: exit code 3) with context:
+// Errors are app::DatabaseError (a core::FileError: exit code 3) with context:
 // "cannot open database x.db: unable to open database file".
+#include "core/Errors.h"
 #include <sqlite3.h>
 
 #include <cstdint>
@@ -30,9 +31,9 @@
 
 namespace app {
 
-class DatabaseError : public FileError {
+class DatabaseError : public core::FileError {
  public:
-  using FileError::FileError;
+  using core::FileError::FileError;
 };
 
 /// One prepared statement (RAII). Binding indices start at 1, columns at 0.

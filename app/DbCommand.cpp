@@ -68,7 +68,7 @@ std::optional<DbRef> parseDbRef(const std::string& text, const std::string& defa
   std::smatch m;
   if (std::regex_match(text, plain)) {
     if (!isKind(default_kind))
-      throw UsageError("--kind " + default_kind +
+      throw core::UsageError("--kind " + default_kind +
                        ": not one of recipe, design, run, table, material");
     return DbRef{default_kind, std::stoll(text), "", std::nullopt};
   }
@@ -77,15 +77,15 @@ std::optional<DbRef> parseDbRef(const std::string& text, const std::string& defa
     if (!isKind(r.kind)) return std::nullopt;
     if (m[3].matched) {
       if (r.kind != "design")
-        throw UsageError(text + ": only a design takes a mix number (design:N:K)");
+        throw core::UsageError(text + ": only a design takes a mix number (design:N:K)");
       r.mix = std::stoi(m[3].str());
-      if (*r.mix < 1) throw UsageError(text + ": mix numbers start at 1");
+      if (*r.mix < 1) throw core::UsageError(text + ": mix numbers start at 1");
     }
     return r;
   }
   if (std::regex_match(text, m, named)) return DbRef{"table", 0, m[1].str(), std::nullopt};
   if (looksLikeDbRef(text))
-    throw UsageError(
+    throw core::UsageError(
         text + ": not a database id (recipe:N, design:N[:K], run:N, table:N|NAME, material:N)");
   return std::nullopt;
 }
@@ -104,7 +104,7 @@ json recipeJsonFromDb(const Database& db, const DbRef& ref, std::string* source)
                           std::to_string(k));
     rid = d->recipe_ids[static_cast<size_t>(k - 1)];
   } else {
-    throw UsageError(ref.str() + " is not a recipe (give recipe:N or design:N:K)");
+    throw core::UsageError(ref.str() + " is not a recipe (give recipe:N or design:N:K)");
   }
   const auto r = db.recipe(rid);
   if (!r) notFound(DbRef{"recipe", rid, "", std::nullopt}, db);
@@ -162,10 +162,10 @@ ordered_json recordJson(const Database& db, const DbRef& ref) {
       }
     notFound(ref, db);
   }
-  throw UsageError("unknown kind " + ref.kind);
+  throw core::UsageError("unknown kind " + ref.kind);
 }
 
-void setupDbCommand(CLI::App& parent) {
+void setupDbCommand(CLI::App& parent, AppContext& ctx) {
   auto* db = parent.add_subcommand(
       "db", "The project database (--db PATH, else $SCCMIX_DB, else ./sccmix.db)");
   db->require_subcommand(1);
@@ -181,7 +181,7 @@ void setupDbCommand(CLI::App& parent) {
       ->check(CLI::IsMember({"recipes", "designs", "runs", "tables", "materials", "recipe",
                              "design", "run", "table", "material"}));
   list->add_flag("--json", lo->json, "JSON output");
-  list->callback([lo] { runDbList(*lo); });
+  list->callback([lo, &ctx] { runDbList(*lo, ctx); });
 
   auto so = std::make_shared<DbCommandOptions>();
   auto* show = db->add_subcommand("show", "Show one row (JSON)");
@@ -189,7 +189,7 @@ void setupDbCommand(CLI::App& parent) {
       ->required();
   show->add_option("--kind", so->kind, "Kind of a plain integer ID")->default_val("recipe");
   show->add_flag("--json", so->json, "JSON output (the default; kept for symmetry)");
-  show->callback([so] { runDbShow(*so); });
+  show->callback([so, &ctx] { runDbShow(*so, ctx); });
 
   auto eo = std::make_shared<DbCommandOptions>();
   auto* exp = db->add_subcommand(
@@ -197,7 +197,7 @@ void setupDbCommand(CLI::App& parent) {
   exp->add_option("ID", eo->what, "recipe:N, design:N[:K], run:N, table:N|NAME")->required();
   exp->add_option("--kind", eo->kind, "Kind of a plain integer ID")->default_val("recipe");
   exp->add_option("--out", eo->out, "Output file (written atomically; default: stdout)");
-  exp->callback([eo] { runDbExport(*eo); });
+  exp->callback([eo, &ctx] { runDbExport(*eo, ctx); });
 
   auto io = std::make_shared<DbCommandOptions>();
   auto* imp = db->add_subcommand(
@@ -212,11 +212,11 @@ void setupDbCommand(CLI::App& parent) {
   imp->add_flag("--default", io->make_default,
                 "With --kind table: predictions use this table from now on");
   imp->add_flag("--json", io->json, "JSON output");
-  imp->callback([io] { runDbImport(*io); });
+  imp->callback([io, &ctx] { runDbImport(*io, ctx); });
 }
 
-void runDbList(const DbCommandOptions& o) {
-  auto db = openProjectDatabase(context());
+void runDbList(const DbCommandOptions& o, const AppContext& ctx) {
+  auto db = openProjectDatabase(ctx);
   const std::string kind = o.what.empty() ? "" : singular(o.what);
   ordered_json j;
   j["database"] = db->path();
@@ -312,21 +312,21 @@ namespace {
 DbRef requireRef(const DbCommandOptions& o) {
   const auto ref = parseDbRef(o.what, o.kind.empty() ? "recipe" : o.kind);
   if (!ref)
-    throw UsageError(
+    throw core::UsageError(
         o.what + ": not a database id (recipe:N, design:N[:K], run:N, table:N|NAME, material:N)");
   return *ref;
 }
 }  // namespace
 
-void runDbShow(const DbCommandOptions& o) {
+void runDbShow(const DbCommandOptions& o, const AppContext& ctx) {
   const DbRef ref = requireRef(o);
-  auto db = openProjectDatabase(context());
+  auto db = openProjectDatabase(ctx);
   std::cout << recordJson(*db, ref).dump(2) << "\n";
 }
 
-void runDbExport(const DbCommandOptions& o) {
+void runDbExport(const DbCommandOptions& o, const AppContext& ctx) {
   const DbRef ref = requireRef(o);
-  auto db = openProjectDatabase(context());
+  auto db = openProjectDatabase(ctx);
   const std::string text = recordJson(*db, ref).dump(2) + "\n";
   if (o.out.empty())
     std::cout << text;
@@ -334,8 +334,7 @@ void runDbExport(const DbCommandOptions& o) {
     writeFileAtomically(o.out, text);
 }
 
-void runDbImport(const DbCommandOptions& o) {
-  AppContext& ctx = context();
+void runDbImport(const DbCommandOptions& o, const AppContext& ctx) {
   ordered_json out;
   if (o.kind == "table") {
     const json j = readJsonFile(o.what, "correlation table");
@@ -359,7 +358,7 @@ void runDbImport(const DbCommandOptions& o) {
     out["default"] =
         db->defaultCorrelationTable() && db->defaultCorrelationTable()->name == rec.name;
   } else {
-    if (o.make_default) throw UsageError("--default applies to --kind table only");
+    if (o.make_default) throw core::UsageError("--default applies to --kind table only");
     const std::string path = resolveRecipePath(o.what, ctx);
     json j = readJsonFile(path, "recipe");
     const LoadedRecipe loaded = [&] {
@@ -369,7 +368,7 @@ void runDbImport(const DbCommandOptions& o) {
         throw core::InputError("recipe " + path + ": " + e.field(), e.value(), e.limit());
       }
     }();
-    printWarnings(loaded.warnings);
+    printWarnings(ctx, loaded.warnings);
     if (!j.contains("schema")) j["schema"] = "sccmix.recipe/1";
     RecipeRecord rec;
     rec.name = o.name.empty() ? loaded.recipe.name : o.name;

@@ -13,6 +13,8 @@
 // third mix of design 2 (a recipe). A plain integer `3` is a recipe, or of
 // the kind given by `--kind`.
 #include <CLI/CLI.hpp>
+
+#include "AppContext.h"
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -41,7 +43,7 @@ std::optional<DbRef> parseDbRef(const std::string& text,
 bool looksLikeDbRef(const std::string& text);
 
 /// The recipe JSON v1 a reference names: recipe:N or design:N[:K] (K default
-/// 1). Throws UsageError for another kind, FileError (DatabaseError) for a
+/// 1). Throws core::UsageError for another kind, core::FileError (DatabaseError) for a
 /// missing row.
 nlohmann::json recipeJsonFromDb(const Database& db, const DbRef& ref,
                                 std::string* source = nullptr);
@@ -58,10 +60,10 @@ struct DbCommandOptions {
   bool make_default = false;  ///< import --kind table --default
 };
 
-void setupDbCommand(CLI::App& parent);
-void runDbList(const DbCommandOptions& options);
-void runDbShow(const DbCommandOptions& options);
-void runDbExport(const DbCommandOptions& options);
-void runDbImport(const DbCommandOptions& options);
+void setupDbCommand(CLI::App& parent, AppContext& ctx);
+void runDbList(const DbCommandOptions& options, const AppContext& ctx);
+void runDbShow(const DbCommandOptions& options, const AppContext& ctx);
+void runDbExport(const DbCommandOptions& options, const AppContext& ctx);
+void runDbImport(const DbCommandOptions& options, const AppContext& ctx);
 
 }  // namespace app

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "DataFiles.h"
-#include "ExitCodes.h"
+#include "core/Errors.h"
 #include "JsonFile.h"
 #include "MixOutput.h"
 #include "RecipeFile.h"
@@ -206,7 +206,7 @@ std::int64_t storeDesign(Database& db, const core::DesignRequest& rq, const orde
   return db.addDesign(d, mixes);
 }
 
-void setupDesignCommand(CLI::App& parent) {
+void setupDesignCommand(CLI::App& parent, AppContext& ctx) {
   auto o = std::make_shared<DesignCommandOptions>();
   auto* cmd = parent.add_subcommand(
       "design",
@@ -235,11 +235,10 @@ void setupDesignCommand(CLI::App& parent) {
   cmd->add_flag("--json", o->json, "JSON output");
   cmd->add_option("--out", o->out,
                   "Also write each mix as DIR/<grade>_mix<K>.json and DIR/design.json");
-  cmd->callback([o] { runDesign(*o); });
+  cmd->callback([o, &ctx] { runDesign(*o, ctx); });
 }
 
-void runDesign(const DesignCommandOptions& o) {
-  AppContext& ctx = context();
+void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
   auto db = openProjectDatabase(ctx);
   const core::DesignRequest rq = makeDesignRequest(o, ctx, *db);
   const ordered_json inputs = designInputsJson(o, rq);
@@ -247,20 +246,20 @@ void runDesign(const DesignCommandOptions& o) {
   ordered_json j = designResultJson(r, rq, inputs);
   if (!r.feasible || r.mixes.empty()) {
     if (o.json) std::cout << j.dump(2) << "\n";
-    throw CommandFailed(infeasibleMessage(r, rq), kExitInfeasible);
+    throw core::CommandFailed(infeasibleMessage(r, rq), core::ExitCode::Infeasible);
   }
   const std::int64_t id = storeDesign(*db, rq, inputs, j);
   ordered_json out;
   out["design_id"] = "design:" + std::to_string(id);
   for (auto& [k, v] : j.items()) out[k] = v;
   if (static_cast<int>(r.mixes.size()) < r.requested)
-    printWarning("found " + std::to_string(r.mixes.size()) + " distinct mixes of the " +
+    printWarning(ctx, "found " + std::to_string(r.mixes.size()) + " distinct mixes of the " +
                  std::to_string(r.requested) + " asked for: " + r.info);
 
   if (!o.out.empty()) {
     std::error_code ec;
     fs::create_directories(o.out, ec);
-    if (ec) throw FileError("cannot create directory " + o.out + ": " + ec.message());
+    if (ec) throw core::FileError("cannot create directory " + o.out + ": " + ec.message());
     int k = 1;
     for (const auto& m : out["mixes"])
       writeFileAtomically(

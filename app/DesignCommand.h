@@ -69,7 +69,7 @@ std::string infeasibleMessage(const core::DesignResult& result, const core::Desi
 std::int64_t storeDesign(Database& db, const core::DesignRequest& request,
                          const nlohmann::ordered_json& inputs, nlohmann::ordered_json& result_json);
 
-void setupDesignCommand(CLI::App& parent);
-void runDesign(const DesignCommandOptions& options);
+void setupDesignCommand(CLI::App& parent, AppContext& ctx);
+void runDesign(const DesignCommandOptions& options, const AppContext& ctx);
 
 }  // namespace app

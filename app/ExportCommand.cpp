@@ -41,7 +41,7 @@ SourcedRecipe loadRecipeOrDbRef(const std::string& idOrPath, const AppContext& c
   SourcedRecipe out;
   if (looksLikeDbRef(idOrPath) || isPlainInteger(idOrPath)) {
     const auto ref = parseDbRef(idOrPath);
-    if (!ref) throw UsageError(idOrPath + ": not a database id or recipe");
+    if (!ref) throw core::UsageError(idOrPath + ": not a database id or recipe");
     auto db = openProjectDatabase(ctx);
     out.original = recipeJsonFromDb(*db, *ref, &out.source);
     try {
@@ -124,7 +124,7 @@ std::string batchTicketCsv(const core::BatchTicket& t) {
   return csv.csv();
 }
 
-void setupExportCommand(CLI::App& parent) {
+void setupExportCommand(CLI::App& parent, AppContext& ctx) {
   auto opt = std::make_shared<ExportCommandOptions>();
   auto* cmd = parent.add_subcommand(
       "export", "Export a recipe (JSON v1 + provenance) or a batch ticket (CSV)");
@@ -143,13 +143,12 @@ void setupExportCommand(CLI::App& parent) {
       "--nominal", opt->nominal,
       "Batch = kg/m3 x volume (default: yield-corrected, so the batch makes exactly that volume)");
   cmd->add_option("--out", opt->out, "Output file (written atomically; default: stdout)");
-  cmd->callback([opt] { runExport(*opt); });
+  cmd->callback([opt, &ctx] { runExport(*opt, ctx); });
 }
 
-void runExport(const ExportCommandOptions& o) {
-  AppContext& ctx = context();
+void runExport(const ExportCommandOptions& o, const AppContext& ctx) {
   const SourcedRecipe r = loadRecipeOrDbRef(o.recipe, ctx);
-  printWarnings(r.loaded.warnings);
+  printWarnings(ctx, r.loaded.warnings);
   std::optional<core::BatchTicket> ticket;
   if (o.batch_volume_m3 || o.format == "csv") {
     core::BatchOptions bo;

@@ -48,7 +48,7 @@ nlohmann::ordered_json exportRecipeJson(const SourcedRecipe& r, const AppContext
 nlohmann::ordered_json batchTicketJson(const core::BatchTicket& t);
 std::string batchTicketCsv(const core::BatchTicket& t);
 
-void setupExportCommand(CLI::App& parent);
-void runExport(const ExportCommandOptions& options);
+void setupExportCommand(CLI::App& parent, AppContext& ctx);
+void runExport(const ExportCommandOptions& options, const AppContext& ctx);
 
 }  // namespace app

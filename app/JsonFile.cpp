@@ -12,11 +12,11 @@ namespace app {
 std::string readTextFile(const std::string& path, const std::string& what) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    throw FileError("cannot open " + what + " " + path + ": no such file");
+    throw core::FileError("cannot open " + what + " " + path + ": no such file");
   if (std::filesystem::is_directory(path, ec))
-    throw FileError("cannot open " + what + " " + path + ": is a directory");
+    throw core::FileError("cannot open " + what + " " + path + ": is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError("cannot open " + what + " " + path + ": permission denied or unreadable");
+  if (!in) throw core::FileError("cannot open " + what + " " + path + ": permission denied or unreadable");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -39,7 +39,7 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
     }
     std::string detail = e.what();
     if (auto pos = detail.find("syntax error"); pos != std::string::npos) detail = detail.substr(pos);
-    throw UsageError("cannot parse " + source + ": line " + std::to_string(line) + ", column " +
+    throw core::UsageError("cannot parse " + source + ": line " + std::to_string(line) + ", column " +
                      std::to_string(column) + ": " + detail);
   }
 }
@@ -52,16 +52,16 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw FileError("cannot write " + path + ": cannot create " + tmp);
+    if (!out) throw core::FileError("cannot write " + path + ": cannot create " + tmp);
     out << text;
     out.flush();
-    if (!out) throw FileError("cannot write " + path + ": write failed");
+    if (!out) throw core::FileError("cannot write " + path + ": write failed");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::remove(tmp.c_str());
-    throw FileError("cannot write " + path + ": " + ec.message());
+    throw core::FileError("cannot write " + path + ": " + ec.message());
   }
 }
 

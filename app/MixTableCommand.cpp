@@ -9,7 +9,7 @@
 #include "DataFiles.h"
 #include "Database.h"
 #include "DesignCommand.h"
-#include "ExitCodes.h"
+#include "core/Errors.h"
 #include "MixOutput.h"
 #include "TextTable.h"
 
@@ -81,7 +81,7 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
 
 }  // namespace
 
-void setupMixTableCommand(CLI::App& parent) {
+void setupMixTableCommand(CLI::App& parent, AppContext& ctx) {
   auto o = std::make_shared<MixTableCommandOptions>();
   auto* cmd = parent.add_subcommand("mix-table",
                                     "Typical-mix tables per strength grade (design search, "
@@ -98,11 +98,10 @@ void setupMixTableCommand(CLI::App& parent) {
   cmd->add_option("--objective", o->objective, "Objective of the design search")
       ->capture_default_str()
       ->check(CLI::IsMember({"closest", "min-cement", "min-cost", "min-co2"}));
-  cmd->callback([o] { runMixTable(*o); });
+  cmd->callback([o, &ctx] { runMixTable(*o, ctx); });
 }
 
-void runMixTable(const MixTableCommandOptions& o) {
-  AppContext& ctx = context();
+void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
   auto db = openProjectDatabase(ctx);
   std::vector<GradeRun> runs;
   std::vector<std::string> failures;
@@ -164,7 +163,7 @@ void runMixTable(const MixTableCommandOptions& o) {
   if (!failures.empty()) {
     std::string msg;
     for (const auto& f : failures) msg += (msg.empty() ? "" : "\n") + f;
-    throw CommandFailed(msg, kExitInfeasible);
+    throw core::CommandFailed(msg, core::ExitCode::Infeasible);
   }
 }
 

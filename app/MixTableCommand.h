@@ -11,6 +11,8 @@
 // json: {"correlation_table", "grades": [design of each grade (as `design --json`)]}.
 // A grade that is infeasible is reported and the command exits 4 at the end.
 #include <CLI/CLI.hpp>
+
+#include "AppContext.h"
 #include <string>
 #include <vector>
 
@@ -23,7 +25,7 @@ struct MixTableCommandOptions {
   std::string objective = "closest";
 };
 
-void setupMixTableCommand(CLI::App& parent);
-void runMixTable(const MixTableCommandOptions& options);
+void setupMixTableCommand(CLI::App& parent, AppContext& ctx);
+void runMixTable(const MixTableCommandOptions& options, const AppContext& ctx);
 
 }  // namespace app

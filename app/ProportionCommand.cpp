@@ -8,7 +8,7 @@
 #include "AppContext.h"
 #include "DataFiles.h"
 #include "Database.h"
-#include "ExitCodes.h"
+#include "core/Errors.h"
 #include "MixOutput.h"
 #include "TextTable.h"
 #include "Warnings.h"
@@ -30,13 +30,13 @@ double parseValue(const std::string& text, const std::string& entry) {
       used = 0;
     }
     if (used == 0 || used != s.size() || !std::isfinite(v))
-      throw UsageError("--t " + entry + ": \"" + s + "\" is not a number");
+      throw core::UsageError("--t " + entry + ": \"" + s + "\" is not a number");
     return v;
   };
   const auto slash = text.find('/');
   if (slash == std::string::npos) return parseNumber(text);
   const double den = parseNumber(text.substr(slash + 1));
-  if (den == 0) throw UsageError("--t " + entry + ": division by zero");
+  if (den == 0) throw core::UsageError("--t " + entry + ": division by zero");
   return parseNumber(text.substr(0, slash)) / den;
 }
 
@@ -58,13 +58,13 @@ std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t,
     const auto eq = entry.find('=');
     if (eq != std::string::npos) {
       const std::string phase = entry.substr(0, eq);
-      if (phase.empty()) throw UsageError("--t " + entry + ": phase name missing (phase=value)");
+      if (phase.empty()) throw core::UsageError("--t " + entry + ": phase name missing (phase=value)");
       for (const auto& s : out)
-        if (s.phase == phase) throw UsageError("--t: phase " + phase + " given twice");
+        if (s.phase == phase) throw core::UsageError("--t: phase " + phase + " given twice");
       out.push_back({phase, parseValue(entry.substr(eq + 1), entry)});
     } else {
       if (plain >= order.size())
-        throw UsageError("--t " + entry +
+        throw core::UsageError("--t " + entry +
                          ": a plain value needs a phase: give --order with one phase per value, "
                          "or write phase=value");
       out.push_back({order[plain++], parseValue(entry, entry)});
@@ -73,7 +73,7 @@ std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t,
   return out;
 }
 
-core::ProportioningInput proportioningInput(const ProportionCommandOptions& o) {
+core::ProportioningInput proportioningInput(const ProportionCommandOptions& o, const AppContext& ctx) {
   core::ProportioningInput in;
   in.target_viscosity_pa_s = o.target_viscosity_pa_s;
   in.paste_viscosity_pa_s = o.paste_viscosity_pa_s;
@@ -95,14 +95,14 @@ core::ProportioningInput proportioningInput(const ProportionCommandOptions& o) {
   in.fibres_volume_fraction = o.fibres_volume_fraction;
   in.fibre_length_m = o.fibre_length_mm * 1e-3;
   in.fibre_diameter_m = o.fibre_diameter_mm * 1e-3;
-  if (const core::Material* steel = context().materials().find("steel_fibre"))
+  if (const core::Material* steel = ctx.materials().find("steel_fibre"))
     in.fibre_density_kg_m3 = steel->density_kg_m3;
   in.tolerance = o.tolerance_pct / 100.0;
-  in.paste_model = context().pasteModel();
+  in.paste_model = ctx.pasteModel();
   return in;
 }
 
-void setupProportionCommand(CLI::App& parent) {
+void setupProportionCommand(CLI::App& parent, AppContext& ctx) {
   auto o = std::make_shared<ProportionCommandOptions>();
   auto* cmd = parent.add_subcommand(
       "proportion",
@@ -153,12 +153,11 @@ void setupProportionCommand(CLI::App& parent) {
       ->capture_default_str()
       ->check(CLI::Range(0.01, 50.0));
   cmd->add_flag("--json", o->json, "JSON output");
-  cmd->callback([o] { runProportion(*o); });
+  cmd->callback([o, &ctx] { runProportion(*o, ctx); });
 }
 
-void runProportion(const ProportionCommandOptions& o) {
-  AppContext& ctx = context();
-  core::ProportioningInput in = proportioningInput(o);
+void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
+  core::ProportioningInput in = proportioningInput(o, ctx);
   // Step 10: flow times from the database's correlation table.
   auto db = openProjectDatabase(ctx);
   in.correlation = correlationTableFromDb(*db);
@@ -263,13 +262,13 @@ void runProportion(const ProportionCommandOptions& o) {
     std::cout << "EN 206 classes: " << (cls.empty() ? "-" : cls) << "\n";
   }
   if (pred.extrapolated)
-    printWarning("the viscosity " + fixed(final_eta, 2) + " Pa s lies outside table " + pred.table +
+    printWarning(ctx, "the viscosity " + fixed(final_eta, 2) + " Pa s lies outside table " + pred.table +
                  " (" + fixed(pred.table_min_viscosity_pa_s, 1) + "-" +
                  fixed(pred.table_max_viscosity_pa_s, 1) + " Pa s): flow times extrapolated");
   if (!r.converged)
-    throw CommandFailed("proportioning did not reach " + fixed(o.target_viscosity_pa_s, 2) +
+    throw core::CommandFailed("proportioning did not reach " + fixed(o.target_viscosity_pa_s, 2) +
                             " Pa s within " + fixed(o.tolerance_pct, 2) + " %: " + r.info,
-                        kExitInfeasible);
+                        core::ExitCode::Infeasible);
 }
 
 }  // namespace app

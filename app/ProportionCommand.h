@@ -22,6 +22,8 @@
 // predicted (step 10, from the database's correlation table), classes,
 // recipe (recipe v1 + provenance). Not converged: the output, then exit 4.
 #include <CLI/CLI.hpp>
+
+#include "AppContext.h"
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,14 +49,14 @@ struct ProportionCommandOptions {
   bool json = false;
 };
 
-/// Parses --t entries against --order (see above). Throws UsageError.
+/// Parses --t entries against --order (see above). Throws core::UsageError.
 std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t,
                                          const std::vector<std::string>& order);
 
 /// The core input the options describe.
-core::ProportioningInput proportioningInput(const ProportionCommandOptions& options);
+core::ProportioningInput proportioningInput(const ProportionCommandOptions& options, const AppContext& ctx);
 
-void setupProportionCommand(CLI::App& parent);
-void runProportion(const ProportionCommandOptions& options);
+void setupProportionCommand(CLI::App& parent, AppContext& ctx);
+void runProportion(const ProportionCommandOptions& options, const AppContext& ctx);
 
 }  // namespace app

@@ -11,20 +11,20 @@
 
 namespace app {
 
-void setupRecipeCommand(CLI::App& parent) {
+void setupRecipeCommand(CLI::App& parent, AppContext& ctx) {
   auto* recipe = parent.add_subcommand("recipe", "Inspect recipes (kg per m3 of concrete)");
   recipe->require_subcommand(1);
   auto opt = std::make_shared<RecipeShowOptions>();
   auto* show = recipe->add_subcommand("show", "Volumes, binder, ratios, paste/solids and fresh density");
   show->add_option("RECIPE", opt->recipe, "Reference mix id (mix1 ... mix8) or recipe file")->required();
   show->add_flag("--json", opt->json, "JSON output");
-  show->callback([opt] { runRecipeShow(*opt); });
+  show->callback([opt, &ctx] { runRecipeShow(*opt, ctx); });
 }
 
-void runRecipeShow(const RecipeShowOptions& o) {
-  const LoadedRecipe loaded = loadRecipeFile(o.recipe, context());
+void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
+  const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
   const core::RecipeSummary s = core::computeRecipeSummary(loaded.recipe);
-  printWarnings(loaded.warnings);
+  printWarnings(ctx, loaded.warnings);
 
   if (o.json) {
     nlohmann::ordered_json j;

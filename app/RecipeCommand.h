@@ -1,5 +1,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
+
+#include "AppContext.h"
 #include <string>
 
 namespace app {
@@ -10,7 +12,7 @@ struct RecipeShowOptions {
 };
 
 /// `sccmix recipe show RECIPE [--json]`: volumes and ratios (core::computeRecipeSummary).
-void setupRecipeCommand(CLI::App& parent);
-void runRecipeShow(const RecipeShowOptions& options);
+void setupRecipeCommand(CLI::App& parent, AppContext& ctx);
+void runRecipeShow(const RecipeShowOptions& options, const AppContext& ctx);
 
 }  // namespace app

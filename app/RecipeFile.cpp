@@ -134,9 +134,9 @@ std::string resolveRecipePath(const std::string& idOrPath, const AppContext& ctx
     if (fs::is_regular_file(p, ec)) return p.string();
     std::string ids;
     for (const auto& id : referenceMixIds(ctx)) ids += (ids.empty() ? "" : ", ") + id;
-    throw FileError("cannot open recipe " + idOrPath + ": no such file, and not a reference mix id (" + ids + ")");
+    throw core::FileError("cannot open recipe " + idOrPath + ": no such file, and not a reference mix id (" + ids + ")");
   }
-  throw FileError("cannot open recipe " + idOrPath + ": no such file");
+  throw core::FileError("cannot open recipe " + idOrPath + ": no such file");
 }
 
 LoadedRecipe loadRecipeFile(const std::string& idOrPath, const AppContext& ctx) {

@@ -18,7 +18,7 @@
 #include "AppContext.h"
 #include "DataFiles.h"
 #include "Database.h"
-#include "ExitCodes.h"
+#include "core/Errors.h"
 #include "JsonFile.h"
 #include "RecipeFile.h"
 #include "Warnings.h"
@@ -60,7 +60,7 @@ struct SceneInputs {
 
 SceneInputs loadSceneInputs(const SimulateSlumpOptions& o, const AppContext& ctx) {
   SceneInputs in{loadRecipeFile(o.recipe, ctx), 0, 0, readSimDefaults(ctx.dataDir())};
-  printWarnings(in.loaded.warnings);
+  printWarnings(ctx, in.loaded.warnings);
   in.density_kg_m3 = core::computeRecipeSummary(in.loaded.recipe).fresh_density_kg_m3;
   core::ViscosityOptions vo;
   vo.paste_model = ctx.pasteModel();
@@ -124,7 +124,7 @@ sccmix::sim::SnapshotCallback makeVtkSnapshots(const SimulateSlumpOptions& o,
     char name[64];
     std::snprintf(name, sizeof name, "%s_%06ld.vtp", o.scene.c_str(), step);
     std::ofstream f(std::filesystem::path(o.vtk_dir) / name);
-    if (!f) throw FileError("cannot write " + (std::filesystem::path(o.vtk_dir) / name).string());
+    if (!f) throw core::FileError("cannot write " + (std::filesystem::path(o.vtk_dir) / name).string());
     sccmix::sim::writeVtp(f, s.particles());
     frames.emplace_back(s.time_s(), name);
   };
@@ -205,14 +205,14 @@ nlohmann::ordered_json timingJson(const sccmix::sim::SolverStats& st, int partic
 /// The options `simulate slump` and `simulate jring` share.
 void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>& opt);
 
-void setupSimulateCommand(CLI::App& parent) {
+void setupSimulateCommand(CLI::App& parent, AppContext& ctx) {
   auto* sim = parent.add_subcommand("simulate", "3D incompressible SPH simulation of the flow tests");
   sim->require_subcommand(1);
   auto opt = std::make_shared<SimulateSlumpOptions>();
   auto* cmd = sim->add_subcommand("slump", "Slump-flow test (EN 12350-8): t500, spread, stop");
   addSlumpOptions(cmd, opt);
   cmd->add_flag("--inverted", opt->inverted, "Inverted cone (100 mm opening on the plate)");
-  cmd->callback([opt] { runSimulateSlump(*opt); });
+  cmd->callback([opt, &ctx] { runSimulateSlump(*opt, ctx); });
 
   auto jopt = std::make_shared<SimulateSlumpOptions>();
   jopt->scene = "jring";
@@ -229,7 +229,7 @@ void setupSimulateCommand(CLI::App& parent) {
                  "Slump-flow spread SF of the same recipe for the SF - SF_J rating (default: the project "
                  "database's last slump run of the recipe)")
       ->check(CLI::Range(200.0, 1500.0));
-  jr->callback([jopt] { runSimulateSlump(*jopt); });
+  jr->callback([jopt, &ctx] { runSimulateSlump(*jopt, ctx); });
 
   auto lopt = std::make_shared<SimulateSlumpOptions>();
   lopt->scene = "lbox";
@@ -241,7 +241,7 @@ void setupSimulateCommand(CLI::App& parent) {
       ->capture_default_str();
   lb->add_option("--gate-speed", lopt->gate_speed_m_s, "Gate lifting speed in m/s (0: at once; default from data/sim/defaults.json)")
       ->check(CLI::NonNegativeNumber);
-  lb->callback([lopt] { runSimulateLBox(*lopt); });
+  lb->callback([lopt, &ctx] { runSimulateLBox(*lopt, ctx); });
 }
 
 void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>& opt) {
@@ -274,8 +274,7 @@ void addSlumpOptions(CLI::App* cmd, const std::shared_ptr<SimulateSlumpOptions>&
   cmd->add_option("--every", opt->every, "Steps between VTK snapshots")->check(CLI::PositiveNumber)->needs(vtk)->capture_default_str();
 }
 
-void runSimulateSlump(const SimulateSlumpOptions& o) {
-  const AppContext& ctx = context();
+void runSimulateSlump(const SimulateSlumpOptions& o, const AppContext& ctx) {
   const SceneInputs in = loadSceneInputs(o, ctx);
   const LoadedRecipe& loaded = in.loaded;
   const nlohmann::json& defaults = in.defaults;
@@ -317,7 +316,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     std::ostringstream w;
     w << r.cone_residue_pct << " % of the sample left with the cone (still hanging on it when it was taken away at "
       << (r.cone_removed_s ? *r.cone_removed_s : 0.0) << " s); the spread after that lacks it";
-    printWarning(w.str());
+    printWarning(ctx, w.str());
   }
   if (!o.csv.empty()) {
     // volume_error_pct is empty where it is not measured (too few particles with a full support)
@@ -426,11 +425,10 @@ void runSimulateSlump(const SimulateSlumpOptions& o) {
     std::cout << "  volume error " << r.volume_error_pct << " % (at " << r.volume_error_time_s << " s; max "
               << r.max_volume_error_pct << " %)\n";
   }
-  if (r.interrupted) throw CommandFailed("interrupted; results so far were written", kExitInterrupted);
+  if (r.interrupted) throw core::CommandFailed("interrupted; results so far were written", core::ExitCode::Interrupted);
 }
 
-void runSimulateLBox(const SimulateSlumpOptions& o) {
-  const AppContext& ctx = context();
+void runSimulateLBox(const SimulateSlumpOptions& o, const AppContext& ctx) {
   const SceneInputs in = loadSceneInputs(o, ctx);
   const LoadedRecipe& loaded = in.loaded;
   const nlohmann::json& defaults = in.defaults;
@@ -525,7 +523,7 @@ void runSimulateLBox(const SimulateSlumpOptions& o) {
               << " (" << (pl ? *pl : std::string("no PL class")) << "), " << r.behind_bars_pct
               << " % of the sample behind the bars\n";
   }
-  if (r.interrupted) throw CommandFailed("interrupted; results so far were written", kExitInterrupted);
+  if (r.interrupted) throw core::CommandFailed("interrupted; results so far were written", core::ExitCode::Interrupted);
 }
 
 }  // namespace app

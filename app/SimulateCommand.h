@@ -1,5 +1,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
+
+#include "AppContext.h"
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,9 +36,9 @@ struct SimulateSlumpOptions {
 
 /// `sccmix simulate slump RECIPE` and `sccmix simulate jring RECIPE`: the 3D ISPH slump-flow
 /// test, without or with the J-ring around the cone (sim::runSlumpTest).
-void setupSimulateCommand(CLI::App& parent);
-void runSimulateSlump(const SimulateSlumpOptions& options);
+void setupSimulateCommand(CLI::App& parent, AppContext& ctx);
+void runSimulateSlump(const SimulateSlumpOptions& options, const AppContext& ctx);
 /// `sccmix simulate lbox RECIPE`: the 3D ISPH L-box test (sim::runLBoxTest).
-void runSimulateLBox(const SimulateSlumpOptions& options);
+void runSimulateLBox(const SimulateSlumpOptions& options, const AppContext& ctx);
 
 }  // namespace app

@@ -12,7 +12,7 @@
 
 namespace app {
 
-void setupViscosityCommand(CLI::App& parent) {
+void setupViscosityCommand(CLI::App& parent, AppContext& ctx) {
   auto opt = std::make_shared<ViscosityCommandOptions>();
   auto* cmd = parent.add_subcommand(
       "viscosity", "Plastic viscosity of a recipe, step by step (Ghanbari & Karihaloo 2009)");
@@ -29,18 +29,18 @@ void setupViscosityCommand(CLI::App& parent) {
       ->capture_default_str()
       ->check(CLI::Range(1.0, 10.0));
   cmd->add_flag("--json", opt->json, "JSON output");
-  cmd->callback([opt] { runViscosity(*opt); });
+  cmd->callback([opt, &ctx] { runViscosity(*opt, ctx); });
 }
 
-void runViscosity(const ViscosityCommandOptions& o) {
-  const LoadedRecipe loaded = loadRecipeFile(o.recipe, context());
-  printWarnings(loaded.warnings);
+void runViscosity(const ViscosityCommandOptions& o, const AppContext& ctx) {
+  const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
+  printWarnings(ctx, loaded.warnings);
   core::ViscosityOptions vo;
   vo.suspension.max_packing = o.phi_max;
   vo.suspension.intrinsic_viscosity = o.intrinsic_viscosity;
   vo.order = o.order;
   vo.paste_viscosity_pa_s = o.paste_viscosity_pa_s;
-  vo.paste_model = context().pasteModel();
+  vo.paste_model = ctx.pasteModel();
   const core::ViscosityResult r = core::estimateViscosity(loaded.recipe, vo);
   const bool modelled = r.paste_viscosity_source.rfind("model:", 0) == 0;
 

@@ -1,5 +1,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
+
+#include "AppContext.h"
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,7 +19,7 @@ struct ViscosityCommandOptions {
 
 /// `sccmix viscosity RECIPE`: the stepwise micromechanical model of SPEC §2
 /// (core::estimateViscosity), a row per step.
-void setupViscosityCommand(CLI::App& parent);
-void runViscosity(const ViscosityCommandOptions& options);
+void setupViscosityCommand(CLI::App& parent, AppContext& ctx);
+void runViscosity(const ViscosityCommandOptions& options, const AppContext& ctx);
 
 }  // namespace app

@@ -2,16 +2,14 @@
 
 #include <iostream>
 
-#include "AppContext.h"
-
 namespace app {
 
-void printWarning(const std::string& w) {
-  if (!context().options().quiet) std::cerr << "sccmix: warning: " << w << "\n";
+void printWarning(const AppContext& ctx, const std::string& w) {
+  if (!ctx.options().quiet) std::cerr << "sccmix: warning: " << w << "\n";
 }
 
-void printWarnings(const std::vector<std::string>& warnings) {
-  for (const auto& w : warnings) printWarning(w);
+void printWarnings(const AppContext& ctx, const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) printWarning(ctx, w);
 }
 
 }  // namespace app

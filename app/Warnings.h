@@ -2,8 +2,10 @@
 #include <string>
 #include <vector>
 
+#include "AppContext.h"
+
 namespace app {
 /// Prints warnings to stderr ("sccmix: warning: ...") unless --quiet.
-void printWarnings(const std::vector<std::string>& warnings);
-void printWarning(const std::string& warning);
+void printWarnings(const AppContext& ctx, const std::vector<std::string>& warnings);
+void printWarning(const AppContext& ctx, const std::string& warning);
 }  // namespace app

@@ -8,7 +8,6 @@
 
 #include "AppContext.h"
 #include "Commands.h"
-#include "ExitCodes.h"
 #include "core/Errors.h"
 
 #ifndef SCCMIX_VERSION
@@ -23,44 +22,36 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   // Global options (--db, --data-dir, -q) may also follow the subcommand.
   cli.fallthrough();
-  app::GlobalOptions global;
+  app::AppContext ctx;
+  app::GlobalOptions& global = ctx.parsedOptions();
   cli.add_option("--data-dir", global.data_dir,
                  "Directory with materials.json, mixes/, grades.json ... (default: "
                  "$SCCMIX_DATA_DIR, else the installed data)");
   cli.add_option("--db", global.db_path, "Project database (default: $SCCMIX_DB, else ./sccmix.db)");
   cli.add_flag("-q,--quiet", global.quiet, "No warnings or progress on stderr");
-  // Subcommands run from CLI11 callbacks after parsing, when `global` is filled.
-  app::setGlobalOptions(&global);
+  // Subcommands run from CLI11 callbacks after parsing, when `global` is filled;
+  // each gets the one context explicitly.
+  app::setupRecipeCommand(cli, ctx);
+  app::setupViscosityCommand(cli, ctx);
+  app::setupDbCommand(cli, ctx);
+  app::setupExportCommand(cli, ctx);
+  app::setupProportionCommand(cli, ctx);
+  app::setupDesignCommand(cli, ctx);
+  app::setupMixTableCommand(cli, ctx);
+  app::setupSimulateCommand(cli, ctx);
 
-  app::setupRecipeCommand(cli);
-  app::setupViscosityCommand(cli);
-  app::setupDbCommand(cli);
-  app::setupExportCommand(cli);
-  app::setupProportionCommand(cli);
-  app::setupDesignCommand(cli);
-  app::setupMixTableCommand(cli);
-  app::setupSimulateCommand(cli);
-
+  using core::ExitCode;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0; every other parse error is a usage error.
-    return cli.exit(e) == 0 ? app::kExitOk : app::kExitUsage;
-  } catch (const core::InputError& e) {
-    std::cerr << "sccmix: error: " << e.what() << "\n";
-    return app::kExitInput;
-  } catch (const app::UsageError& e) {
-    std::cerr << "sccmix: error: " << e.what() << "\n";
-    return app::kExitUsage;
-  } catch (const app::FileError& e) {
-    std::cerr << "sccmix: error: " << e.what() << "\n";
-    return app::kExitFile;
-  } catch (const app::CommandFailed& e) {
-    std::cerr << "sccmix: " << e.what() << "\n";
-    return e.code();
+    return cli.exit(e) == 0 ? static_cast<int>(ExitCode::Ok) : static_cast<int>(ExitCode::Usage);
+  } catch (const core::Error& e) {
+    std::cerr << "sccmix: " << e.prefix() << e.what() << "\n";
+    return e.exitCode();
   } catch (const std::exception& e) {
     std::cerr << "sccmix: internal error: " << e.what() << "\n";
-    return app::kExitInternal;
+    return static_cast<int>(ExitCode::Internal);
   }
   return 0;
 }

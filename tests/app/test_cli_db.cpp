@@ -34,8 +34,8 @@ TEST(DbRef, Parses) {
   EXPECT_EQ(r->name, "thesis_mix4");
   EXPECT_FALSE(app::parseDbRef("mix4"));
   EXPECT_FALSE(app::parseDbRef("data/mixes/mix4.json"));
-  EXPECT_THROW(app::parseDbRef("recipe:1:2"), app::UsageError);
-  EXPECT_THROW(app::parseDbRef("recipe:x"), app::UsageError);
+  EXPECT_THROW(app::parseDbRef("recipe:1:2"), core::UsageError);
+  EXPECT_THROW(app::parseDbRef("recipe:x"), core::UsageError);
 }
 
 TEST(CliDb, FreshDatabaseHasTheDefaultTable) {

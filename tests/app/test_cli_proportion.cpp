@@ -125,10 +125,10 @@ TEST(CliProportion, TList) {
   const auto t = app::parseTList({"sand=0.87", "coarse_aggregate=1/0.87"}, {});
   ASSERT_EQ(t.size(), 2u);
   EXPECT_DOUBLE_EQ(t[1].t, 1 / 0.87);
-  EXPECT_THROW(app::parseTList({"1.5"}, {}), app::UsageError);
-  EXPECT_THROW(app::parseTList({"sand=abc"}, {}), app::UsageError);
-  EXPECT_THROW(app::parseTList({"sand=1/0"}, {}), app::UsageError);
-  EXPECT_THROW(app::parseTList({"sand=1", "sand=1"}, {}), app::UsageError);
+  EXPECT_THROW(app::parseTList({"1.5"}, {}), core::UsageError);
+  EXPECT_THROW(app::parseTList({"sand=abc"}, {}), core::UsageError);
+  EXPECT_THROW(app::parseTList({"sand=1/0"}, {}), core::UsageError);
+  EXPECT_THROW(app::parseTList({"sand=1", "sand=1"}, {}), core::UsageError);
 }
 
 TEST(CliProportion, BadInputs) {

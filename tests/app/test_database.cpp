@@ -102,7 +102,7 @@ TEST(Database, OpenErrorNamesThePath) {
   try {
     Database db("/nonexistent-dir/x.db");
     FAIL();
-  } catch (const app::FileError& e) {
+  } catch (const core::FileError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open database /nonexistent-dir/x.db"),
               std::string::npos)
         << e.what();
