@@ -1,5 +1,5 @@
 #pragma once
-// Readers for the data files of issue 3 into the core structs:
+// Readers for the data files into the core structs:
 //   data/grades.json         -> std::vector<core::Grade>     (core/Grades.h)
 //   data/classes.json        -> core::ClassRules             (core/Classes_EN206.h)
 //   data/tables/*.json       -> core::CorrelationTable       (core/Correlation.h)

@@ -20,7 +20,7 @@ std::string errorText(sqlite3* db, int rc) {
 /// Never edit a released entry; append a new one.
 const std::vector<std::string>& migrations() {
   static const std::vector<std::string> m = {
-      // 1: the tables of issue 3
+      // 1: recipes, designs and correlation tables
       R"sql(
 CREATE TABLE materials (
   id INTEGER PRIMARY KEY,

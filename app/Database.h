@@ -99,7 +99,7 @@ struct DesignRecord {
   std::vector<std::int64_t> recipe_ids;  ///< the mixes, stored as recipes, in rank order
 };
 
-/// A simulation run, as the SPH engine reports it (issue 4).
+/// A simulation run, as the SPH engine reports it.
 struct SimulationRunRecord {
   std::int64_t id = 0;
   std::string scene;                      ///< e.g. "slump", "lbox", "jring"
@@ -181,7 +181,7 @@ class Database {
   std::optional<DesignRecord> design(std::int64_t id) const;
   std::vector<DesignRecord> listDesigns() const;
 
-  // Simulation runs: the hook for the SPH engine (issue 4). Returns the run id.
+  // Simulation runs: what the SPH engine reports. Returns the run id.
   std::int64_t storeSimulationRun(const SimulationRunRecord& run);
   std::optional<SimulationRunRecord> simulationRun(std::int64_t id) const;
   std::vector<SimulationRunRecord> listSimulationRuns() const;

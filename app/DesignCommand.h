@@ -45,7 +45,7 @@ struct DesignCommandOptions {
 core::DesignRequest makeDesignRequest(const DesignCommandOptions& options, const AppContext& ctx,
                                       const Database& db);
 
-/// One designed mix as JSON: a recipe v1 plus the keys of issue 3.
+/// One designed mix as JSON: a recipe v1 plus the design keys (docs/mix-design-cli.md).
 nlohmann::ordered_json designedMixJson(const core::DesignedMix& mix,
                                        const core::DesignRequest& request, int rank,
                                        const nlohmann::ordered_json& inputs);

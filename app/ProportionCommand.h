@@ -1,6 +1,6 @@
 #pragma once
-// `sccmix proportion`: the thesis's Ch. 7 hand method (SPEC §3,
-// core::Proportioning_DeebKarihaloo2013), all ten steps, every trial shown.
+// `sccmix proportion`: the thesis's Ch. 7 hand method
+// (core::Proportioning_DeebKarihaloo2013), all ten steps, every trial shown.
 //
 //   sccmix proportion [--target-viscosity PA_S] [--paste-viscosity PA_S]
 //     [--cement KG] [--water KG] [--superplasticiser KG]

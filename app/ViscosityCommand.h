@@ -17,7 +17,7 @@ struct ViscosityCommandOptions {
   bool json = false;
 };
 
-/// `sccmix viscosity RECIPE`: the stepwise micromechanical model of SPEC §2
+/// `sccmix viscosity RECIPE`: the stepwise micromechanical model of the thesis's Ch. 4 ([4.1]-[4.5])
 /// (core::estimateViscosity), a row per step.
 void setupViscosityCommand(CLI::App& parent, AppContext& ctx);
 void runViscosity(const ViscosityCommandOptions& options, const AppContext& ctx);

@@ -1,7 +1,7 @@
-// Speed of the sccmix commands of issue 3, end to end (process start, data
+// Speed of the sccmix commands end to end (process start, data
 // files, project database, design search, output), on the built executable:
 //   build/bench/bench_cli --benchmark_min_time=2
-// Targets (issue 3 item 8): the whole 5-grade table under 1 s; one design of
+// Targets: the whole 5-grade table under 1 s; one design of
 // 4 mixes under 100 ms (the core alone: bench_design).
 #include <benchmark/benchmark.h>
 #include <sys/wait.h>

@@ -1,4 +1,4 @@
-// Speed of the design search (issue 3): one design of 4 mixes < 100 ms, the
+// Speed of the design search: one design of 4 mixes < 100 ms, the
 // 5-grade mix table (35, 45, 60, 80, 100 MPa, 4 mixes each) < 1 s.
 //   build-core/bench/bench_design --benchmark_min_time=1
 #include <benchmark/benchmark.h>

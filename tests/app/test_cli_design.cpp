@@ -1,5 +1,5 @@
-// `sccmix design`: the "done when" of issue 3 (grade 60, four distinct mixes
-// of 1.000 m3 at w/b 0.50 within 5 % of the target), the keys of issue 3,
+// `sccmix design`: grade 60 gives four distinct mixes of 1.000 m3 at w/b 0.50
+// within 5 % of the target, the documented JSON keys,
 // each mix a recipe v1 that `sccmix viscosity` reads with the same result,
 // the db record, --out, and infeasible requests (exit 4, binding constraint).
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// `sccmix proportion`: the worked example of SPEC §3 end to end (JSON keys of
-// issue 3, the reproducible numbers to 0.5 %), flag parsing, errors.
+// `sccmix proportion`: the thesis's Ch. 7 worked example end to end (the
+// documented JSON keys, the reproducible numbers to 0.5 %), flag parsing, errors.
 #include <gtest/gtest.h>
 
 #include <cmath>

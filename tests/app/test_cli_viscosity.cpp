@@ -1,5 +1,5 @@
-// End-to-end tests of `sccmix recipe show` and `sccmix viscosity` (issue 2),
-// including every bad input the issue lists, and unit tests of the recipe
+// End-to-end tests of `sccmix recipe show` and `sccmix viscosity`,
+// including every bad input of the recipe format, and unit tests of the recipe
 // reader at the app edge.
 #include <gtest/gtest.h>
 
