@@ -18,7 +18,7 @@ namespace app {
 namespace fs = std::filesystem;
 
 const std::string& AppContext::dataDir() const {
-  if (!data_dir_.empty()) return data_dir_;
+  if (!dataDir_.empty()) return dataDir_;
   std::string dir = options_.data_dir;
   if (dir.empty())
     if (const char* env = std::getenv("SCCMIX_DATA_DIR")) dir = env;
@@ -29,8 +29,8 @@ const std::string& AppContext::dataDir() const {
   }
   if (!fs::exists(fs::path(dir) / "materials.json"))
     throw core::FileError("cannot find data directory " + dir + " (no materials.json there); give --data-dir");
-  data_dir_ = dir;
-  return data_dir_;
+  dataDir_ = dir;
+  return dataDir_;
 }
 
 std::string AppContext::dbPath() const {
@@ -84,7 +84,7 @@ const core::MaterialLibrary& AppContext::materials() const {
 }
 
 const core::PasteViscosityModel* AppContext::pasteModel() const {
-  if (paste_model_loaded_) return paste_model_.get();
+  if (pasteModelLoaded_) return pasteModel_.get();
   core::PasteModelParameters p;
   std::string name = "krieger_dougherty_sp";
   const fs::path path = fs::path(dataDir()) / "paste_model.json";
@@ -102,9 +102,9 @@ const core::PasteViscosityModel* AppContext::pasteModel() const {
     p.max_cement_fraction = numberField(j, "max_cement_fraction", f + "max_cement_fraction", p.max_cement_fraction, false);
     p.max_sp_to_water = numberField(j, "max_sp_to_water", f + "max_sp_to_water", p.max_sp_to_water, false);
   }
-  paste_model_ = core::makePasteViscosityModel(name, p);
-  paste_model_loaded_ = true;
-  return paste_model_.get();
+  pasteModel_ = core::makePasteViscosityModel(name, p);
+  pasteModelLoaded_ = true;
+  return pasteModel_.get();
 }
 
 }  // namespace app

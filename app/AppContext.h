@@ -37,10 +37,10 @@ class AppContext {
 
  private:
   GlobalOptions options_;
-  mutable std::string data_dir_;
+  mutable std::string dataDir_;
   mutable std::unique_ptr<core::MaterialLibrary> materials_;
-  mutable std::unique_ptr<core::PasteViscosityModel> paste_model_;
-  mutable bool paste_model_loaded_ = false;
+  mutable std::unique_ptr<core::PasteViscosityModel> pasteModel_;
+  mutable bool pasteModelLoaded_ = false;
 };
 
 }  // namespace app

@@ -86,14 +86,14 @@ CREATE TABLE settings (
 // ---------------------------------------------------------------- Statement
 
 Statement::Statement(sqlite3* db, const std::string& sql, const std::string& db_path)
-    : db_(db), sql_(sql), db_path_(db_path) {
+    : db_(db), sql_(sql), dbPath_(db_path) {
   const int rc =
       sqlite3_prepare_v2(db_, sql.c_str(), static_cast<int>(sql.size()), &stmt_, nullptr);
   if (rc != SQLITE_OK) fail("cannot prepare", rc);
 }
 
 Statement::Statement(Statement&& o) noexcept
-    : db_(o.db_), stmt_(o.stmt_), sql_(std::move(o.sql_)), db_path_(std::move(o.db_path_)) {
+    : db_(o.db_), stmt_(o.stmt_), sql_(std::move(o.sql_)), dbPath_(std::move(o.dbPath_)) {
   o.stmt_ = nullptr;
 }
 
@@ -106,7 +106,7 @@ void Statement::fail(const std::string& what, int rc) const {
   for (char& c : sql)
     if (c == '\n') c = ' ';
   if (sql.size() > 80) sql = sql.substr(0, 77) + "...";
-  throw DatabaseError("database " + db_path_ + ": " + what + " \"" + sql +
+  throw DatabaseError("database " + dbPath_ + ": " + what + " \"" + sql +
                       "\": " + errorText(db_, rc));
 }
 
@@ -282,12 +282,12 @@ std::int64_t Database::lastInsertId() const {
   return sqlite3_last_insert_rowid(db_);
 }
 
-Database::Transaction::Transaction(Database& db) : db_(db), depth_(db.tx_depth_) {
+Database::Transaction::Transaction(Database& db) : db_(db), depth_(db.txDepth_) {
   if (depth_ == 0)
     db_.exec("BEGIN IMMEDIATE");
   else
     db_.exec("SAVEPOINT sp" + std::to_string(depth_));
-  ++db_.tx_depth_;
+  ++db_.txDepth_;
 }
 
 void Database::Transaction::commit() {
@@ -297,12 +297,12 @@ void Database::Transaction::commit() {
   else
     db_.exec("RELEASE sp" + std::to_string(depth_));
   done_ = true;
-  --db_.tx_depth_;
+  --db_.txDepth_;
 }
 
 Database::Transaction::~Transaction() {
   if (done_) return;
-  --db_.tx_depth_;
+  --db_.txDepth_;
   // Never throw from a destructor: a failed rollback leaves SQLite to undo
   // the transaction when the connection closes.
   if (depth_ == 0) {

@@ -70,7 +70,7 @@ class Statement {
   sqlite3* db_ = nullptr;
   sqlite3_stmt* stmt_ = nullptr;
   std::string sql_;
-  std::string db_path_;
+  std::string dbPath_;
 };
 
 struct MaterialRecord {
@@ -210,7 +210,7 @@ class Database {
   void migrate();
   std::string path_;
   sqlite3* db_ = nullptr;
-  int tx_depth_ = 0;
+  int txDepth_ = 0;
 };
 
 /// Opens the project database of the context (AppContext::dbPath), and seeds

@@ -1,26 +1,17 @@
 # app tests: library tests (database, export, batch ticket) and end-to-end CLI
 # tests that run the built sccmix (tests/app/CliRunner.h).
-set(SCCMIX_APP_TEST_SOURCES
+add_executable(app_tests
   test_cli_smoke.cpp
+  test_database.cpp
+  test_batch_ticket.cpp
+  test_export.cpp
+  test_cli_viscosity.cpp
+  test_cli_simulate.cpp
+  test_cli_db.cpp
+  test_cli_proportion.cpp
+  test_cli_design.cpp
+  test_cli_mix_table.cpp
 )
-foreach(optional_source
-    test_database.cpp
-    test_batch_ticket.cpp
-    test_export.cpp
-    test_cli_viscosity.cpp
-    test_cli_simulate.cpp
-    test_cli_db.cpp
-    test_cli_export.cpp
-    test_cli_proportion.cpp
-    test_cli_design.cpp
-    test_cli_mix_table.cpp
-    test_data_files.cpp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${optional_source})
-    list(APPEND SCCMIX_APP_TEST_SOURCES ${optional_source})
-  endif()
-endforeach()
-
-add_executable(app_tests ${SCCMIX_APP_TEST_SOURCES})
 target_link_libraries(app_tests PRIVATE sccmix_app_lib sccmix::warnings GTest::gtest_main)
 target_compile_definitions(app_tests PRIVATE
   SCCMIX_EXE="$<TARGET_FILE:sccmix>"
