@@ -10,6 +10,8 @@ add_library(sccmix_core
   Correlation.cpp
   Classes_EN206.cpp
   Grades.cpp
+  DesignProblem.cpp
+  DesignSolver_NLopt.cpp
   DesignSearch.cpp
 )
 add_library(sccmix::core ALIAS sccmix_core)

@@ -1,19 +1,19 @@
 #pragma once
 // core::designMixes: N distinct SCC mixes of a strength grade that hit a
-// target plastic viscosity, as proper recipes of exactly 1 m3 (SPEC §3, "sccmix
-// goes beyond this hand iteration").
+// target plastic viscosity, as proper recipes of exactly 1 m3: a search over
+// the mixes that the thesis's Ch. 7 proportioning finds by hand iteration.
 //
-// Problem. Variables: the masses of cement and of every solid phase of the
-// grade (Grade::solid_phases), kg/m3, within the grade's bounds. Water and SP
-// follow from them, so the grade's water/binder and SP/water hold exactly by
-// construction:
+// Problem (DesignProblem.h). Variables: the masses of cement and of every
+// solid phase of the grade (Grade::solid_phases), kg/m3, within the grade's
+// bounds. Water and SP follow from them, so the grade's water/binder and
+// SP/water hold exactly by construction:
 //     water = (w/b) (cement + CRMs),  SP = (SP/w) water.
 // Constraints:
 //   volume:        sum of volumes + fibres + air = 1 m3            (|.| <= 1e-4 m3)
-//   paste/solids:  (1 - band) ps_grade <= P/S <= (1 + band) ps_grade  (SPEC §1 volumes)
+//   paste/solids:  (1 - band) ps_grade <= P/S <= (1 + band) ps_grade  (volumes, Table 4.4)
 //   viscosity:     |eta_NF - target| <= tolerance x target, eta_NF by the stepwise
-//                  model of SPEC §2 ([4.1]-[4.4]) with the paste viscosity of the
-//                  paste model (or a fixed value), phases finest first;
+//                  model of the thesis's Ch. 4 ([4.1]-[4.4]) with the paste viscosity
+//                  of the paste model (or a fixed value), phases finest first;
 //   bounds:        per constituent, from data/grades.json.
 // The target is the viscosity WITHOUT fibres (as the thesis's targets are);
 // the viscosity with fibres ([4.5]) is reported beside it.
@@ -24,16 +24,17 @@
 // of every constituent (water, SP and fibres included) from the
 // MaterialLibrary.
 //
-// Solver. NLopt LD_SLSQP on masses scaled by their upper bounds. Volume,
-// paste/solids and the phase conditions below are linear in the masses and
-// get exact gradients; ln(eta_NF) gets forward-difference gradients (step
-// `fd_step`, scaled units); objectives have exact gradients. NLopt's SLSQP
-// can stop (xtol) outside the constraints, so a failed solve is restarted
-// from where it stopped, and for mix 1 COBYLA is the last fallback. With
-// hit_target, each solve first aims at the target itself and only then at
-// the whole tolerance band. Every solution is
-// re-checked with the library's own estimateViscosity/computeRecipeSummary:
-// only mixes that pass all constraints are returned.
+// Solver (DesignSolver_NLopt.h). NLopt LD_SLSQP on masses scaled by their
+// upper bounds. Volume, paste/solids and the phase conditions below are
+// linear in the masses and get exact gradients; ln(eta_NF) gets
+// forward-difference gradients (step `fd_step`, scaled units); objectives
+// have exact gradients. NLopt's SLSQP can stop (xtol) outside the
+// constraints, so a failed solve is restarted from where it stopped, and for
+// mix 1 COBYLA is the last fallback. With hit_target, each solve first aims
+// at the target itself and only then at the whole tolerance band. Every
+// solution is re-checked with the library's own
+// estimateViscosity/computeRecipeSummary: only mixes that pass all
+// constraints are returned.
 //
 // The Einstein/Krieger-Dougherty switch at phi = 0.10 ([4.3]/[4.4]) makes
 // eta_NF jump by about 5 % there (1.25 vs 1.313), and the CRM phases of the

@@ -1,5 +1,6 @@
 #include "Viscosity_GhanbariKarihaloo2009.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "Errors.h"
@@ -20,6 +21,16 @@ double Viscosity_GhanbariKarihaloo2009::factor(double phi, const std::string& fi
 
 const char* Viscosity_GhanbariKarihaloo2009::modelName(double phi) const {
   return phi < p_.einstein_limit ? "einstein" : "krieger_dougherty";
+}
+
+double Viscosity_GhanbariKarihaloo2009::lnFactor(double phi, SuspensionLaw law) const {
+  const double ie = p_.intrinsic_viscosity, pm = p_.max_packing;
+  if (law == SuspensionLaw::Einstein) return std::log1p(ie * std::max(phi, 0.0));  // ln [4.3]
+  const double pc = kLnFactorLinearFrom * pm;
+  if (phi < pc) return -ie * pm * std::log1p(-phi / pm);  // ln [4.4]
+  // C1 continuation: value and slope of ln [4.4] at pc.
+  const double l0 = -ie * pm * std::log1p(-pc / pm), d0 = ie / (1.0 - pc / pm);
+  return l0 + d0 * (phi - pc);
 }
 
 double Viscosity_GhanbariKarihaloo2009::fibreFactor(double vf, double ld) {

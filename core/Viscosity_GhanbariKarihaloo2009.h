@@ -1,6 +1,6 @@
 #pragma once
 // Micromechanical plastic viscosity of SCC as a succession of two-phase
-// suspensions, SPEC §2.
+// suspensions, the thesis's Ch. 4 after Ghanbari and Karihaloo (2009).
 //
 //   eta_i = eta_(i-1) f_i(phi_i),  eta_0 = eta_p                        [4.1]
 //   phi_i = v_i / (v_i + v_0)                                           [4.2]
@@ -17,12 +17,15 @@
 
 namespace core {
 
-/// Model constants, named so that a user can change them (SPEC §2).
+/// Model constants, named so that a user can change them.
 struct SuspensionParameters {
   double intrinsic_viscosity = 2.5;  ///< [eta], rigid spheres
   double max_packing = 0.63;         ///< phi_m, random close packing (0.74 hexagonal, 0.524 cubic)
   double einstein_limit = 0.10;      ///< phi below which Einstein's dilute law [4.3] is used
 };
+
+/// The law of f(phi): Einstein's [4.3] or Krieger-Dougherty's [4.4].
+enum class SuspensionLaw { Einstein, KriegerDougherty };
 
 struct PhaseVolume {
   std::string phase;
@@ -31,10 +34,10 @@ struct PhaseVolume {
 
 struct ViscosityStep {
   std::string phase;
-  double volume_m3 = 0;   ///< v_i of the phase (fibres: their volume fraction per m3)
-  double phi = 0;         ///< [4.2], or the fibre volume fraction
-  double factor = 1;      ///< f_i
-  std::string model;      ///< "einstein", "krieger_dougherty" or "fibres_rods"
+  double volume_m3 = 0;       ///< v_i of the phase (fibres: their volume fraction per m3)
+  double phi = 0;             ///< [4.2], or the fibre volume fraction
+  double factor = 1;          ///< f_i
+  std::string model;          ///< "einstein", "krieger_dougherty" or "fibres_rods"
   double viscosity_pa_s = 0;  ///< after the step
 };
 
@@ -47,7 +50,13 @@ class Viscosity_GhanbariKarihaloo2009 {
   double factor(double phi, const std::string& field = "phi") const;
   /// "einstein" or "krieger_dougherty", the law factor() applies at phi.
   const char* modelName(double phi) const;
-  /// Fibre factor of [4.5] for volume fraction phi_f and aspect ratio l_d.
+  /// ln f(phi) of the given law at any phi, for a solver that keeps each phase
+  /// on one law: ln [4.3] with phi clipped at 0, ln [4.4] up to
+  /// kLnFactorLinearFrom phi_m and its tangent beyond, so it stays finite.
+  double lnFactor(double phi, SuspensionLaw law) const;
+  /// Share of phi_m beyond which lnFactor() continues ln [4.4] linearly.
+  static constexpr double kLnFactorLinearFrom = 0.995;
+  /// Fibre factor of [4.5] for volume fraction phi_f and length/diameter l_d.
   static double fibreFactor(double volume_fraction, double aspect_ratio);
 
   /// The stepwise model [4.1]-[4.2]: phases in the given order (finest

@@ -1,13 +1,17 @@
 // The NLopt design search: grade 60 gives four distinct mixes of 1 m3 at the
 // grade's ratios within the viscosity tolerance; 1 % is reachable; the
-// objectives do what they say; impossible requests name what binds.
+// objectives do what they say; impossible requests name what binds. Its
+// parts: the problem's constraint check, ln f of the viscosity model on a
+// fixed law, and one NLopt solve.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "GradeJson.h"
 #include "TestMixes.h"
+#include "core/DesignProblem.h"
 #include "core/DesignSearch.h"
+#include "core/DesignSolver_NLopt.h"
 #include "core/Errors.h"
 #include "core/Viscosity.h"
 
@@ -199,7 +203,7 @@ TEST(Design, FibresAndAirTakeTheirVolume) {
 TEST(Design, FixedPasteViscosityIsUsedAndReported) {
   auto rq = grade60();
   rq.count = 1;
-  rq.paste_viscosity_pa_s = 0.29;  // back-derived for Mix 3 (SPEC §2)
+  rq.paste_viscosity_pa_s = 0.29;  // back-derived for Mix 3 by [4.1]-[4.4]
   const auto r = core::designMixes(rq);
   ASSERT_TRUE(r.feasible) << r.info;
   EXPECT_EQ(r.mixes[0].paste_viscosity_source, "fixed");
@@ -268,6 +272,79 @@ TEST(Design, BadRequestsAreInputErrors) {
   EXPECT_THROW(core::designMixes(rq), core::InputError);
   EXPECT_THROW(core::designObjectiveFromString("cheapest"), core::InputError);
   EXPECT_EQ(core::designObjectiveFromString("min-co2"), core::DesignObjective::MinCo2);
+}
+
+TEST(DesignProblem, CheckNamesEachBrokenConstraint) {
+  const auto rq = grade60();
+  const core::DesignProblem p(rq);
+  std::vector<double> lb, ub;
+  for (const auto& v : p.vars()) {
+    lb.push_back(v.lb);
+    ub.push_back(v.ub);
+  }
+  const std::vector<double> x0 = p.startPoint();
+  const auto laws = p.branchesAt(x0.data());
+  // The start point fills 1 m3 within the bounds (the band is the solver's job).
+  auto c = p.check(x0, lb, ub, laws, core::kPasteToSolidsRelTol);
+  EXPECT_TRUE(c.finite && c.bounds && c.volume && c.branches && c.packing);
+  // Twice the masses: twice the volume of the variables.
+  std::vector<double> x = x0;
+  for (double& m : x) m *= 2;
+  c = p.check(x, lb, ub, laws, core::kPasteToSolidsRelTol);
+  EXPECT_FALSE(c.volume);
+  EXPECT_FALSE(c.linearHold());
+  // A mass beyond its bound, by more than the slack.
+  x = x0;
+  x[0] = ub[0] * (1 + 10 * core::kBoundRelTol);
+  c = p.check(x, lb, ub, laws, core::kPasteToSolidsRelTol);
+  EXPECT_FALSE(c.bounds);
+  EXPECT_FALSE(c.allHold());
+  // A NaN fails only `finite`'s check among the bounds' and finiteness.
+  x = x0;
+  x[1] = std::nan("");
+  c = p.check(x, lb, ub, {}, core::kPasteToSolidsRelTol);
+  EXPECT_FALSE(c.finite);
+  EXPECT_FALSE(c.allHold());
+}
+
+TEST(DesignProblem, LnFactorIsTheLogOfEachLaw) {
+  const core::Viscosity_GhanbariKarihaloo2009 m;
+  for (double phi : {0.01, 0.05, 0.0999}) {
+    EXPECT_NEAR(m.lnFactor(phi, core::SuspensionLaw::Einstein), std::log(m.factor(phi)), 1e-14);
+  }
+  for (double phi : {0.10, 0.3, 0.6}) {
+    EXPECT_NEAR(m.lnFactor(phi, core::SuspensionLaw::KriegerDougherty), std::log(m.factor(phi)),
+                1e-12);
+  }
+  // Beyond kLnFactorLinearFrom phi_m: finite, continuous and increasing.
+  const double pc = core::Viscosity_GhanbariKarihaloo2009::kLnFactorLinearFrom * 0.63;
+  const auto kd = core::SuspensionLaw::KriegerDougherty;
+  EXPECT_NEAR(m.lnFactor(pc, kd), m.lnFactor(pc * (1 - 1e-12), kd), 1e-8);
+  EXPECT_TRUE(std::isfinite(m.lnFactor(0.9, kd)));
+  EXPECT_GT(m.lnFactor(0.9, kd), m.lnFactor(pc, kd));
+}
+
+TEST(DesignSolver, ReportsHowTheSolveEnded) {
+  const auto rq = grade60();
+  const core::DesignProblem p(rq);
+  std::vector<double> lb, ub;
+  for (const auto& v : p.vars()) {
+    lb.push_back(v.lb);
+    ub.push_back(v.ub);
+  }
+  const std::vector<double> x0 = p.startPoint();
+  core::DesignSolver_NLopt s(p, core::DesignAim::HitVolume, p.branchesAt(x0.data()), lb, ub);
+  const auto x = s.solve(x0, rq.max_evaluations, core::DesignAlgorithm::SLSQP);
+  EXPECT_GT(s.iterations(), 0);
+  EXPECT_LE(s.iterations(), rq.max_evaluations);
+  EXPECT_NE(s.info(), core::DesignSolverInfo::InvalidInput);
+  // The volume residual's weighted square, and the volume it leaves.
+  EXPECT_LT(s.error(), 1e-8);
+  EXPECT_NEAR(p.volume(x.data()), 1.0, rq.volume_tolerance_m3);
+  for (size_t j = 0; j < x.size(); ++j) {
+    EXPECT_GE(x[j], lb[j]);
+    EXPECT_LE(x[j], ub[j]);
+  }
 }
 
 }  // namespace
