@@ -1,7 +1,7 @@
 #pragma once
 // Fresh-SCC consistence classes of EN 206 (which absorbed EN 206-9:2010),
-// limits from reference/standards.md, kept as data (data/classes.json) so a
-// user can correct a limit without a rebuild. SPEC §4.
+// limits of EN 206 (tests of EN 12350-8 to -12), kept as data
+// (data/classes.json) so a user can correct a limit without a rebuild.
 //
 //   SF1/SF2/SF3  slump-flow spread   550-650 / 660-750 / 760-850 mm
 //   VS1/VS2      t500                < 2.0 s / >= 2.0 s
@@ -49,7 +49,7 @@ struct ClassRules {
   std::map<std::string, double> rounding;  ///< family -> resolution of the value
 };
 
-/// The limits of standards.md, the same as data/classes.json.
+/// The limits of EN 206, the same as data/classes.json.
 ClassRules en206Classes();
 
 /// Checks the rules (names, families, min <= max); throws InputError.
@@ -81,7 +81,7 @@ struct FreshClasses {
 FreshClasses classifyFresh(const ClassRules& rules, const FreshProperties& properties);
 
 /// J-ring blocking rating from the difference of slump-flow and J-ring spreads, SF - SF_J
-/// (ASTM C1621, SPEC §6): below `minimal_mm` (25) "no visible blocking", up to
+/// (ASTM C1621): below `minimal_mm` (25) "no visible blocking", up to
 /// `noticeable_mm` (50) "minimal to noticeable blocking", above "noticeable to extreme blocking".
 std::string jringBlockingRating(double sf_minus_sfj_mm, double minimal_mm = 25.0, double noticeable_mm = 50.0);
 

@@ -1,8 +1,8 @@
 #pragma once
 // Correlation tables: flow-test times against plastic viscosity for one family
 // of mixes (one density and yield stress), as the thesis built them with its
-// SPH model (Tables 7.1/7.2; SPEC §6) and as sccmix's engine will. Step 10 of
-// the proportioning (SPEC §3) and the design search read predicted t500, t200,
+// SPH model (Tables 7.1/7.2). Step 10 of the proportioning (the thesis's
+// Ch. 7) and the design search read predicted t500, t200,
 // t400 and level-off times from such a table.
 //
 // Interpolation is monotone: "pchip" (Fritsch-Carlson piecewise cubic
@@ -65,7 +65,7 @@ FlowTimePrediction predictFlowTimes(const CorrelationTable& table, double plasti
                                     Extrapolation extrapolation = Extrapolation::Linear);
 
 /// The thesis's Mix 4 table (mixes.json -> thesis_correlation_mix4), built in,
-/// for tests and as the documented default until the engine builds its own;
+/// for tests and as the default where no other table is given;
 /// the same numbers are in data/tables/thesis_mix4.json.
 CorrelationTable thesisMix4Table();
 

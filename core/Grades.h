@@ -1,5 +1,5 @@
 #pragma once
-// Strength grades for the design search (SPEC §3: "Grades in the thesis"):
+// Strength grades for the design search (the thesis's mixes by grade):
 // what a mix of a grade must hold (binder, water/binder, SP/water,
 // paste/solids, target viscosity) and where it may roam (bounds per
 // constituent). Data: data/grades.json, read by the app into these structs.

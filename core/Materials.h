@@ -1,6 +1,6 @@
 #pragma once
 // The material library: what each constituent of a recipe is (its role in the
-// mix model, SPEC §1), its density, and the economic and CO2 figures that the
+// mix model's volumes), its density, and the economic and CO2 figures that the
 // design search may minimise. Data lives in data/materials.json; this is the
 // plain in-memory form, filled by the app's reader.
 #include <map>
@@ -10,7 +10,8 @@
 
 namespace core {
 
-/// Role of a constituent in the mix model (SPEC §1).
+/// Role of a constituent in the mix model: which volume (paste, solids) and
+/// which viscosity step ([4.1]-[4.2]) it counts in.
 enum class MaterialKind {
   Binder,           ///< cement: part of the paste and of the binder
   Crm,              ///< cement replacement (GGBS, micro-silica, fly ash): binder, solid phase

@@ -1,8 +1,8 @@
 #pragma once
 // Paste viscosity models: the viscosity of the cement paste (cement + water +
-// SP + VMA) when the recipe gives no measured value. SPEC §2 asks for a
-// documented, replaceable model that responds to w/c and SP/w (the
-// proportioning loop, §3 step 7, needs it).
+// SP + VMA) when the recipe gives no measured value. The model is replaceable
+// and responds to w/c and SP/w, because the proportioning loop (the thesis's
+// Ch. 7, step 7) re-estimates the paste at every trial.
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,7 +49,7 @@ class PasteViscosityModel {
 /// dispersing action of the SP is the usual exponential reduction. The
 /// default parameters (data/paste_model.json) are fitted by least squares
 /// (log error) to the six paste viscosities back-derived from the thesis
-/// (SPEC §2: Mix 1-5, 7), anchored to Mix 4's stated 0.40 Pa s: rms error
+/// (Mix 1-5, 7), anchored to Mix 4's stated 0.40 Pa s: rms error
 /// 7 %, and the thesis's example (w/c 0.276 -> 0.263) gives 0.40 -> 0.41.
 /// It applies within the fitted range of phi_c and s (outside it, says so).
 struct PasteModelParameters {

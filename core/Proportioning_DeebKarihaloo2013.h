@@ -1,6 +1,6 @@
 #pragma once
 // Proportioning of SCC to a target plastic viscosity: the hand method of the
-// source thesis, Ch. 7 (SPEC §3), after
+// source thesis, Ch. 7, after
 //   Deeb R., Karihaloo B.L. (2013) Mix proportioning of self-compacting
 //   normal and high-strength concretes. Mag. Concr. Res. 65, 546-556.
 //
@@ -12,7 +12,7 @@
 //   phi_i = phi_m - t_i x,  x = u^(1/n)                                 [7.4]
 //   prod_i t_i = 1                                                      [7.5]
 //
-// The ten steps (SPEC §3), as implemented here:
+// The thesis's ten steps, as implemented here:
 //   1. cement content assumed (input); water and SP of a reference mix (input);
 //   2. t_i chosen (input), phi_i from [7.3]-[7.5] with the given eta_p;
 //   3. v_i = phi_i/(1 - phi_i) v_0 for the first phase of `order`, with v_0 the
@@ -22,7 +22,7 @@
 //   6. SP = SP/water x water;
 //   7. paste viscosity re-estimated by the paste model for the new w/c and SP
 //      (without a model the given eta_p is kept);
-//   8. eta_NF recomputed with the stepwise model of SPEC §2 ([4.1]-[4.4],
+//   8. eta_NF recomputed with the stepwise model of Ch. 4 ([4.1]-[4.4],
 //      Einstein below phi = 0.10 unless `check_model` says otherwise), then
 //      the fibre factor [4.5];
 //   9. if |eta_NF - target| > tolerance x target, the cement content is
@@ -41,7 +41,7 @@
 // converged = false (a result, not an exception), or earlier when g no
 // longer responds to cement (secant denominator below 1e-12).
 //
-// Known defects of the printed worked example (SPEC §3), so that nobody
+// Known defects of the thesis's printed worked example, so that nobody
 // chases them:
 //  - its amounts only come out as printed with coarse aggregate added before
 //    sand (order MS, LS, CA, FA) while t = 0.87 belongs to sand and 1/0.87 to
@@ -108,7 +108,7 @@ struct ProportioningInput {
   double max_cement_kg_m3 = 1000;
   double product_tolerance = 1e-6;                    ///< |prod t_i - 1| allowed [7.5]
   SuspensionParameters design_model{2.5, 0.63, 0.0};  ///< [7.2]: Krieger-Dougherty for all
-  SuspensionParameters check_model{};                 ///< step 8: SPEC §2 as is
+  SuspensionParameters check_model{};                 ///< step 8: [4.1]-[4.4] as they stand
   std::string cement = "cement";
   std::string water = "water";
   std::string superplasticiser = "superplasticiser";

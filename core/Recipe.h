@@ -1,7 +1,7 @@
 #pragma once
 // A recipe: constituents in kg per m3 of concrete (recipe JSON v1, see
 // docs/recipe-v1.md), optional fibres, and the rheological inputs the user
-// may know (paste viscosity, yield stress). SPEC §1.
+// may know (paste viscosity, yield stress).
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,7 +53,7 @@ struct Recipe {
   int indexOf(const std::string& constituent) const;
 };
 
-/// Tolerances on the volume balance of a recipe (SPEC §1: the thesis's own
+/// Tolerances on the volume balance of a recipe (the thesis's own
 /// tables lie within 0.981-1.010 m3).
 struct VolumeTolerance {
   double warn_fraction = 0.01;   ///< |V - 1 m3| above this: a warning
@@ -66,7 +66,7 @@ struct ConstituentVolume {
   double volume_m3;
 };
 
-/// The basic figures of a recipe, SPEC §1.
+/// The basic figures of a recipe: volumes, masses and ratios.
 struct RecipeSummary {
   std::vector<ConstituentVolume> volumes;  ///< every constituent, then fibres, then air
   double total_volume_m3 = 0;   ///< constituents + fibres + air

@@ -1,7 +1,7 @@
 #pragma once
 // core::estimateViscosity: the plastic viscosity of a recipe, step by step as
-// in the thesis (SPEC §2), with the paste viscosity from the user, the recipe
-// or a paste model, in that order of precedence.
+// in the thesis (Ch. 4, [4.1]-[4.5]), with the paste viscosity from the user,
+// the recipe or a paste model, in that order of precedence.
 #include <optional>
 #include <string>
 #include <vector>

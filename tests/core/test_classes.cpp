@@ -1,4 +1,4 @@
-// EN 206 classes: boundaries from standards.md, bars, unknowns; the data file
+// EN 206 classes: boundaries of EN 206, bars, unknowns; the data file
 // says the same as the built-in rules.
 #include <gtest/gtest.h>
 

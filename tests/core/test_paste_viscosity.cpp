@@ -1,5 +1,5 @@
 // The paste model against the six paste viscosities back-derived from the
-// thesis (SPEC §2) and the proportioning example (0.40 -> 0.41 Pa s).
+// thesis's mixes and the proportioning example (0.40 -> 0.41 Pa s).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The thesis's proportioning (Ch. 7, SPEC §3) against its worked example:
+// The thesis's proportioning (Ch. 7) against its worked example:
 // the reproducible numbers to 0.5 %, and the properties of the step-9 loop.
 #include <gtest/gtest.h>
 
@@ -70,7 +70,7 @@ TEST(Proportioning, WorkedExampleFirstTrialAmounts) {
   EXPECT_REL(kg(t, "limestone_powder"), 506.83);
   EXPECT_REL(kg(t, "coarse_aggregate"), 379.73);
   EXPECT_REL(kg(t, "sand"), 793.73);
-  // Exact arithmetic (SPEC §3): CA 380.26, FA 793.12.
+  // Exact arithmetic (phi unrounded): CA 380.26, FA 793.12.
   EXPECT_NEAR(kg(t, "coarse_aggregate"), 380.26, 0.05);
   EXPECT_NEAR(kg(t, "sand"), 793.12, 0.05);
   EXPECT_REL(kg(t, "water"), 131.57);
@@ -105,7 +105,7 @@ TEST(Proportioning, FibresTenPointFourFourToFortyFive) {
 }
 
 TEST(Proportioning, SecondTrialViscosityTenPointFourFour) {
-  // With eta_p kept at 0.40 and Einstein for micro-silica (SPEC §2 model),
+  // With eta_p kept at 0.40 and Einstein for micro-silica ([4.1]-[4.4]),
   // the printed 10.44 Pa s of the cement-495 trial reproduces, and with
   // 0.5 % fibres 45.04 Pa s.
   auto in = workedExample();
@@ -175,7 +175,7 @@ TEST(Proportioning, DefaultOrderIsTheOrderOfT) {
   in.order.clear();  // MS, LS, FA, CA: sand before coarse aggregate
   const auto lib = testmix::thesisLibrary();
   const auto t = core::Proportioning_DeebKarihaloo2013(in, lib).trial(500, 1);
-  // A different order gives different amounts (the defect SPEC §3 names).
+  // A different order gives different amounts (the printed example's defect).
   EXPECT_GT(std::abs(kg(t, "sand") - 793.12), 5.0);
 }
 

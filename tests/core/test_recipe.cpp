@@ -12,7 +12,7 @@ TEST(RecipeSummary, Mix4Figures) {
   EXPECT_NEAR(s.water_to_binder, 0.24, 0.001);
   EXPECT_NEAR(s.water_to_cement, 0.276, 0.001);
   EXPECT_NEAR(s.superplasticiser_to_water, 0.14, 1e-12);
-  // paste = cement, MS, LS, water, SP; solids = sand + CA (SPEC §1).
+  // paste = cement, MS, LS, water, SP; solids = sand + CA (Table 4.4).
   const double paste = 500 / 2950.0 + 75 / 2200.0 + 200 / 2400.0 + 0.138 + 19.32 / 1070;
   const double solids = 700 / 2650.0 + 833 / 2800.0;
   EXPECT_NEAR(s.paste_volume_m3, paste, 1e-12);

@@ -1,4 +1,4 @@
-// Oracles: the thesis's Mix 6 worked example (SPEC §2, full-precision list)
+// Oracles: the thesis's Mix 6 worked example ([4.1]-[4.5], at full precision)
 // and Mix 8's fibre step; property tests of the suspension laws.
 #include <gtest/gtest.h>
 
