@@ -9,7 +9,7 @@ target_link_libraries(sccmix_bench_scaling PRIVATE sccmix::sim sccmix::warnings 
 # design search (issue 3, core): one design < 100 ms, five grades < 1 s
 add_executable(bench_design bench_design.cpp)
 target_link_libraries(bench_design PRIVATE sccmix::core sccmix_app_lib benchmark::benchmark nlohmann_json::nlohmann_json)
-target_include_directories(bench_design PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(bench_design PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/core)
 target_compile_definitions(bench_design PRIVATE SCCMIX_DATA_DIR="${SCCMIX_SOURCE_DATA_DIR}")
 
 # the issue-3 commands end to end on the built sccmix (app side)

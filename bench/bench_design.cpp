@@ -1,12 +1,12 @@
 // Speed of the design search: one design of 4 mixes < 100 ms, the
 // 5-grade mix table (35, 45, 60, 80, 100 MPa, 4 mixes each) < 1 s.
-//   build-core/bench/bench_design --benchmark_min_time=1
+//   build/bench/bench_design --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
 #include "AppContext.h"
 #include "RecipeFile.h"
 #include "core/DesignSearch.h"
-#include "tests/core/GradeJson.h"
+#include "tests/app/GradeJson.h"
 #include "tests/core/TestMixes.h"
 
 namespace {

@@ -67,10 +67,10 @@ void DesignProblem::validateRequest() {
 void DesignProblem::setUpMaterials() {
   const MaterialLibrary& lib = rq_.materials;
   if (!rq_.paste_viscosity_pa_s) {
-    paste_model_ = rq_.paste_model;
-    if (!paste_model_) {
-      own_paste_model_ = std::make_unique<PasteViscosity_KriegerDoughertySP>();
-      paste_model_ = own_paste_model_.get();
+    pasteModel_ = rq_.paste_model;
+    if (!pasteModel_) {
+      ownPasteModel_ = std::make_unique<PasteViscosity_KriegerDoughertySP>();
+      pasteModel_ = ownPasteModel_.get();
     }
   }
   water_ = &lib.get("water", "materials.water");
@@ -81,8 +81,8 @@ void DesignProblem::setUpMaterials() {
     throw InputError("fibres_volume_fraction", formatNumber(gf.fibres_volume_fraction),
                      "must be in [0, 0.2)");
   fibres_ = gf.fibres();
-  fibre_material_ = lib.find("steel_fibre");
-  if (fibres_ && fibre_material_) fibres_->density_kg_m3 = fibre_material_->density_kg_m3;
+  fibreMaterial_ = lib.find("steel_fibre");
+  if (fibres_ && fibreMaterial_) fibres_->density_kg_m3 = fibreMaterial_->density_kg_m3;
 }
 
 void DesignProblem::setUpVariables() {
@@ -143,53 +143,53 @@ void DesignProblem::setUpLinearForms() {
   const double wb = g.water_to_binder, spw = g.superplasticiser_to_water;
   // Water and SP volume per kg of binder, m3/kg.
   const double liquid_per_binder = wb * (1.0 / water_->density_kg_m3 + spw / sp_->density_kg_m3);
-  a_vol_.assign(m, 0);
-  a_paste_.assign(m, 0);
-  a_solids_.assign(m, 0);
-  a_pv_.assign(m, 0);
-  a_cost_.assign(m, 0);
-  a_co2_.assign(m, 0);
-  is_binder_.assign(m, false);
+  aVol_.assign(m, 0);
+  aPaste_.assign(m, 0);
+  aSolids_.assign(m, 0);
+  aPv_.assign(m, 0);
+  aCost_.assign(m, 0);
+  aCo2_.assign(m, 0);
+  isBinder_.assign(m, false);
   for (size_t j = 0; j < m; ++j) {
     const Material& mat = *vars_[j].material;
-    is_binder_[j] = std::find(g.binder.begin(), g.binder.end(), vars_[j].name) != g.binder.end();
+    isBinder_[j] = std::find(g.binder.begin(), g.binder.end(), vars_[j].name) != g.binder.end();
     const double own = 1.0 / mat.density_kg_m3;
-    const double liq = is_binder_[j] ? liquid_per_binder : 0.0;
-    a_vol_[j] = own + liq;
+    const double liq = isBinder_[j] ? liquid_per_binder : 0.0;
+    aVol_[j] = own + liq;
     const bool agg =
         mat.kind == MaterialKind::FineAggregate || mat.kind == MaterialKind::CoarseAggregate;
-    a_solids_[j] = agg ? own : 0.0;
-    a_paste_[j] = (agg ? 0.0 : own) + liq;
-    a_pv_[j] = (j == 0 ? own : 0.0) + liq;  // the paste of the viscosity model: cement + liquid
+    aSolids_[j] = agg ? own : 0.0;
+    aPaste_[j] = (agg ? 0.0 : own) + liq;
+    aPv_[j] = (j == 0 ? own : 0.0) + liq;  // the paste of the viscosity model: cement + liquid
     const double wprice =
-        is_binder_[j] ? wb * (water_->price_eur_per_kg + spw * sp_->price_eur_per_kg) : 0.0;
+        isBinder_[j] ? wb * (water_->price_eur_per_kg + spw * sp_->price_eur_per_kg) : 0.0;
     const double wco2 =
-        is_binder_[j] ? wb * (water_->co2_kg_per_kg + spw * sp_->co2_kg_per_kg) : 0.0;
-    a_cost_[j] = mat.price_eur_per_kg + wprice;
-    a_co2_[j] = mat.co2_kg_per_kg + wco2;
+        isBinder_[j] ? wb * (water_->co2_kg_per_kg + spw * sp_->co2_kg_per_kg) : 0.0;
+    aCost_[j] = mat.price_eur_per_kg + wprice;
+    aCo2_[j] = mat.co2_kg_per_kg + wco2;
   }
-  fixed_volume_ = rq_.air_content + (fibres_ ? fibres_->volume_fraction : 0.0);
-  if (fixed_volume_ >= kMaxFixedVolumeM3)
-    throw InputError("air_content + fibres", formatNumber(fixed_volume_), "must be < 0.5 m3");
-  if (fibres_ && fibre_material_) {
-    fixed_cost_ = fibres_->massKgPerM3() * fibre_material_->price_eur_per_kg;
-    fixed_co2_ = fibres_->massKgPerM3() * fibre_material_->co2_kg_per_kg;
+  fixedVolume_ = rq_.air_content + (fibres_ ? fibres_->volume_fraction : 0.0);
+  if (fixedVolume_ >= kMaxFixedVolumeM3)
+    throw InputError("air_content + fibres", formatNumber(fixedVolume_), "must be < 0.5 m3");
+  if (fibres_ && fibreMaterial_) {
+    fixedCost_ = fibres_->massKgPerM3() * fibreMaterial_->price_eur_per_kg;
+    fixedCo2_ = fibres_->massKgPerM3() * fibreMaterial_->co2_kg_per_kg;
   }
   // Phase i's volume, and the volume of the paste and the phases before it ([4.2]).
-  std::vector<double> before = a_pv_;
+  std::vector<double> before = aPv_;
   for (const auto& ph : phases_) {
     std::vector<double> a(m, 0);
     for (size_t j = 0; j < m; ++j)
       if (isSolidPhaseKind(vars_[j].material->kind) && vars_[j].material->phase == ph)
         a[j] = 1.0 / vars_[j].material->density_kg_m3;
-    a_phase_.push_back(a);
-    a_before_.push_back(before);
+    aPhase_.push_back(a);
+    aBefore_.push_back(before);
     for (size_t j = 0; j < m; ++j) before[j] += a[j];
   }
-  ps_min_ = g.paste_to_solids * (1.0 - rq_.paste_to_solids_band);
-  ps_max_ = g.paste_to_solids * (1.0 + rq_.paste_to_solids_band);
+  psMin_ = g.paste_to_solids * (1.0 - rq_.paste_to_solids_band);
+  psMax_ = g.paste_to_solids * (1.0 + rq_.paste_to_solids_band);
   bool any_solid = false;
-  for (double s : a_solids_) any_solid = any_solid || s > 0;
+  for (double s : aSolids_) any_solid = any_solid || s > 0;
   if (!any_solid)
     throw InputError("grades[" + g.id + "].solid_phases", "no aggregate",
                      "paste/solids needs a fine or coarse aggregate");
@@ -204,21 +204,21 @@ double DesignProblem::dot(const std::vector<double>& a, const double* x) const {
 }
 
 double DesignProblem::pasteToSolids(const double* x) const {
-  const double s = dot(a_solids_, x);
-  return s > 0 ? dot(a_paste_, x) / s : std::numeric_limits<double>::infinity();
+  const double s = dot(aSolids_, x);
+  return s > 0 ? dot(aPaste_, x) / s : std::numeric_limits<double>::infinity();
 }
 
 double DesignProblem::phi(size_t i, const double* x) const {
-  const double v = dot(a_phase_[i], x), v0 = dot(a_before_[i], x);
+  const double v = dot(aPhase_[i], x), v0 = dot(aBefore_[i], x);
   return v / (v + v0);
 }
 
 std::vector<double> DesignProblem::psUpperRow() const {
-  return combine(a_paste_, 1.0, a_solids_, -ps_max_);
+  return combine(aPaste_, 1.0, aSolids_, -psMax_);
 }
 
 std::vector<double> DesignProblem::psLowerRow() const {
-  return combine(a_solids_, ps_min_, a_paste_, -1.0);
+  return combine(aSolids_, psMin_, aPaste_, -1.0);
 }
 
 std::vector<double> DesignProblem::branchRow(size_t i, SuspensionLaw b) const {
@@ -226,9 +226,9 @@ std::vector<double> DesignProblem::branchRow(size_t i, SuspensionLaw b) const {
   const double L = einsteinLimit();
   if (b == SuspensionLaw::Einstein) {
     const double Lp = L - kEinsteinInset;
-    return combine(a_phase_[i], 1.0 - Lp, a_before_[i], -Lp);
+    return combine(aPhase_[i], 1.0 - Lp, aBefore_[i], -Lp);
   }
-  return combine(a_before_[i], L, a_phase_[i], -(1.0 - L));
+  return combine(aBefore_[i], L, aPhase_[i], -(1.0 - L));
 }
 
 // --- viscosity -----------------------------------------------------------------
@@ -237,7 +237,7 @@ std::optional<double> DesignProblem::pasteViscosity(const double* x) const {
   if (rq_.paste_viscosity_pa_s) return *rq_.paste_viscosity_pa_s;
   double binder = 0;
   for (size_t j = 0; j < n(); ++j)
-    if (is_binder_[j]) binder += x[j];
+    if (isBinder_[j]) binder += x[j];
   PasteComposition p;
   p.cement_kg_m3 = x[0];
   p.water_kg_m3 = rq_.grade.water_to_binder * binder;
@@ -245,7 +245,7 @@ std::optional<double> DesignProblem::pasteViscosity(const double* x) const {
   p.cement_density_kg_m3 = vars_[0].material->density_kg_m3;
   p.water_density_kg_m3 = water_->density_kg_m3;
   p.superplasticiser_density_kg_m3 = sp_->density_kg_m3;
-  const PasteEstimate e = paste_model_->estimate(p);
+  const PasteEstimate e = pasteModel_->estimate(p);
   if (!e.applies) return std::nullopt;
   return e.viscosity_pa_s;
 }
@@ -294,7 +294,7 @@ double DesignProblem::objective(const double* x, double* grad_x) const {
       return x[0] / vars_[0].scale;
     case DesignObjective::MinCost:
     case DesignObjective::MinCo2: {
-      const auto& a = rq_.objective == DesignObjective::MinCost ? a_cost_ : a_co2_;
+      const auto& a = rq_.objective == DesignObjective::MinCost ? aCost_ : aCo2_;
       if (grad_x)
         for (size_t j = 0; j < n(); ++j) grad_x[j] = a[j] / kLinearObjectiveUnit;
       return dot(a, x) / kLinearObjectiveUnit;
@@ -350,7 +350,7 @@ Recipe DesignProblem::recipeOf(const double* x, double eta_p) const {
   double binder = 0;
   for (size_t j = 0; j < n(); ++j) {
     add(vars_[j].name, *vars_[j].material, x[j]);
-    if (is_binder_[j]) binder += x[j];
+    if (isBinder_[j]) binder += x[j];
   }
   const double water = rq_.grade.water_to_binder * binder;
   add(water_->name, *water_, water);
@@ -372,8 +372,8 @@ std::vector<double> DesignProblem::startPoint() const {
   if (!have_ref)
     for (size_t j = 0; j < n(); ++j) x[j] = 0.5 * (vars_[j].lb + vars_[j].ub);
   // Scale to the volume (eta is homogeneous of degree 0 in x), then clip.
-  const double vx = dot(a_vol_, x.data());
-  const double s = (volumeTarget() - fixed_volume_) / vx;
+  const double vx = dot(aVol_, x.data());
+  const double s = (volumeTarget() - fixedVolume_) / vx;
   for (size_t j = 0; j < n(); ++j) x[j] = std::clamp(x[j] * s, vars_[j].lb, vars_[j].ub);
   return x;
 }

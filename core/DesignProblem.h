@@ -80,15 +80,15 @@ class DesignProblem {
 
   // Linear forms (volumes in m3 per m3 of concrete).
   double dot(const std::vector<double>& a, const double* x) const;
-  double volume(const double* x) const { return dot(a_vol_, x) + fixed_volume_; }
+  double volume(const double* x) const { return dot(aVol_, x) + fixedVolume_; }
   double volumeTarget() const { return kDesignVolumeM3; }
-  const std::vector<double>& aVol() const { return a_vol_; }
+  const std::vector<double>& aVol() const { return aVol_; }
   /// Paste volume / solids volume; infinite without solids.
   double pasteToSolids(const double* x) const;
   /// phi_i of [4.2]: the phase's volume over itself and all before it.
   double phi(size_t i, const double* x) const;
-  double psMin() const { return ps_min_; }
-  double psMax() const { return ps_max_; }
+  double psMin() const { return psMin_; }
+  double psMax() const { return psMax_; }
   double einsteinLimit() const { return rq_.suspension.einstein_limit; }
 
   /// Paste viscosity at x, Pa s; nullopt where the paste model does not apply.
@@ -106,8 +106,8 @@ class DesignProblem {
   /// The objective in its own unit, for the report: rms relative deviation
   /// from the reference, kg/m3 of cement, EUR/m3 or kg CO2/m3.
   double objectiveReport(const double* x) const;
-  double cost(const double* x) const { return dot(a_cost_, x) + fixed_cost_; }
-  double co2(const double* x) const { return dot(a_co2_, x) + fixed_co2_; }
+  double cost(const double* x) const { return dot(aCost_, x) + fixedCost_; }
+  double co2(const double* x) const { return dot(aCo2_, x) + fixedCo2_; }
 
   // Linear inequality rows (row . x <= 0).
   std::vector<double> psUpperRow() const;
@@ -145,19 +145,19 @@ class DesignProblem {
   const DesignRequest& rq_;
   Viscosity_GhanbariKarihaloo2009 model_;
   std::vector<DesignVariable> vars_;
-  std::vector<bool> is_binder_;
+  std::vector<bool> isBinder_;
   std::vector<std::string> phases_;
   const Material* water_ = nullptr;
   const Material* sp_ = nullptr;
-  const Material* fibre_material_ = nullptr;
+  const Material* fibreMaterial_ = nullptr;
   std::optional<Fibres> fibres_;
-  const PasteViscosityModel* paste_model_ = nullptr;
-  std::unique_ptr<PasteViscosityModel> own_paste_model_;
+  const PasteViscosityModel* pasteModel_ = nullptr;
+  std::unique_ptr<PasteViscosityModel> ownPasteModel_;
   double target_ = 0;
-  double ps_min_ = 0, ps_max_ = 0;
-  double fixed_volume_ = 0, fixed_cost_ = 0, fixed_co2_ = 0;
-  std::vector<double> a_vol_, a_paste_, a_solids_, a_pv_, a_cost_, a_co2_;
-  std::vector<std::vector<double>> a_phase_, a_before_;
+  double psMin_ = 0, psMax_ = 0;
+  double fixedVolume_ = 0, fixedCost_ = 0, fixedCo2_ = 0;
+  std::vector<double> aVol_, aPaste_, aSolids_, aPv_, aCost_, aCo2_;
+  std::vector<std::vector<double>> aPhase_, aBefore_;
   mutable int evals_ = 0;
 };
 

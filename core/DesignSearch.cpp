@@ -128,9 +128,9 @@ class Designer {
   const DesignRequest& rq_;
   DesignProblem p_;
   std::vector<double> lb_, ub_;  ///< the grade's bounds, kg/m3
-  double ln_hi_ = 0, ln_lo_ = 0;
-  double aim_hi_ = 0, aim_lo_ = 0;
-  std::vector<std::string> var_names_;
+  double lnHi_ = 0, lnLo_ = 0;
+  double aimHi_ = 0, aimLo_ = 0;
+  std::vector<std::string> varNames_;
   CorrelationTable table_;
   ClassRules classes_;
   int solves_ = 0;
@@ -138,15 +138,15 @@ class Designer {
 
 Designer::Designer(const DesignRequest& rq) : rq_(rq), p_(rq) {
   const double tol_in = rq.tolerance * (1.0 - kBandInset);
-  ln_hi_ = std::log(p_.target() * (1.0 + tol_in));
-  ln_lo_ = std::log(p_.target() * (1.0 - tol_in));
+  lnHi_ = std::log(p_.target() * (1.0 + tol_in));
+  lnLo_ = std::log(p_.target() * (1.0 - tol_in));
   if (!(rq.target_band > 0))
     throw InputError("target_band", formatNumber(rq.target_band), "must be > 0");
   const double aim = std::min(rq.target_band, tol_in);
-  aim_hi_ = rq.hit_target ? std::log(p_.target() * (1.0 + aim)) : ln_hi_;
-  aim_lo_ = rq.hit_target ? std::log(p_.target() * (1.0 - aim)) : ln_lo_;
+  aimHi_ = rq.hit_target ? std::log(p_.target() * (1.0 + aim)) : lnHi_;
+  aimLo_ = rq.hit_target ? std::log(p_.target() * (1.0 - aim)) : lnLo_;
   for (const auto& v : p_.vars()) {
-    var_names_.push_back(v.name);
+    varNames_.push_back(v.name);
     lb_.push_back(v.lb);
     ub_.push_back(v.ub);
   }
@@ -224,7 +224,7 @@ void Designer::report(std::vector<Candidate>& found, DesignResult& res) const {
     double da = 1.0;
     for (size_t b = 0; b < found.size(); ++b)
       if (a != b)
-        da = std::min(da, mixDistance(found[a].mix.recipe, found[b].mix.recipe, var_names_));
+        da = std::min(da, mixDistance(found[a].mix.recipe, found[b].mix.recipe, varNames_));
     found[a].mix.min_distance_to_others = da;
     dmin = std::min(dmin, da);
     found[a].mix.recipe.id = "design_" + rq_.grade.id + "_" + std::to_string(a + 1);
@@ -250,8 +250,8 @@ DesignSolver_NLopt Designer::makeSolver(const std::vector<SuspensionLaw>& br,
                                         const std::vector<double>& lb,
                                         const std::vector<double>& ub, DesignAim aim,
                                         bool narrow) const {
-  return DesignSolver_NLopt(p_, aim, br, lb, ub, narrow ? aim_lo_ : ln_lo_,
-                            narrow ? aim_hi_ : ln_hi_);
+  return DesignSolver_NLopt(p_, aim, br, lb, ub, narrow ? aimLo_ : lnLo_,
+                            narrow ? aimHi_ : lnHi_);
 }
 
 std::vector<double> Designer::runSolver(DesignSolver_NLopt& s, const std::vector<double>& x0,
@@ -314,7 +314,7 @@ std::optional<Candidate> Designer::bestOf(const std::vector<double>& start,
 std::optional<std::vector<double>> Designer::hitViscosity(const std::vector<double>& x0) {
   const std::vector<double> x = closestViscosity(x0);
   const double l = p_.lnEta(x.data(), p_.branchesAt(x.data()));
-  if (l <= ln_hi_ && l >= ln_lo_) return x;
+  if (l <= lnHi_ && l >= lnLo_) return x;
   return std::nullopt;
 }
 
@@ -386,7 +386,7 @@ std::optional<Candidate> Designer::verify(const std::vector<double>& x,
   if (std::abs(sum.total_volume_m3 - kDesignVolumeM3) > rq_.volume_tolerance_m3)
     return std::nullopt;
   for (const auto& o : others)
-    if (mixDistance(m.recipe, o.mix.recipe, var_names_) < rq_.min_distance * (1 - kDistanceRelTol))
+    if (mixDistance(m.recipe, o.mix.recipe, varNames_) < rq_.min_distance * (1 - kDistanceRelTol))
       return std::nullopt;
   describe(x, *eta_p, vr, sum, m);
   c.objective = p_.objective(x.data(), nullptr);

@@ -37,12 +37,12 @@ DesignSolver_NLopt::DesignSolver_NLopt(const DesignProblem& problem, DesignAim a
       laws_(std::move(laws)),
       lb_(std::move(lb)),
       ub_(std::move(ub)),
-      ln_lo_(ln_lo),
-      ln_hi_(ln_hi),
-      ln_target_(std::log(problem.target())),
-      fd_step_(problem.request().fd_step),
-      viscosity_constraints_(aim == DesignAim::Objective),
-      volume_constraint_(aim != DesignAim::HitVolume) {
+      lnLo_(ln_lo),
+      lnHi_(ln_hi),
+      lnTarget_(std::log(problem.target())),
+      fdStep_(problem.request().fd_step),
+      viscosityConstraints_(aim == DesignAim::Objective),
+      volumeConstraint_(aim != DesignAim::HitVolume) {
   rows_.push_back(p_.psUpperRow());
   rows_.push_back(p_.psLowerRow());
   if (aim != DesignAim::HitVolume)
@@ -50,7 +50,7 @@ DesignSolver_NLopt::DesignSolver_NLopt(const DesignProblem& problem, DesignAim a
 }
 
 unsigned DesignSolver_NLopt::inequalities() const {
-  return static_cast<unsigned>((viscosity_constraints_ ? 2 : 0) + rows_.size());
+  return static_cast<unsigned>((viscosityConstraints_ ? 2 : 0) + rows_.size());
 }
 
 std::vector<double> DesignSolver_NLopt::toX(const double* y) const {
@@ -65,8 +65,8 @@ void DesignSolver_NLopt::lnEtaGradient(const std::vector<double>& x, double ln_e
   const auto& v = p_.vars();
   for (size_t j = 0; j < x.size(); ++j) {
     std::vector<double> xh = x;
-    xh[j] += fd_step_ * v[j].scale;
-    grad[j] = weight * (p_.lnEta(xh.data(), laws_) - ln_eta_x) / fd_step_;
+    xh[j] += fdStep_ * v[j].scale;
+    grad[j] = weight * (p_.lnEta(xh.data(), laws_) - ln_eta_x) / fdStep_;
   }
 }
 
@@ -91,7 +91,7 @@ double DesignSolver_NLopt::objectiveCb(unsigned n, const double* y, double* grad
   }
   // HitViscosity: (ln eta - ln target)^2.
   const double l0 = s.p_.lnEta(x.data(), s.laws_);
-  const double r = l0 - s.ln_target_;
+  const double r = l0 - s.lnTarget_;
   if (grad) s.lnEtaGradient(x, l0, 2 * r, grad);
   return r * r;
 }
@@ -102,10 +102,10 @@ void DesignSolver_NLopt::inequalityCb(unsigned /*m*/, double* result, unsigned n
   const auto& v = s.p_.vars();
   const std::vector<double> x = s.toX(y);
   unsigned k = 0;
-  if (s.viscosity_constraints_) {  // ln_lo <= ln eta <= ln_hi
+  if (s.viscosityConstraints_) {  // ln_lo <= ln eta <= ln_hi
     const double l0 = s.p_.lnEta(x.data(), s.laws_);
-    result[0] = l0 - s.ln_hi_;
-    result[1] = s.ln_lo_ - l0;
+    result[0] = l0 - s.lnHi_;
+    result[1] = s.lnLo_ - l0;
     if (grad) {
       s.lnEtaGradient(x, l0, 1.0, grad);
       for (unsigned j = 0; j < n; ++j) grad[1 * n + j] = -grad[j];
@@ -146,7 +146,7 @@ std::vector<double> DesignSolver_NLopt::solve(const std::vector<double>& x0, int
   const unsigned m = inequalities();
   if (m > 0)
     opt.add_inequality_mconstraint(inequalityCb, this, std::vector<double>(m, kConstraintTol));
-  if (volume_constraint_) opt.add_equality_constraint(volumeCb, this, kConstraintTol);
+  if (volumeConstraint_) opt.add_equality_constraint(volumeCb, this, kConstraintTol);
   opt.set_xtol_rel(kXtolRel);
   // No ftol: NLopt's SLSQP stops on a stalled objective even while still infeasible.
   opt.set_ftol_abs(0.0);

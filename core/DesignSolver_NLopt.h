@@ -76,9 +76,9 @@ class DesignSolver_NLopt {
   DesignAim aim_;
   std::vector<SuspensionLaw> laws_;
   std::vector<double> lb_, ub_;  ///< masses, kg/m3
-  double ln_lo_, ln_hi_, ln_target_;
-  double fd_step_;
-  bool viscosity_constraints_, volume_constraint_;
+  double lnLo_, lnHi_, lnTarget_;
+  double fdStep_;
+  bool viscosityConstraints_, volumeConstraint_;
   std::vector<std::vector<double>> rows_;  ///< linear inequalities, row . x <= 0
   DesignSolverInfo info_ = DesignSolverInfo::Success;
   int iterations_ = 0;

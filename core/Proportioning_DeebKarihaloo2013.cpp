@@ -107,7 +107,7 @@ Proportioning_DeebKarihaloo2013::Proportioning_DeebKarihaloo2013(ProportioningIn
   // eta_p of step 2.
   if (in_.paste_viscosity_pa_s) {
     positive("paste_viscosity_pa_s", *in_.paste_viscosity_pa_s);
-    eta_p_ = *in_.paste_viscosity_pa_s;
+    etaP_ = *in_.paste_viscosity_pa_s;
   } else if (in_.paste_model) {
     PasteComposition p;
     p.cement_kg_m3 = in_.cement_kg_m3;
@@ -122,14 +122,14 @@ Proportioning_DeebKarihaloo2013::Proportioning_DeebKarihaloo2013(ProportioningIn
       throw InputError(
           "paste_viscosity_pa_s", "missing",
           "paste model \"" + in_.paste_model->name() + "\" does not apply: " + e.reason);
-    eta_p_ = e.viscosity_pa_s;
+    etaP_ = e.viscosity_pa_s;
   } else {
     throw InputError("paste_viscosity_pa_s", "missing", "give a paste viscosity or a paste model");
   }
-  if (!(eta_p_ < in_.target_viscosity_pa_s))
+  if (!(etaP_ < in_.target_viscosity_pa_s))
     throw InputError("target_viscosity_pa_s", formatNumber(in_.target_viscosity_pa_s),
-                     "must exceed the paste viscosity " + formatNumber(eta_p_) + " Pa s");
-  phasesFromT(in_.target_viscosity_pa_s, eta_p_, in_.t, in_.design_model, in_.product_tolerance, u_,
+                     "must exceed the paste viscosity " + formatNumber(etaP_) + " Pa s");
+  phasesFromT(in_.target_viscosity_pa_s, etaP_, in_.t, in_.design_model, in_.product_tolerance, u_,
               x_, phi_);
 }
 
@@ -182,7 +182,7 @@ ProportioningTrial Proportioning_DeebKarihaloo2013::trial(double cement, int num
   if (r.fibres) tr.volume_m3 += r.fibres->volume_fraction;
 
   // Step 7.
-  tr.paste_viscosity_pa_s = eta_p_;
+  tr.paste_viscosity_pa_s = etaP_;
   tr.paste_viscosity_source = "input";
   if (in_.paste_model) {
     const PasteEstimate e = in_.paste_model->estimate(pasteOf(r));

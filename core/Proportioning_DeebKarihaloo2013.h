@@ -176,7 +176,7 @@ class Proportioning_DeebKarihaloo2013 {
  private:
   ProportioningInput in_;
   const MaterialLibrary& lib_;
-  double eta_p_ = 0;
+  double etaP_ = 0;
   double u_ = 0, x_ = 0;
   std::vector<PhasePhi> phi_;
   std::vector<std::string> order_;

@@ -1,5 +1,6 @@
-# app tests: library tests (database, export, batch ticket) and end-to-end CLI
-# tests that run the built sccmix (tests/app/CliRunner.h).
+# app tests: library tests (database, export, batch ticket), the grades and the
+# design search on the shipped data as the app reads it (GradeJson.h), and
+# end-to-end CLI tests that run the built sccmix (tests/app/CliRunner.h).
 add_executable(app_tests
   test_cli_smoke.cpp
   test_database.cpp
@@ -11,8 +12,12 @@ add_executable(app_tests
   test_cli_proportion.cpp
   test_cli_design.cpp
   test_cli_mix_table.cpp
+  test_grades.cpp
+  test_design.cpp
 )
 target_link_libraries(app_tests PRIVATE sccmix_app_lib sccmix::warnings GTest::gtest_main)
+# the reference mixes of the core tests (TestMixes.h)
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_compile_definitions(app_tests PRIVATE
   SCCMIX_EXE="$<TARGET_FILE:sccmix>"
   SCCMIX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -1,6 +1,6 @@
 #pragma once
 // data/grades.json read by the app's own reader (app/DataFiles.h), so that the
-// core tests check the grades exactly as sccmix loads them.
+// grade and design tests check the grades exactly as sccmix loads them.
 #include <string>
 #include <vector>
 
