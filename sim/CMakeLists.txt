@@ -6,7 +6,10 @@ add_library(sccmix_sim
   PressureSolver_ShaoLo2003.cpp
   CoarseCorrection_Aggregation.cpp
   Shifting_Lind2012.cpp
-  Walls.cpp
+  Wall.cpp
+  Wall_Plate.cpp
+  Wall_Box.cpp
+  Wall_Cone.cpp
   Wall_Cylinders.cpp
   Wall_Gate.cpp
   Solver.cpp

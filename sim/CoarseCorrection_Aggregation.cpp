@@ -6,15 +6,34 @@
 
 namespace sccmix::sim {
 
-bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n, const std::vector<std::uint8_t>& dirichlet,
-                                         const std::vector<double>& diag, const std::vector<int>& rowStart,
-                                         const std::vector<int>& col, const std::vector<float>& w, double cell_m) {
+namespace {
+/// Start of the unknowns' bounding box, m (beyond any coordinate).
+constexpr double kUnbounded_m = 1e300;
+/// A grid of more than kMaxCellsPerUnknown n + kMaxCellsExtra cells is a sparse cloud: no
+/// coarse level (its setup would cost more than it saves).
+constexpr long kMaxCellsPerUnknown = 50;
+constexpr long kMaxCellsExtra = 1000;
+/// The band of A_c: the 27 cells around a cell, offset (dx, dy, dz) at
+/// (dz + 1) 9 + (dy + 1) 3 + (dx + 1); the cell itself at kBandCentre.
+constexpr int kBand = 27;
+constexpr std::size_t kBandCentre = 13;
+/// Smallest pivot of the LDL^T factorisation relative to the largest: below it the coarse
+/// matrix counts as singular.
+constexpr double kMinRelativePivot = 1e-12;
+}  // namespace
+
+bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n,
+                                         const std::vector<std::uint8_t>& dirichlet,
+                                         const std::vector<double>& diag,
+                                         const std::vector<int>& rowStart,
+                                         const std::vector<int>& col, const std::vector<float>& w,
+                                         double cell_m) {
   active_ = false;
   const std::size_t N = static_cast<std::size_t>(n);
   agg_.assign(N, -1);
   ec_.resize(0);
   const double c = cell_m;
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  Vec3 lo = Vec3::Constant(kUnbounded_m), hi = Vec3::Constant(-kUnbounded_m);
   for (std::size_t a = 0; a < N; ++a) {
     if (dirichlet[a]) continue;
     lo = lo.cwiseMin(x[a]);
@@ -22,18 +41,21 @@ bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n, cons
   }
   if (!(lo.x() <= hi.x())) return false;  // no unknowns
   std::array<long, 3> dims{};
-  for (int k = 0; k < 3; ++k) dims[static_cast<std::size_t>(k)] = static_cast<long>((hi[k] - lo[k]) / c) + 1;
+  for (int k = 0; k < 3; ++k)
+    dims[static_cast<std::size_t>(k)] = static_cast<long>((hi[k] - lo[k]) / c) + 1;
   const long cells = dims[0] * dims[1] * dims[2];
-  if (cells > 50L * n + 1000) return false;  // a sparse cloud: not worth it
+  if (cells > kMaxCellsPerUnknown * n + kMaxCellsExtra) return false;  // a sparse cloud
   std::vector<int> cellId(static_cast<std::size_t>(cells), -1);
   std::vector<std::array<int, 3>> coords;  // of each aggregate
   for (std::size_t a = 0; a < N; ++a) {
     if (dirichlet[a]) continue;
     std::array<int, 3> q{};
     for (int k = 0; k < 3; ++k)
-      q[static_cast<std::size_t>(k)] = std::clamp(static_cast<int>((x[a][k] - lo[k]) / c), 0,
-                                                  static_cast<int>(dims[static_cast<std::size_t>(k)] - 1));
-    const std::size_t key = static_cast<std::size_t>((static_cast<long>(q[2]) * dims[1] + q[1]) * dims[0] + q[0]);
+      q[static_cast<std::size_t>(k)] =
+          std::clamp(static_cast<int>((x[a][k] - lo[k]) / c), 0,
+                     static_cast<int>(dims[static_cast<std::size_t>(k)] - 1));
+    const std::size_t key =
+        static_cast<std::size_t>((static_cast<long>(q[2]) * dims[1] + q[1]) * dims[0] + q[0]);
     if (cellId[key] < 0) {
       cellId[key] = static_cast<int>(coords.size());
       coords.push_back(q);
@@ -42,32 +64,35 @@ bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n, cons
   }
   const std::size_t nc = coords.size();
   // A_c(I, J) in a dense band of the 27 cells around I: couplings reach the adjacent cells only
-  std::vector<double> band(nc * 27, 0.0);
+  std::vector<double> band(nc * kBand, 0.0);
   for (std::size_t a = 0; a < N; ++a) {
     const int I = agg_[a];
     if (I < 0) continue;
     const auto& qi = coords[static_cast<std::size_t>(I)];
-    band[static_cast<std::size_t>(I) * 27 + 13] += diag[a];
+    band[static_cast<std::size_t>(I) * kBand + kBandCentre] += diag[a];
     for (int e = rowStart[a]; e < rowStart[a + 1]; ++e) {
       const int J = agg_[static_cast<std::size_t>(col[static_cast<std::size_t>(e)])];
       if (J < 0) continue;
       const auto& qj = coords[static_cast<std::size_t>(J)];
       const int dx = qj[0] - qi[0], dy = qj[1] - qi[1], dz = qj[2] - qi[2];
-      if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1) return false;  // beyond the adjacent cells
-      band[static_cast<std::size_t>(I) * 27 + static_cast<std::size_t>((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1))] -=
+      if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1)
+        return false;  // beyond the adjacent cells
+      band[static_cast<std::size_t>(I) * kBand +
+           static_cast<std::size_t>((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1))] -=
           static_cast<double>(w[static_cast<std::size_t>(e)]);
     }
   }
   // the band to a sparse matrix: the neighbour cell of each offset through the cell index
   std::vector<Eigen::Triplet<double>> t;
-  t.reserve(nc * 27);
+  t.reserve(nc * kBand);
   for (std::size_t I = 0; I < nc; ++I) {
     const auto& q = coords[I];
-    for (int o = 0; o < 27; ++o) {
-      const double v = band[I * 27 + static_cast<std::size_t>(o)];
+    for (int o = 0; o < kBand; ++o) {
+      const double v = band[I * kBand + static_cast<std::size_t>(o)];
       if (v == 0.0) continue;
       const int jx = q[0] + o % 3 - 1, jy = q[1] + (o / 3) % 3 - 1, jz = q[2] + o / 9 - 1;
-      const std::size_t key = static_cast<std::size_t>((static_cast<long>(jz) * dims[1] + jy) * dims[0] + jx);
+      const std::size_t key =
+          static_cast<std::size_t>((static_cast<long>(jz) * dims[1] + jy) * dims[0] + jx);
       t.emplace_back(static_cast<int>(I), cellId[key], v);
     }
   }
@@ -77,7 +102,7 @@ bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n, cons
   if (ldlt_.info() != Eigen::Success) return false;
   // a coarse matrix that is numerically singular (an aggregate set without a Dirichlet coupling)
   const Eigen::VectorXd Dc = ldlt_.vectorD();
-  if (!(Dc.minCoeff() > 1e-12 * Dc.maxCoeff())) return false;
+  if (!(Dc.minCoeff() > kMinRelativePivot * Dc.maxCoeff())) return false;
   rc_.resize(static_cast<long>(nc));
   ec_.setZero(static_cast<long>(nc));
   active_ = true;

@@ -3,8 +3,8 @@
 //   M^-1 r = D^-1 r + P A_c^-1 P^T r,   A_c = P^T A P,
 // with P the piecewise-constant prolongation (P_aI = 1 if particle a lies in cell I). Jacobi
 // alone removes the short-wavelength error only: its iterations grow with the distance from
-// the free surface in spacings (a 645 mm L-box column: 100+ per step); the coarse correction
-// removes the long-wavelength part, so that the iterations depend on the cell size in
+// the free surface in spacings (a hundred and more per step in a tall column); the coarse
+// correction removes the long-wavelength part, so that the iterations depend on the cell size in
 // spacings instead. Symmetric positive definite where A is, so CG applies (additive form).
 //
 // References:
@@ -33,8 +33,8 @@ class CoarseCorrection_Aggregation {
   /// adjacent cells (cells smaller than the coupling range, or a periodic wrap), or a
   /// singular coarse matrix.
   bool setup(const std::vector<Vec3>& x, int n, const std::vector<std::uint8_t>& dirichlet,
-             const std::vector<double>& diag, const std::vector<int>& rowStart, const std::vector<int>& col,
-             const std::vector<float>& w, double cell_m);
+             const std::vector<double>& diag, const std::vector<int>& rowStart,
+             const std::vector<int>& col, const std::vector<float>& w, double cell_m);
   /// e_c = A_c^-1 P^T r (summed in row order: deterministic).
   void solveCoarse(const std::vector<double>& r);
   /// z_a += (P e_c)_a for the rows [r0, r1).

@@ -26,7 +26,8 @@ inline double deterministicDot(const std::vector<double>& a, const std::vector<d
   for (long blk = 0; blk < nb; ++blk) {
     double s = 0;
     const long e = std::min(n, (blk + 1) * kBlock);
-    for (long i = blk * kBlock; i < e; ++i) s += a[static_cast<std::size_t>(i)] * b[static_cast<std::size_t>(i)];
+    for (long i = blk * kBlock; i < e; ++i)
+      s += a[static_cast<std::size_t>(i)] * b[static_cast<std::size_t>(i)];
     blockSums[static_cast<std::size_t>(blk)] = s;
   }
   double s = 0;
@@ -40,10 +41,10 @@ inline double deterministicDot(const std::vector<double>& a, const std::vector<d
 /// dot products (3 parallel regions per iteration), and the dot products are summed block
 /// by block in a fixed order, so the result does not depend on the number of threads.
 /// Reports like Eigen's solvers: info() (Eigen::Success or Eigen::NoConvergence),
-/// iterations(), error() (relative residual |b - A x| / |b|, or / setReferenceNorm()). Non-convergence is a result,
-/// not an exception. An optional coarse correction (CoarseCorrection_Aggregation) adds its
-/// global term to the preconditioner: z = M^-1 r + P A_c^-1 P^T r (one more region per
-/// iteration).
+/// iterations(), error() (relative residual |b - A x| / |b|, or / setReferenceNorm()).
+/// Non-convergence is a result, not an exception. An optional coarse correction
+/// (CoarseCorrection_Aggregation) adds its global term to the preconditioner: z = M^-1 r + P A_c^-1
+/// P^T r (one more region per iteration).
 class ConjugateGradient {
  public:
   void setTolerance(double tol) { tol_ = tol; }
@@ -60,10 +61,15 @@ class ConjugateGradient {
     solve(applyRows, precondRows, rows, dim, b, x, none);
   }
 
+  /// Rows per block (of the operator's application and of the dot products' partial sums).
+  static constexpr int kBlock = 512;
+  /// Blocks per dynamically scheduled chunk of the operator's application (the rows'
+  /// lengths differ).
+  static constexpr int kBlocksPerChunk = 4;
+
   template <class ApplyRows, class PrecondRows, class Coarse>
   void solve(const ApplyRows& applyRows, const PrecondRows& precondRows, int rows, int dim,
              const std::vector<double>& b, std::vector<double>& x, Coarse& coarse) {
-    constexpr int kBlock = 512;
     const std::size_t n = b.size();
     const int nb = (rows + kBlock - 1) / kBlock;
     r_.resize(n);
@@ -75,32 +81,8 @@ class ConjugateGradient {
     s3_.assign(static_cast<std::size_t>(nb), 0.0);
     auto lo = [&](int blk) { return blk * kBlock; };
     auto hi = [&](int blk) { return std::min(rows, (blk + 1) * kBlock); };
-    auto sum = [](const std::vector<double>& v) {
-      double t = 0;
-      for (double e : v) t += e;
-      return t;
-    };
     const std::size_t D = static_cast<std::size_t>(dim);
-    // r = b - A x, z = M^-1 r, |b|^2, r.z, |r|^2 (blocks of A x handed out dynamically: the
-    // rows' lengths differ; each block's sums land in its own slot, so the order is fixed)
-#pragma omp parallel for schedule(dynamic, 4)
-    for (int blk = 0; blk < nb; ++blk) {
-      applyRows(x, q_, lo(blk), hi(blk));
-      double bb = 0, rr = 0;
-      for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) {
-        r_[i] = b[i] - q_[i];
-        bb += b[i] * b[i];
-        rr += r_[i] * r_[i];
-      }
-      s1_[static_cast<std::size_t>(blk)] = bb;
-      s2_[static_cast<std::size_t>(blk)] = rr;
-      if constexpr (!Coarse::kEnabled) s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, lo(blk), hi(blk), D, true);
-    }
-    if constexpr (Coarse::kEnabled) {
-      coarse.solveCoarse(r_);
-#pragma omp parallel for schedule(static)
-      for (int blk = 0; blk < nb; ++blk) s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, lo(blk), hi(blk), D, true);
-    }
+    start(applyRows, precondRows, rows, D, b, x, coarse);
     const double bnorm0 = std::sqrt(sum(s1_));
     const double bnorm = refNorm_ > 0 ? refNorm_ : bnorm0;
     iterations_ = 0;
@@ -114,11 +96,13 @@ class ConjugateGradient {
     double rz = sum(s3_);
     while (error_ > tol_ && iterations_ < maxIter_) {
       // q = A p, p.q
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, kBlocksPerChunk)
       for (int blk = 0; blk < nb; ++blk) {
         applyRows(p_, q_, lo(blk), hi(blk));
         double pq = 0;
-        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) pq += p_[i] * q_[i];
+        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D;
+             i < static_cast<std::size_t>(hi(blk)) * D; ++i)
+          pq += p_[i] * q_[i];
         s1_[static_cast<std::size_t>(blk)] = pq;
       }
       const double pq = sum(s1_);
@@ -128,19 +112,18 @@ class ConjugateGradient {
 #pragma omp parallel for schedule(static)
       for (int blk = 0; blk < nb; ++blk) {
         double rr = 0;
-        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) {
+        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D;
+             i < static_cast<std::size_t>(hi(blk)) * D; ++i) {
           x[i] += alpha * p_[i];
           r_[i] -= alpha * q_[i];
           rr += r_[i] * r_[i];
         }
         s2_[static_cast<std::size_t>(blk)] = rr;
-        if constexpr (!Coarse::kEnabled) s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, lo(blk), hi(blk), D, false);
+        if constexpr (!Coarse::kEnabled)
+          s3_[static_cast<std::size_t>(blk)] =
+              precondDot(precondRows, coarse, lo(blk), hi(blk), D, false);
       }
-      if constexpr (Coarse::kEnabled) {
-        coarse.solveCoarse(r_);
-#pragma omp parallel for schedule(static)
-        for (int blk = 0; blk < nb; ++blk) s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, lo(blk), hi(blk), D, false);
-      }
+      if constexpr (Coarse::kEnabled) coarsePrecondition(precondRows, coarse, rows, D, false);
       ++iterations_;
       error_ = std::sqrt(sum(s2_)) / bnorm;
       const double rzNew = sum(s3_);
@@ -149,23 +132,82 @@ class ConjugateGradient {
       if (error_ <= tol_) break;
 #pragma omp parallel for schedule(static)
       for (int blk = 0; blk < nb; ++blk)
-        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D; i < static_cast<std::size_t>(hi(blk)) * D; ++i) p_[i] = z_[i] + beta * p_[i];
+        for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D;
+             i < static_cast<std::size_t>(hi(blk)) * D; ++i)
+          p_[i] = z_[i] + beta * p_[i];
     }
     info_ = error_ <= tol_ ? Eigen::Success : Eigen::NoConvergence;
   }
 
-  Eigen::ComputationInfo info() const { return info_; }
-  int iterations() const { return iterations_; }
-  double error() const { return error_; }
+  Eigen::ComputationInfo info() const {
+    return info_;
+  }
+  int iterations() const {
+    return iterations_;
+  }
+  double error() const {
+    return error_;
+  }
 
  private:
+  static double sum(const std::vector<double>& v) {
+    double t = 0;
+    for (double e : v) t += e;
+    return t;
+  }
+
+  /// r = b - A x, z = M^-1 r, p = z, and per block |b|^2 (s1_), |r|^2 (s2_), r.z (s3_).
+  /// Blocks of A x are handed out dynamically (the rows' lengths differ); each block's sums
+  /// land in its own slot, so the order is fixed.
+  template <class ApplyRows, class PrecondRows, class Coarse>
+  void start(const ApplyRows& applyRows, const PrecondRows& precondRows, int rows,
+             std::size_t D, const std::vector<double>& b, const std::vector<double>& x,
+             Coarse& coarse) {
+    const int nb = (rows + kBlock - 1) / kBlock;
+    auto lo = [&](int blk) { return blk * kBlock; };
+    auto hi = [&](int blk) { return std::min(rows, (blk + 1) * kBlock); };
+#pragma omp parallel for schedule(dynamic, kBlocksPerChunk)
+    for (int blk = 0; blk < nb; ++blk) {
+      applyRows(x, q_, lo(blk), hi(blk));
+      double bb = 0, rr = 0;
+      for (std::size_t i = static_cast<std::size_t>(lo(blk)) * D;
+           i < static_cast<std::size_t>(hi(blk)) * D; ++i) {
+        r_[i] = b[i] - q_[i];
+        bb += b[i] * b[i];
+        rr += r_[i] * r_[i];
+      }
+      s1_[static_cast<std::size_t>(blk)] = bb;
+      s2_[static_cast<std::size_t>(blk)] = rr;
+      if constexpr (!Coarse::kEnabled)
+        s3_[static_cast<std::size_t>(blk)] =
+            precondDot(precondRows, coarse, lo(blk), hi(blk), D, true);
+    }
+    if constexpr (Coarse::kEnabled) coarsePrecondition(precondRows, coarse, rows, D, true);
+  }
+
+  /// With a coarse correction (only): e_c = A_c^-1 P^T r first, then z = M^-1 r + P e_c and
+  /// r.z per block (s3_) in a pass of its own (init: also p = z). Without one, the block
+  /// loops fuse the preconditioner.
+  template <class PrecondRows, class Coarse>
+  void coarsePrecondition(const PrecondRows& precondRows, Coarse& coarse, int rows,
+                          std::size_t D, bool init) {
+    const int nb = (rows + kBlock - 1) / kBlock;
+    coarse.solveCoarse(r_);
+#pragma omp parallel for schedule(static)
+    for (int blk = 0; blk < nb; ++blk)
+      s3_[static_cast<std::size_t>(blk)] = precondDot(
+          precondRows, coarse, blk * kBlock, std::min(rows, (blk + 1) * kBlock), D, init);
+  }
+
   /// z = M^-1 r (+ the coarse term) on rows [r0, r1); returns their r . z; init: also p = z.
   template <class PrecondRows, class Coarse>
-  double precondDot(const PrecondRows& precondRows, const Coarse& coarse, int r0, int r1, std::size_t D, bool init) {
+  double precondDot(const PrecondRows& precondRows, const Coarse& coarse, int r0, int r1,
+                    std::size_t D, bool init) {
     precondRows(r_, z_, r0, r1);
     if constexpr (Coarse::kEnabled) coarse.addCoarse(z_, r0, r1);
     double rz = 0;
-    for (std::size_t i = static_cast<std::size_t>(r0) * D; i < static_cast<std::size_t>(r1) * D; ++i) {
+    for (std::size_t i = static_cast<std::size_t>(r0) * D; i < static_cast<std::size_t>(r1) * D;
+         ++i) {
       rz += r_[i] * z_[i];
       if (init) p_[i] = z_[i];
     }

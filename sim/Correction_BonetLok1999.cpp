@@ -8,6 +8,13 @@
 namespace sccmix::sim {
 
 namespace {
+/// Fewest neighbours for a moment matrix: fewer, and L is the identity (no correction).
+constexpr int kMinNeighbours = 4;
+/// |det M| above which the plain inverse is tried first (a well-conditioned M).
+constexpr double kMinDeterminant = 1e-6;
+/// Particles per chunk of the dynamically scheduled pair loop (their work differs).
+constexpr int kPairChunk = 512;
+
 struct Sums {
   double S;
   Vec3 gS, w1;
@@ -19,9 +26,9 @@ struct Sums {
 /// direction by up to 1/s_min (a vertical kick to the particles of a thin layer). Full
 /// neighbourhoods (s ~ 1), half spaces (s ~ 0.5) and corners are inverted exactly.
 Mat3 regularisedInverse(const Mat3& M, int m) {
-  if (m < 4 || !M.allFinite()) return Mat3::Identity();
+  if (m < kMinNeighbours || !M.allFinite()) return Mat3::Identity();
   const double smin = Correction_BonetLok1999::kMinSingularValue;
-  if (std::abs(M.determinant()) > 1e-6) {
+  if (std::abs(M.determinant()) > kMinDeterminant) {
     const Mat3 L = M.inverse();
     // fast path: well conditioned (|L|_2 <= |L|_F <= 1 / smin)
     if (L.allFinite() && L.norm() <= 1.0 / smin) return L;
@@ -44,17 +51,18 @@ void finish(const Sums& u, int m, std::size_t a, CorrectionSet& out) {
 }
 }  // namespace
 
-void Correction_BonetLok1999::computeBoth(const NeighbourLists& nl, int n, double volume_m3, double w0,
-                                          CorrectionSet& all, CorrectionSet& fluid) {
+void Correction_BonetLok1999::computeBoth(const NeighbourLists& nl, int n, double volume_m3,
+                                          double w0, CorrectionSet& all, CorrectionSet& fluid) {
   for (CorrectionSet* c : {&all, &fluid}) {
     c->S.resize(static_cast<std::size_t>(n));
     c->gamma.resize(static_cast<std::size_t>(n));
     c->L.resize(static_cast<std::size_t>(n));
   }
-  all.gradSum.resize(static_cast<std::size_t>(n));  // shifting's grad C; no reader of the fluid set's
+  all.gradSum.resize(
+      static_cast<std::size_t>(n));  // shifting's grad C; no reader of the fluid set's
   fluid.gradSum.clear();
   const double V = volume_m3;
-#pragma omp parallel for schedule(dynamic, 512)
+#pragma omp parallel for schedule(dynamic, kPairChunk)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     const Pair* p = nl.begin(a);
@@ -87,7 +95,8 @@ void Correction_BonetLok1999::compute(const NeighbourLists& nl, int n, double vo
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const Pair* p = nl.begin(a);
-    const int m = fluidOnly ? nl.countFluid[static_cast<std::size_t>(a)] : nl.count[static_cast<std::size_t>(a)];
+    const int m = fluidOnly ? nl.countFluid[static_cast<std::size_t>(a)]
+                            : nl.count[static_cast<std::size_t>(a)];
     double S = V * w0;
     Vec3 gS = Vec3::Zero();
     Mat3 G = Mat3::Zero();

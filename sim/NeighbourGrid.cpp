@@ -7,6 +7,47 @@
 
 namespace sccmix::sim {
 
+namespace {
+/// Margin of the grid's origin below the lowest point on an open axis, m.
+constexpr double kOriginMargin_m = 1e-9;
+/// Most cells of a grid (a guard against a runaway particle spreading the grid).
+constexpr long kMaxCells = 200'000'000L;
+/// Neighbours per particle that the lists hold at first; more: the search is redone with
+/// the largest count plus kStrideMargin.
+constexpr int kInitialStride = 96;
+constexpr int kStrideMargin = 16;
+/// Cells per dynamically scheduled chunk of the search.
+constexpr int kCellChunk = 64;
+/// Wall neighbours a thread's buffer holds before it grows.
+constexpr std::size_t kWallBufferReserve = 64;
+/// Relative slack of the float pre-test r^2 < support^2: no pair within the support is
+/// lost to float rounding (the exact test in double follows).
+constexpr float kSupportSlack = 1.0001f;
+/// eta^2 = kLaplacianEta h^2 in the denominator r^2 + eta^2 of Pair::F (Morris et al. 1997:
+/// keeps it finite as r -> 0).
+constexpr double kLaplacianEta = 0.01;
+/// Half period of an axis that is not periodic (beyond any distance: no wrap).
+constexpr float kNoWrap = 1e30f;
+}  // namespace
+
+/// Per-thread state of findNeighbours: the search's constants, the candidates of the
+/// current cell and the buffers of the support test.
+struct NeighbourGrid::Candidates {
+  const Kernel_CubicSpline* kernel = nullptr;
+  double support = 0;             ///< kernel support, m
+  float support2f = 0;            ///< support^2 with kSupportSlack, float
+  double eta2 = 0;                ///< kLaplacianEta h^2, m^2
+  int nFluid = 0;                 ///< points with a smaller index are fluid, the others wall
+  Vec3 ref = Vec3::Zero();        ///< the cell's first particle: origin of the relative positions
+  std::vector<float> cx, cy, cz;  ///< positions relative to ref, float
+  std::vector<int> cidx;          ///< indices
+  std::vector<Vec3> cpos;         ///< positions relative to ref
+  std::vector<float> r2c;         ///< squared distance of each candidate to the query point
+  std::vector<int> hits;          ///< candidates within the support
+  std::vector<Pair> wallBuf;      ///< wall pairs of the query point (stored after the fluid)
+  Pair scratch{};  ///< target of the pairs beyond the stride (counted, then the search redone)
+};
+
 void NeighbourGrid::cellCoords(const Vec3& x, int c[3]) const {
   for (int k = 0; k < 3; ++k) {
     int ci = static_cast<int>(std::floor((x[k] - origin_[k]) / cell_[k]));
@@ -44,198 +85,219 @@ void NeighbourGrid::build(const std::vector<Vec3>& x, double cell_m, const Domai
       origin_[k] = domain.lo[k];
     } else {
       cell_[k] = cell_m;
-      origin_[k] = lo[k] - 1e-9;
+      origin_[k] = lo[k] - kOriginMargin_m;
       dims_[k] = std::max(1, static_cast<int>(std::floor((hi[k] - origin_[k]) / cell_m)) + 1);
     }
+    periodF_[k] = domain.periodic[k] ? static_cast<float>(domain.hi[k] - domain.lo[k]) : 0.0f;
+    halfF_[k] = domain.periodic[k] ? 0.5f * periodF_[k] : kNoWrap;
   }
   const long ncell = static_cast<long>(dims_[0]) * dims_[1] * dims_[2];
-  if (ncell > 200'000'000L) throw std::runtime_error("neighbour grid too large");
+  if (ncell > kMaxCells) throw std::runtime_error("neighbour grid too large");
   cellStart_.assign(static_cast<std::size_t>(ncell) + 1, 0);
   std::vector<int> key(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     key[i] = static_cast<int>(cellKey(x[i]));
     ++cellStart_[static_cast<std::size_t>(key[i]) + 1];
   }
-  for (long c = 0; c < ncell; ++c) cellStart_[static_cast<std::size_t>(c + 1)] += cellStart_[static_cast<std::size_t>(c)];
+  for (long c = 0; c < ncell; ++c)
+    cellStart_[static_cast<std::size_t>(c + 1)] += cellStart_[static_cast<std::size_t>(c)];
   sorted_.resize(x.size());
   std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
-  for (std::size_t i = 0; i < x.size(); ++i) sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(key[i])]++)] = static_cast<int>(i);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    sorted_[static_cast<std::size_t>(fill[static_cast<std::size_t>(key[i])]++)] =
+        static_cast<int>(i);
   sortedX_.resize(x.size());
   for (std::size_t s = 0; s < x.size(); ++s) sortedX_[s] = x[static_cast<std::size_t>(sorted_[s])];
   anyPeriodic_ = domain.periodic[0] || domain.periodic[1] || domain.periodic[2];
 }
 
-void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kept by build)*/, int nQuery, int nFluid,
-                                   const Kernel_CubicSpline& kernel, NeighbourLists& out) const {
-  const double support = kernel.support();
-  const float support2f = static_cast<float>(support * support) * 1.0001f;
-  const double eta2 = 0.01 * kernel.h() * kernel.h();
-  if (out.stride == 0) out.stride = 96;
+bool NeighbourGrid::holdsQuery(long cell, int nQuery) const {
+  const int s0 = cellStart_[static_cast<std::size_t>(cell)];
+  const int s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
+  for (int s = s0; s < s1; ++s)
+    if (sorted_[static_cast<std::size_t>(s)] < nQuery) return true;
+  return false;
+}
+
+void NeighbourGrid::gatherCandidates(long cell, Candidates& c) const {
+  const int cc[3] = {static_cast<int>(cell % dims_[0]),
+                     static_cast<int>((cell / dims_[0]) % dims_[1]),
+                     static_cast<int>(cell / (static_cast<long>(dims_[0]) * dims_[1]))};
+  c.ref = sortedX_[static_cast<std::size_t>(cellStart_[static_cast<std::size_t>(cell)])];
+  c.cx.clear();
+  c.cy.clear();
+  c.cz.clear();
+  c.cidx.clear();
+  c.cpos.clear();
+  int lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    if (domain_.periodic[k]) {
+      lo[k] = cc[k] - 1;
+      hi[k] = cc[k] + 1;
+    } else {
+      lo[k] = std::max(0, cc[k] - 1);
+      hi[k] = std::min(dims_[k] - 1, cc[k] + 1);
+    }
+  }
+  const std::size_t d0 = static_cast<std::size_t>(dims_[0]);
+  const std::size_t d1 = static_cast<std::size_t>(dims_[1]);
+  for (int kz = lo[2]; kz <= hi[2]; ++kz) {
+    const std::size_t zz = static_cast<std::size_t>((kz + dims_[2]) % dims_[2]);
+    for (int ky = lo[1]; ky <= hi[1]; ++ky) {
+      const std::size_t yy = static_cast<std::size_t>((ky + dims_[1]) % dims_[1]);
+      for (int kx = lo[0]; kx <= hi[0]; ++kx) {
+        const std::size_t xx = static_cast<std::size_t>((kx + dims_[0]) % dims_[0]);
+        const std::size_t nc = (zz * d1 + yy) * d0 + xx;
+        for (int s = cellStart_[nc]; s < cellStart_[nc + 1]; ++s) {
+          Vec3 d = sortedX_[static_cast<std::size_t>(s)] - c.ref;
+          if (anyPeriodic_) d = domain_.minimumImage(d);  // once per candidate and cell
+          c.cx.push_back(static_cast<float>(d[0]));
+          c.cy.push_back(static_cast<float>(d[1]));
+          c.cz.push_back(static_cast<float>(d[2]));
+          c.cidx.push_back(sorted_[static_cast<std::size_t>(s)]);
+          c.cpos.push_back(d);
+        }
+      }
+    }
+  }
+  c.r2c.resize(c.cidx.size());
+  c.hits.resize(c.cidx.size());
+}
+
+int NeighbourGrid::supportTest(const Vec3& da, Candidates& c) const {
+  const int nc = static_cast<int>(c.cidx.size());
+  const float ax = static_cast<float>(da[0]), ay = static_cast<float>(da[1]),
+              az = static_cast<float>(da[2]);
+  // distances to all candidates first (a branch-free loop the compiler vectorises),
+  // then the few within the support
+  const float* px = c.cx.data();
+  const float* py = c.cy.data();
+  const float* pz = c.cz.data();
+  float* pr = c.r2c.data();
+  if (anyPeriodic_) {
+    auto wrapf = [&](float e, int k) {
+      if (e > halfF_[k]) return e - periodF_[k];
+      if (e < -halfF_[k]) return e + periodF_[k];
+      return e;
+    };
+    for (int q = 0; q < nc; ++q) {
+      const float ex = wrapf(px[q] - ax, 0);
+      const float ey = wrapf(py[q] - ay, 1);
+      const float ez = wrapf(pz[q] - az, 2);
+      pr[q] = ex * ex + ey * ey + ez * ez;
+    }
+  } else {
+#pragma omp simd
+    for (int q = 0; q < nc; ++q) {
+      const float ex = px[q] - ax, ey = py[q] - ay, ez = pz[q] - az;
+      pr[q] = ex * ex + ey * ey + ez * ez;
+    }
+  }
+  // the candidates within the support, compacted without a branch (about one in six
+  // is a neighbour, a branch on it mispredicted at every neighbour)
+  int nh = 0;
+  int* ph = c.hits.data();
+  for (int q = 0; q < nc; ++q) {
+    ph[nh] = q;
+    nh += pr[q] < c.support2f ? 1 : 0;
+  }
+  return nh;
+}
+
+int NeighbourGrid::storePairs(int a, const Vec3& da, int nh, int stride, Pair* dst, Candidates& c,
+                              int& nf) const {
+  const Kernel_CubicSpline& kernel = *c.kernel;
+  nf = 0;
+  c.wallBuf.clear();
+  for (int h = 0; h < nh; ++h) {
+    const int q = c.hits[static_cast<std::size_t>(h)];
+    const int b = c.cidx[static_cast<std::size_t>(q)];
+    if (b == a) continue;
+    Vec3 d = c.cpos[static_cast<std::size_t>(q)] - da;
+    if (anyPeriodic_) {
+      for (int k = 0; k < 3; ++k) {
+        if (!domain_.periodic[k]) continue;
+        const double L = domain_.hi[k] - domain_.lo[k];
+        if (d[k] > 0.5 * L)
+          d[k] -= L;
+        else if (d[k] < -0.5 * L)
+          d[k] += L;
+      }
+    }
+    const double r2 = d.squaredNorm();
+    if (r2 >= c.support * c.support) continue;
+    const double r = std::sqrt(r2);
+    const double dw = kernel.dWdr(r);
+    // fields written in place: a Pair assembled on the stack and copied stalls on store
+    // forwarding
+    Pair* pr = &c.scratch;
+    if (b < c.nFluid) {
+      if (nf < stride) pr = dst + nf;
+      ++nf;
+    } else {
+      c.wallBuf.emplace_back();
+      pr = &c.wallBuf.back();
+    }
+    pr->j = b;
+    pr->W = static_cast<float>(kernel.W(r));
+    // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
+    const double g = r > 0 ? -dw / r : 0.0;
+    pr->G = static_cast<float>(g);
+    pr->rx = static_cast<float>(d[0]);
+    pr->ry = static_cast<float>(d[1]);
+    pr->rz = static_cast<float>(d[2]);
+    // r_ab . grad_a W_ab = r dW/dr
+    pr->F = static_cast<float>(r * dw / (r2 + c.eta2));
+  }
+  // the order is deterministic: cells and their contents are scanned in a fixed order
+  const int total = nf + static_cast<int>(c.wallBuf.size());
+  if (total <= stride)
+    for (std::size_t k = 0; k < c.wallBuf.size(); ++k) dst[nf + static_cast<int>(k)] = c.wallBuf[k];
+  return total;
+}
+
+void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kept by build)*/,
+                                   int nQuery, int nFluid, const Kernel_CubicSpline& kernel,
+                                   NeighbourLists& out) const {
+  if (out.stride == 0) out.stride = kInitialStride;
   out.count.assign(static_cast<std::size_t>(nQuery), 0);
   out.countFluid.assign(static_cast<std::size_t>(nQuery), 0);
   const long ncell = static_cast<long>(dims_[0]) * dims_[1] * dims_[2];
-  float periodF[3], halfF[3];
-  for (int k = 0; k < 3; ++k) {
-    periodF[k] = domain_.periodic[k] ? static_cast<float>(domain_.hi[k] - domain_.lo[k]) : 0.0f;
-    halfF[k] = domain_.periodic[k] ? 0.5f * periodF[k] : 1e30f;
-  }
-  auto wrapf = [&](float e, int k) {
-    if (e > halfF[k]) return e - periodF[k];
-    if (e < -halfF[k]) return e + periodF[k];
-    return e;
-  };
   for (;;) {
     out.pairs.resize(static_cast<std::size_t>(nQuery) * static_cast<std::size_t>(out.stride));
     int overflow = 0;
 #pragma omp parallel reduction(max : overflow)
     {
-      std::vector<Pair> wallBuf;
-      wallBuf.reserve(64);
-      Pair scratch{};  // target of the pairs beyond the stride (counted, then the search redone)
-      // candidates of the current cell: positions (float, relative to the cell) and indices
-      std::vector<float> cx, cy, cz;
-      std::vector<int> cidx;
-      std::vector<Vec3> cpos;
-      std::vector<float> r2c;  // squared distance to each candidate
-      std::vector<int> hits;   // candidates within the support
-#pragma omp for schedule(dynamic, 64)
+      Candidates c;
+      c.kernel = &kernel;
+      c.support = kernel.support();
+      c.support2f = static_cast<float>(c.support * c.support) * kSupportSlack;
+      c.eta2 = kLaplacianEta * kernel.h() * kernel.h();
+      c.nFluid = nFluid;
+      c.wallBuf.reserve(kWallBufferReserve);
+#pragma omp for schedule(dynamic, kCellChunk)
       for (long cell = 0; cell < ncell; ++cell) {
-        const int s0 = cellStart_[static_cast<std::size_t>(cell)], s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
-        bool anyQuery = false;
-        for (int s = s0; s < s1 && !anyQuery; ++s) anyQuery = sorted_[static_cast<std::size_t>(s)] < nQuery;
-        if (!anyQuery) continue;
-        int c[3] = {static_cast<int>(cell % dims_[0]), static_cast<int>((cell / dims_[0]) % dims_[1]),
-                    static_cast<int>(cell / (static_cast<long>(dims_[0]) * dims_[1]))};
-        const Vec3 ref = sortedX_[static_cast<std::size_t>(s0)];
-        cx.clear();
-        cy.clear();
-        cz.clear();
-        cidx.clear();
-        cpos.clear();
-        int lo[3], hi[3];
-        for (int k = 0; k < 3; ++k) {
-          if (domain_.periodic[k]) {
-            lo[k] = c[k] - 1;
-            hi[k] = c[k] + 1;
-          } else {
-            lo[k] = std::max(0, c[k] - 1);
-            hi[k] = std::min(dims_[k] - 1, c[k] + 1);
-          }
-        }
-        for (int kz = lo[2]; kz <= hi[2]; ++kz) {
-          const int zz = (kz + dims_[2]) % dims_[2];
-          for (int ky = lo[1]; ky <= hi[1]; ++ky) {
-            const int yy = (ky + dims_[1]) % dims_[1];
-            for (int kx = lo[0]; kx <= hi[0]; ++kx) {
-              const int xx = (kx + dims_[0]) % dims_[0];
-              const std::size_t nc = (static_cast<std::size_t>(zz) * static_cast<std::size_t>(dims_[1]) + static_cast<std::size_t>(yy)) * static_cast<std::size_t>(dims_[0]) + static_cast<std::size_t>(xx);
-              for (int s = cellStart_[nc]; s < cellStart_[nc + 1]; ++s) {
-                Vec3 d = sortedX_[static_cast<std::size_t>(s)] - ref;
-                if (anyPeriodic_) d = domain_.minimumImage(d);  // once per candidate and cell
-                cx.push_back(static_cast<float>(d[0]));
-                cy.push_back(static_cast<float>(d[1]));
-                cz.push_back(static_cast<float>(d[2]));
-                cidx.push_back(sorted_[static_cast<std::size_t>(s)]);
-                cpos.push_back(d);
-              }
-            }
-          }
-        }
-        const int nc = static_cast<int>(cidx.size());
-        r2c.resize(cidx.size());
-        hits.resize(cidx.size());
-        for (int s = s0; s < s1; ++s) {
+        if (!holdsQuery(cell, nQuery)) continue;
+        gatherCandidates(cell, c);
+        const int s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
+        for (int s = cellStart_[static_cast<std::size_t>(cell)]; s < s1; ++s) {
           const int a = sorted_[static_cast<std::size_t>(s)];
           if (a >= nQuery) continue;
-          Vec3 da = sortedX_[static_cast<std::size_t>(s)] - ref;
+          Vec3 da = sortedX_[static_cast<std::size_t>(s)] - c.ref;
           if (anyPeriodic_) da = domain_.minimumImage(da);
-          const float ax = static_cast<float>(da[0]), ay = static_cast<float>(da[1]), az = static_cast<float>(da[2]);
-          Pair* dst = out.pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(out.stride);
+          const int nh = supportTest(da, c);
+          Pair* dst =
+              out.pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(out.stride);
           int nf = 0;
-          wallBuf.clear();
-          // distances to all candidates first (a branch-free loop the compiler vectorises),
-          // then the few within the support
-          if (anyPeriodic_) {
-            for (int q = 0; q < nc; ++q) {
-              const float ex = wrapf(cx[static_cast<std::size_t>(q)] - ax, 0);
-              const float ey = wrapf(cy[static_cast<std::size_t>(q)] - ay, 1);
-              const float ez = wrapf(cz[static_cast<std::size_t>(q)] - az, 2);
-              r2c[static_cast<std::size_t>(q)] = ex * ex + ey * ey + ez * ez;
-            }
-          } else {
-            const float* px = cx.data();
-            const float* py = cy.data();
-            const float* pz = cz.data();
-            float* pr = r2c.data();
-#pragma omp simd
-            for (int q = 0; q < nc; ++q) {
-              const float ex = px[q] - ax, ey = py[q] - ay, ez = pz[q] - az;
-              pr[q] = ex * ex + ey * ey + ez * ez;
-            }
-          }
-          // the candidates within the support, compacted without a branch (about one in six
-          // is a neighbour, a branch on it mispredicted at every neighbour)
-          int nh = 0;
-          {
-            const float* pr = r2c.data();
-            int* ph = hits.data();
-            for (int q = 0; q < nc; ++q) {
-              ph[nh] = q;
-              nh += pr[q] < support2f ? 1 : 0;
-            }
-          }
-          for (int h = 0; h < nh; ++h) {
-            const int q = hits[static_cast<std::size_t>(h)];
-            const int b = cidx[static_cast<std::size_t>(q)];
-            if (b == a) continue;
-            Vec3 d = cpos[static_cast<std::size_t>(q)] - da;
-            if (anyPeriodic_) {
-              for (int k = 0; k < 3; ++k) {
-                if (!domain_.periodic[k]) continue;
-                const double L = domain_.hi[k] - domain_.lo[k];
-                if (d[k] > 0.5 * L) d[k] -= L;
-                else if (d[k] < -0.5 * L) d[k] += L;
-              }
-            }
-            const double r2 = d.squaredNorm();
-            if (r2 >= support * support) continue;
-            const double r = std::sqrt(r2);
-            const double dw = kernel.dWdr(r);
-            // fields written in place: a Pair assembled on the stack and copied stalled on
-            // store forwarding (a fifth of the search's time, perf annotate)
-            Pair* pr = &scratch;
-            if (b < nFluid) {
-              if (nf < out.stride) pr = dst + nf;
-              ++nf;
-            } else {
-              wallBuf.emplace_back();
-              pr = &wallBuf.back();
-            }
-            pr->j = b;
-            pr->W = static_cast<float>(kernel.W(r));
-            // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
-            const double g = r > 0 ? -dw / r : 0.0;
-            pr->G = static_cast<float>(g);
-            pr->rx = static_cast<float>(d[0]);
-            pr->ry = static_cast<float>(d[1]);
-            pr->rz = static_cast<float>(d[2]);
-            // r_ab . grad_a W_ab = r dW/dr
-            pr->F = static_cast<float>(r * dw / (r2 + eta2));
-          }
-          // the order is deterministic: cells and their contents are scanned in a fixed order
-          const int total = nf + static_cast<int>(wallBuf.size());
-          if (total > out.stride) {
-            overflow = std::max(overflow, total);
-          } else {
-            for (std::size_t k = 0; k < wallBuf.size(); ++k) dst[nf + static_cast<int>(k)] = wallBuf[k];
-          }
+          const int total = storePairs(a, da, nh, out.stride, dst, c, nf);
+          if (total > out.stride) overflow = std::max(overflow, total);
           out.count[static_cast<std::size_t>(a)] = total;
           out.countFluid[static_cast<std::size_t>(a)] = nf;
         }
       }
     }
     if (overflow == 0) break;
-    out.stride = overflow + 16;
+    out.stride = overflow + kStrideMargin;
   }
 }
 

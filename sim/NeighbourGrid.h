@@ -17,14 +17,17 @@ namespace sccmix::sim {
 /// 28 bytes: every operator streams these lists, so the gradient is stored as one scalar
 /// (grad_a W_ab = G r_ab, parallel to r_ab) rather than as a second vector.
 struct Pair {
-  int j;          ///< index of b in the combined (fluid, then wall) array
-  float W;        ///< W(r_ab)
-  float F;        ///< (r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2)  (<= 0), for Laplacians
-  float G;        ///< -W'(r) / r: grad_a W_ab = G r_ab
+  int j;             ///< index of b in the combined (fluid, then wall) array
+  float W;           ///< W(r_ab)
+  float F;           ///< (r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2)  (<= 0), for Laplacians
+  float G;           ///< -W'(r) / r: grad_a W_ab = G r_ab
   float rx, ry, rz;  ///< r_ab = x_b - x_a (minimum image)
   Vec3 r() const { return Vec3(rx, ry, rz); }
   /// grad_a W_ab = (x_a - x_b) W'(r) / r
-  Vec3 grad() const { return Vec3(static_cast<double>(G) * rx, static_cast<double>(G) * ry, static_cast<double>(G) * rz); }
+  Vec3 grad() const {
+    return Vec3(static_cast<double>(G) * rx, static_cast<double>(G) * ry,
+                static_cast<double>(G) * rz);
+  }
 };
 
 /// Neighbour lists of the query particles (the fluid): fixed stride per particle,
@@ -35,7 +38,9 @@ struct NeighbourLists {
   std::vector<int> countFluid;
   std::vector<Pair> pairs;
 
-  const Pair* begin(int a) const { return pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(stride); }
+  const Pair* begin(int a) const {
+    return pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(stride);
+  }
   std::size_t totalPairs() const {
     std::size_t n = 0;
     for (int c : count) n += static_cast<std::size_t>(c);
@@ -62,7 +67,22 @@ class NeighbourGrid {
   const std::vector<int>& sortedIndex() const { return sorted_; }
 
  private:
+  /// Per-thread state of findNeighbours (defined in NeighbourGrid.cpp).
+  struct Candidates;
   void cellCoords(const Vec3& x, int c[3]) const;
+  /// Whether cell `cell` holds a query particle (index < nQuery).
+  bool holdsQuery(long cell, int nQuery) const;
+  /// Candidate gathering: the particles of the 27 cells around `cell`, in a fixed order,
+  /// their positions relative to the cell's first particle.
+  void gatherCandidates(long cell, Candidates& c) const;
+  /// Support test of the query particle at da (relative to the cell's first particle):
+  /// squared distances to all candidates, then the candidates within the support (a float
+  /// pre-test with slack) compacted into c.hits, in candidate order. Returns their number.
+  int supportTest(const Vec3& da, Candidates& c) const;
+  /// Pairs of query particle a with the first nh hits, fluid neighbours to dst[0, nf), wall
+  /// neighbours after them (if all fit in the stride). Returns the number of neighbours.
+  int storePairs(int a, const Vec3& da, int nh, int stride, Pair* dst, Candidates& c,
+                 int& nf) const;
   Domain domain_;
   Vec3 origin_ = Vec3::Zero();
   double cell_[3] = {1, 1, 1};
@@ -71,6 +91,8 @@ class NeighbourGrid {
   std::vector<int> sorted_;
   std::vector<Vec3> sortedX_;  // positions in cell order (contiguous per cell)
   bool anyPeriodic_ = false;
+  float periodF_[3] = {0, 0, 0};  // period of each axis (0: not periodic), float
+  float halfF_[3] = {0, 0, 0};    // half the period (beyond any distance: not periodic)
 };
 
 /// Brute-force neighbour search, O(N^2): reference for tests. Returns, for each query

@@ -7,6 +7,14 @@
 
 namespace sccmix::sim {
 
+namespace {
+/// Random sequential addition gives up after this many attempts per particle.
+constexpr long kMaxAttemptsPerParticle = 2000;
+/// Slack of the lattice count extent / spacing, in spacings: an extent that is a whole
+/// number of spacings up to rounding gets all its points.
+constexpr double kLatticeRounding = 1e-9;
+}  // namespace
+
 GeneratedParticles generateRandom(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi,
                                   double regionVolume_m3, int count, std::uint64_t seed,
                                   double min_distance_fraction, double margin_fraction) {
@@ -19,18 +27,22 @@ GeneratedParticles generateRandom(const RegionSdf& sdf, const Vec3& lo, const Ve
   const Vec3 ext = hi - lo;
   int dims[3];
   for (int k = 0; k < 3; ++k) dims[k] = std::max(1, static_cast<int>(ext[k] / dmin) + 1);
-  std::vector<std::vector<int>> cells(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]));
+  std::vector<std::vector<int>> cells(static_cast<std::size_t>(dims[0]) *
+                                      static_cast<std::size_t>(dims[1]) *
+                                      static_cast<std::size_t>(dims[2]));
   auto cellOf = [&](const Vec3& p, int c[3]) {
-    for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>((p[k] - lo[k]) / dmin), 0, dims[k] - 1);
+    for (int k = 0; k < 3; ++k)
+      c[k] = std::clamp(static_cast<int>((p[k] - lo[k]) / dmin), 0, dims[k] - 1);
   };
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   const double d2 = dmin * dmin;
   long attempts = 0;
-  const long maxAttempts = 2000L * count;
+  const long maxAttempts = kMaxAttemptsPerParticle * count;
   g.x.reserve(static_cast<std::size_t>(count));
   while (static_cast<int>(g.x.size()) < count) {
-    if (++attempts > maxAttempts) throw std::runtime_error("random particle generation did not converge");
+    if (++attempts > maxAttempts)
+      throw std::runtime_error("random particle generation did not converge");
     const Vec3 p(lo[0] + U(rng) * ext[0], lo[1] + U(rng) * ext[1], lo[2] + U(rng) * ext[2]);
     if (sdf(p) < margin) continue;
     int c[3];
@@ -40,15 +52,23 @@ GeneratedParticles generateRandom(const RegionSdf& sdf, const Vec3& lo, const Ve
       for (int dy = -1; dy <= 1 && ok; ++dy)
         for (int dx = -1; dx <= 1 && ok; ++dx) {
           const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= dims[0] || cy >= dims[1] || cz >= dims[2]) continue;
-          for (int q : cells[(static_cast<std::size_t>(cz) * static_cast<std::size_t>(dims[1]) + static_cast<std::size_t>(cy)) * static_cast<std::size_t>(dims[0]) + static_cast<std::size_t>(cx)])
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= dims[0] || cy >= dims[1] || cz >= dims[2])
+            continue;
+          for (int q : cells[(static_cast<std::size_t>(cz) * static_cast<std::size_t>(dims[1]) +
+                              static_cast<std::size_t>(cy)) *
+                                 static_cast<std::size_t>(dims[0]) +
+                             static_cast<std::size_t>(cx)])
             if ((g.x[static_cast<std::size_t>(q)] - p).squaredNorm() < d2) {
               ok = false;
               break;
             }
         }
     if (!ok) continue;
-    cells[(static_cast<std::size_t>(c[2]) * static_cast<std::size_t>(dims[1]) + static_cast<std::size_t>(c[1])) * static_cast<std::size_t>(dims[0]) + static_cast<std::size_t>(c[0])].push_back(static_cast<int>(g.x.size()));
+    cells[(static_cast<std::size_t>(c[2]) * static_cast<std::size_t>(dims[1]) +
+           static_cast<std::size_t>(c[1])) *
+              static_cast<std::size_t>(dims[0]) +
+          static_cast<std::size_t>(c[0])]
+        .push_back(static_cast<int>(g.x.size()));
     g.x.push_back(p);
   }
   return g;
@@ -58,13 +78,15 @@ GeneratedParticles generateLattice(const RegionSdf& sdf, const Vec3& lo, const V
                                    double regionVolume_m3, double spacing_m) {
   GeneratedParticles g;
   const Vec3 ext = hi - lo;
-  const long n0 = static_cast<long>(ext[0] / spacing_m + 1e-9);
-  const long n1 = static_cast<long>(ext[1] / spacing_m + 1e-9);
-  const long n2 = static_cast<long>(ext[2] / spacing_m + 1e-9);
+  const long n0 = static_cast<long>(ext[0] / spacing_m + kLatticeRounding);
+  const long n1 = static_cast<long>(ext[1] / spacing_m + kLatticeRounding);
+  const long n2 = static_cast<long>(ext[2] / spacing_m + kLatticeRounding);
   for (long k = 0; k < n2; ++k)
     for (long j = 0; j < n1; ++j)
       for (long i = 0; i < n0; ++i) {
-        const Vec3 p = lo + spacing_m * Vec3(static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5, static_cast<double>(k) + 0.5);
+        const Vec3 p =
+            lo + spacing_m * Vec3(static_cast<double>(i) + 0.5, static_cast<double>(j) + 0.5,
+                                  static_cast<double>(k) + 0.5);
         if (sdf(p) > 0) g.x.push_back(p);
       }
   if (g.x.empty()) throw std::invalid_argument("lattice spacing too coarse for the region");
@@ -73,14 +95,18 @@ GeneratedParticles generateLattice(const RegionSdf& sdf, const Vec3& lo, const V
   return g;
 }
 
-Particles generateFluid(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi, double regionVolume_m3,
-                        const std::string& method, int count, double spacing_m, std::uint64_t seed) {
+Particles generateFluid(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi,
+                        double regionVolume_m3, const std::string& method, int count,
+                        double spacing_m, std::uint64_t seed) {
   GeneratedParticles g;
   if (method == "random") {
-    const int n = spacing_m > 0 ? static_cast<int>(std::lround(regionVolume_m3 / std::pow(spacing_m, 3))) : count;
+    const int n = spacing_m > 0
+                      ? static_cast<int>(std::lround(regionVolume_m3 / std::pow(spacing_m, 3)))
+                      : count;
     g = generateRandom(sdf, lo, hi, regionVolume_m3, n, seed);
   } else if (method == "lattice") {
-    g = generateLattice(sdf, lo, hi, regionVolume_m3, spacing_m > 0 ? spacing_m : std::cbrt(regionVolume_m3 / count));
+    g = generateLattice(sdf, lo, hi, regionVolume_m3,
+                        spacing_m > 0 ? spacing_m : std::cbrt(regionVolume_m3 / count));
   } else {
     throw std::invalid_argument("unknown generation method '" + method + "' (random, lattice)");
   }

@@ -26,7 +26,8 @@ struct GeneratedParticles {
 /// Same seed, same points.
 GeneratedParticles generateRandom(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi,
                                   double regionVolume_m3, int count, std::uint64_t seed,
-                                  double min_distance_fraction = 0.75, double margin_fraction = 0.5);
+                                  double min_distance_fraction = 0.75,
+                                  double margin_fraction = 0.5);
 
 /// Simple cubic lattice of spacing r0 (points at (i + 1/2) r0 from lo) inside the region;
 /// volume_m3 = regionVolume / number of points.
@@ -35,7 +36,8 @@ GeneratedParticles generateLattice(const RegionSdf& sdf, const Vec3& lo, const V
 
 /// Fluid particles filling a region by `method` ("random" or "lattice"; throws for another):
 /// `count` particles, or spacing_m (> 0) instead; ids 0, 1, ...; volume = region / count.
-Particles generateFluid(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi, double regionVolume_m3,
-                        const std::string& method, int count, double spacing_m, std::uint64_t seed);
+Particles generateFluid(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi,
+                        double regionVolume_m3, const std::string& method, int count,
+                        double spacing_m, std::uint64_t seed);
 
 }  // namespace sccmix::sim

@@ -13,17 +13,17 @@ namespace sccmix::sim {
 /// reorders the arrays by grid cell from time to time; `id` keeps the original
 /// index so that a particle can be followed.
 struct Particles {
-  std::vector<Vec3> x;            ///< position, m
-  std::vector<Vec3> v;            ///< velocity, m/s
-  std::vector<double> p;          ///< pressure, Pa
-  std::vector<double> dp;         ///< pressure increment of the last step, Pa (the PPE's warm start)
-  std::vector<double> eta;        ///< effective viscosity of the last step, Pa s
+  std::vector<Vec3> x;      ///< position, m
+  std::vector<Vec3> v;      ///< velocity, m/s
+  std::vector<double> p;    ///< pressure, Pa
+  std::vector<double> dp;   ///< pressure increment of the last step, Pa (the PPE's warm start)
+  std::vector<double> eta;  ///< effective viscosity of the last step, Pa s
   /// viscous acceleration (div tau / rho) of the last step, m/s^2 (the viscous solve's warm start)
   std::vector<Vec3> aVisc;
   std::vector<std::uint8_t> surface;  ///< 1 when flagged free surface (P = 0) in the last step
-  std::vector<std::int32_t> tag;  ///< user tag (0 = continuum; e.g. aggregate classes)
-  std::vector<std::int32_t> id;   ///< original index
-  double volume_m3 = 0.0;         ///< volume of one particle
+  std::vector<std::int32_t> tag;      ///< user tag (0 = continuum; e.g. aggregate classes)
+  std::vector<std::int32_t> id;       ///< original index
+  double volume_m3 = 0.0;             ///< volume of one particle
 
   std::size_t size() const { return x.size(); }
 

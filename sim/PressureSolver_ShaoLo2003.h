@@ -22,19 +22,18 @@ namespace sccmix::sim {
 struct PressureSettings {
   double tolerance = 1e-4;
   int max_iterations = 500;
-  /// Relaxed density-invariance term (Asai et al. 2012), alpha. 0.1 with the surface threshold
-  /// 0.9 (0.02 let the dam break expand by 4.5 %; 0.3 and more make it unstable).
+  /// Relaxed density-invariance term (Asai et al. 2012), alpha (dimensionless): the share of
+  /// the density error corrected per step. 0.1 with the surface threshold 0.9; smaller
+  /// values let the dam break expand, 0.3 and more are unstable (docs/validation.md).
   double density_relaxation = 0.1;
-  /// > 0: alpha = min(1, rate * dt) instead of density_relaxation, so that the share of the
-  /// density error corrected per second, not per step, is fixed (with a fixed alpha the
-  /// correction runs twice as fast when the step halves: at 17,182 particles the L-box's t400
-  /// moved from 0.579 to 0.605 s when alpha doubled at the same step, docs/sph.md eighth
-  /// session). 0: the fixed alpha.
+  /// Rate form of alpha, 1/s: > 0 gives alpha = min(density_relaxation_max, rate * dt), so
+  /// that the share of the density error corrected per second, not per step, is fixed and a
+  /// result does not depend on the time step through alpha (docs/validation.md). 0: the
+  /// fixed alpha.
   double density_relaxation_rate_per_s = 0.0;
-  /// The largest alpha the rate form may give, alpha = min(this, rate * dt). Uncapped, 50/s
-  /// gave the slump's 10-20 ms late steps alpha 0.5-1, and the pull on the thin spreading
-  /// sheet's deficient kernel sums held Mix 4's spread at 695 mm at 20 s; capped at 0.1,
-  /// 741 mm (docs/sph.md, ninth session).
+  /// The largest alpha the rate form may give. Long late steps would otherwise give alpha
+  /// near 1, whose pull on the deficient kernel sums of a thin spreading sheet holds the
+  /// sheet back (docs/validation.md).
   double density_relaxation_max = 1.0;
   /// true: next to the free surface only compression is corrected (S is deficient there)
   bool one_sided_near_surface = false;
@@ -45,8 +44,8 @@ struct PressureSettings {
 
 /// Solves
 ///   lap P_a = rho/dt div v*_a - alpha rho (S_a/S_ref - 1) / dt^2                    [5.29]
-/// (the density term of Asai et al. 2012 for all unknowns, optionally one-sided next to the surface)
-/// with the Laplacian of Cummins & Rudman / Shao & Lo over fluid neighbours,
+/// (the density term of Asai et al. 2012 for all unknowns, optionally one-sided next to the
+/// surface) with the Laplacian of Cummins & Rudman / Shao & Lo over fluid neighbours,
 ///   lap P_a = sum_b 2 V_b (P_a - P_b) (r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2),
 /// (symmetric, so CG applies), div v* from the Bonet-Lok corrected gradient over fluid
 /// neighbours, P = 0 on the free surface (Dirichlet), and at walls the Neumann condition
@@ -62,7 +61,8 @@ struct PressureSettings {
 inline double wallPressureJump(const StepData& d, int a, const Vec3& vStarA, const Pair& pr) {
   const std::size_t w = static_cast<std::size_t>(pr.j - d.nF);
   const Vec3& n = d.dummies.n[w];
-  const double dn = -(static_cast<double>(pr.rx) * n[0] + static_cast<double>(pr.ry) * n[1] + static_cast<double>(pr.rz) * n[2]);
+  const double dn = -(static_cast<double>(pr.rx) * n[0] + static_cast<double>(pr.ry) * n[1] +
+                      static_cast<double>(pr.rz) * n[2]);
   // Next to the free surface the condition is unilateral: the wall pushes (no penetration)
   // but does not pull a particle that moves away from it, so fluid may separate from a
   // wall where there is a free surface to separate into (a two-sided condition there
@@ -85,6 +85,13 @@ class PressureSolver_ShaoLo2003 {
   PressureSettings settings;
 
  private:
+  /// Per row a: div v*, the diagonal, the right-hand side, the Dirichlet flag, the warm
+  /// start x_ (from p) and the number of off-diagonal entries (in rowStart_[a + 1]).
+  void assembleRows(const StepData& d, const std::vector<Vec3>& vStar, const std::vector<double>& p,
+                    double alpha);
+  /// The row starts and the off-diagonal entries (col_, w_) of the unknowns.
+  void fillCouplings(const StepData& d);
+
   ConjugateGradient cg_;
   CoarseCorrection_Aggregation coarse_;
   std::vector<float> w_;

@@ -9,7 +9,8 @@
 
 namespace sccmix::sim {
 
-/// R = (225 rho g Omega^2 / (128 pi^2 tau_y))^(1/5)  (SPEC §8). Returns the radius in m.
+/// R = (225 rho g Omega^2 / (128 pi^2 tau_y))^(1/5)  (Roussel & Coussot 2005). Returns the
+/// radius in m.
 inline double rousselCoussotRadius_m(double density_kg_m3, double volume_m3, double yield_stress_pa,
                                      double g_m_s2 = 9.81) {
   return std::pow(225.0 * density_kg_m3 * g_m_s2 * volume_m3 * volume_m3 /

@@ -13,7 +13,7 @@ void Shifting_Lind2012::compute(const StepData& d, double h_m, const std::vector
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     // grad C_a = sum_b V_b grad_a W_ab over fluid and wall neighbours: the Bonet-Lok pass
-    // summed it over the same list in the same order (one pass over the pairs fewer)
+    // sums it over the same list in the same order (one pass over the pairs fewer)
     const Vec3& gC = d.corrAll.gradSum[ia];
     const double D = A_ * h_m * v[ia].norm() * d.dt_s;
     Vec3 s = -D * gC;

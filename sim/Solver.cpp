@@ -9,7 +9,6 @@
 #include "sim/Correction_BonetLok1999.h"
 #include "sim/FreeSurface_LeeEtAl2008.h"
 #include "sim/Methods.h"
-#include "sim/Shifting_Lind2012.h"
 
 namespace sccmix::sim {
 
@@ -18,7 +17,87 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
+
+/// Particles per chunk of the dynamically scheduled pair loops. A particle's work is its
+/// neighbour count (full supports at the bottom of the cell order, surfaces at the top);
+/// its result does not depend on which thread computes it
+/// (LBox.SameResultToTheBitOnOneAndTwoThreads).
+constexpr int kPairChunk = 512;
+
+/// Time points at the start of a step and at the end of each of its phases.
+class PhaseClock {
+ public:
+  PhaseClock() { mark_[0] = Clock::now(); }
+  /// Ends `phase` (phases end in their order).
+  void lap(int phase) { mark_[static_cast<std::size_t>(phase) + 1] = Clock::now(); }
+  /// Wall time from the start of phase `first` to the end of phase `last`, s.
+  double span(int first, int last) const {
+    return seconds(mark_[static_cast<std::size_t>(first)],
+                   mark_[static_cast<std::size_t>(last) + 1]);
+  }
+
+ private:
+  std::array<Clock::time_point, SolverStats::kPhaseCount + 1> mark_;
+};
+
+void addTimes(const PhaseClock& clock, SolverStats& s) {
+  using S = SolverStats;
+  for (int i = 0; i < S::kPhaseCount; ++i)
+    s.phase_s[static_cast<std::size_t>(i)] += clock.span(i, i);
+  s.neighbour_s += clock.span(S::kWallsAndNeighbours, S::kWallsAndNeighbours);
+  s.correction_s += clock.span(S::kCorrectionsAndFreeSurface, S::kContactAndRheology);
+  s.viscosity_s += clock.span(S::kPredictor, S::kPredictor);
+  s.pressure_s += clock.span(S::kPressure, S::kPressure);
+  s.rest_s += clock.span(S::kCorrector, S::kTimeStep);
+  s.total_s += clock.span(S::kWallsAndNeighbours, S::kTimeStep);
+}
+
+/// Sums over the fluid neighbours of one particle a (raw, uncorrected):
+/// B = sum V (v_b - v_a) (x) grad W, c0 = sum V (v_b - v_a) W (the velocity gradient),
+/// A1 = sum V (P_b - P_a) grad W, A0 = sum V (P_b - P_a) W (the old pressure gradient),
+/// near: a on the free surface or with a free-surface neighbour.
+struct FluidPairSums {
+  Mat3 B = Mat3::Zero();
+  Vec3 c0 = Vec3::Zero();
+  Vec3 A1 = Vec3::Zero();
+  double A0 = 0;
+  std::uint8_t near = 0;
+};
+
+FluidPairSums fluidPairSums(const StepData& d, const Particles& P, int a) {
+  const std::size_t ia = static_cast<std::size_t>(a);
+  const double V = P.volume_m3;
+  const Pair* p = d.nl.begin(a);
+  FluidPairSums s;
+  s.near = d.surface[ia];
+  const double pa = P.p[ia];
+  for (int k = 0; k < d.nl.countFluid[ia]; ++k) {
+    const std::size_t jb = static_cast<std::size_t>(p[k].j);
+    const Vec3 g = p[k].grad();
+    const Vec3 dv = P.v[jb] - P.v[ia];
+    s.B += V * dv * g.transpose();
+    s.c0 += V * static_cast<double>(p[k].W) * dv;
+    const double dp = P.p[jb] - pa;
+    s.A1 += V * dp * g;
+    s.A0 += V * dp * static_cast<double>(p[k].W);
+    s.near |= d.surface[jb];
+  }
+  return s;
+}
 }  // namespace
+
+const char* SolverStats::phaseName(int phase) {
+  static const char* const kNames[kPhaseCount] = {"walls and neighbours",
+                                                  "corrections and free surface",
+                                                  "wall contact and rheology",
+                                                  "predictor",
+                                                  "pressure",
+                                                  "corrector",
+                                                  "pressure update",
+                                                  "shifting and advection",
+                                                  "time step"};
+  return phase >= 0 && phase < kPhaseCount ? kNames[phase] : "unknown";
+}
 
 double latticeKernelSum(const Kernel_CubicSpline& kernel, double spacing_m) {
   const int R = static_cast<int>(std::ceil(kernel.support() / spacing_m)) + 1;
@@ -26,12 +105,13 @@ double latticeKernelSum(const Kernel_CubicSpline& kernel, double spacing_m) {
   double S = 0;
   for (int i = -R; i <= R; ++i)
     for (int j = -R; j <= R; ++j)
-      for (int k = -R; k <= R; ++k) S += V * kernel.W(spacing_m * std::sqrt(static_cast<double>(i * i + j * j + k * k)));
+      for (int k = -R; k <= R; ++k)
+        S += V * kernel.W(spacing_m * std::sqrt(static_cast<double>(i * i + j * j + k * k)));
   return S;
 }
 
-Solver::Solver(const SolverParams& params, Particles fluid, std::vector<std::unique_ptr<Wall>> walls,
-               double startTime_s)
+Solver::Solver(const SolverParams& params, Particles fluid,
+               std::vector<std::unique_ptr<Wall>> walls, double startTime_s)
     : params_(params),
       P_(std::move(fluid)),
       walls_(std::move(walls)),
@@ -41,9 +121,10 @@ Solver::Solver(const SolverParams& params, Particles fluid, std::vector<std::uni
       viscosity_(makeViscositySolver(params.viscosity)),
       time_(startTime_s) {
   if (params.viscous_warm_start && !params.viscous.tolerance_relative_to_viscous_force)
-    throw std::invalid_argument("viscous_warm_start needs viscous.tolerance_relative_to_viscous_force");
-  if (params.shifting != "lind2012" && params.shifting != "none")
-    throw std::invalid_argument("unknown shifting method '" + params.shifting + "'");
+    throw std::invalid_argument(
+        "viscous_warm_start needs viscous.tolerance_relative_to_viscous_force");
+  shifting_ =
+      makeShifting(params.shifting, params.shifting_coefficient, params.shifting_max_fraction);
   if (P_.volume_m3 <= 0) throw std::invalid_argument("particle volume must be positive");
   for (auto& w : walls_) wallPtrs_.push_back(w.get());
   P_.dp.resize(P_.size(), 0.0);
@@ -77,7 +158,8 @@ void Solver::setTimeStepCaps(double a3, double dtMax_s) {
 }
 
 void Solver::setIsolatedRule(int neighbours, double a1) {
-  if (neighbours < 0 || !(a1 > 0)) throw std::invalid_argument("drop rule: neighbours >= 0 and a1 > 0");
+  if (neighbours < 0 || !(a1 > 0))
+    throw std::invalid_argument("drop rule: neighbours >= 0 and a1 > 0");
   params_.isolated_neighbours = neighbours;
   params_.a1_isolated = a1;
   dt_ = computeDt();
@@ -116,10 +198,12 @@ double Solver::computeDt() const {
   const double r0 = params_.spacing_m;
   double dt = params_.dt_max_s;
   if (vmax > 0) dt = std::min(dt, params_.a1 * r0 / vmax);
-  if (vmax > 0 && params_.max_step_length_m > 0) dt = std::min(dt, params_.max_step_length_m / vmax);
+  if (vmax > 0 && params_.max_step_length_m > 0)
+    dt = std::min(dt, params_.max_step_length_m / vmax);
   if (vIso > 0) dt = std::min(dt, params_.a1_isolated * r0 / vIso);
   if (params_.a2 > 0)
-    dt = std::min(dt, params_.a2 * r0 * r0 * params_.density_kg_m3 / params_.plastic_viscosity_pa_s);
+    dt =
+        std::min(dt, params_.a2 * r0 * r0 * params_.density_kg_m3 / params_.plastic_viscosity_pa_s);
   const double g = params_.gravity_m_s2.norm();
   if (g > 0 && params_.a3 > 0) dt = std::min(dt, params_.a3 * std::sqrt(kernel_.h() / g));
   return dt;
@@ -139,26 +223,42 @@ void Solver::reorder() {
   std::vector<long> key(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 q = (P_.x[i] - lo) / c;
-    key[i] = (static_cast<long>(q.z()) * ny + static_cast<long>(q.y())) * nx + static_cast<long>(q.x());
+    key[i] =
+        (static_cast<long>(q.z()) * ny + static_cast<long>(q.y())) * nx + static_cast<long>(q.x());
   }
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
+  });
   P_.permute(order);
 }
 
+// One projection step (thesis Ch. 5), each phase timed (SolverStats::phase_s).
 void Solver::step() {
-  const auto t0 = Clock::now();
+  using S = SolverStats;
+  PhaseClock clock;
+  // clang-format off
+  wallsAndNeighbours();         clock.lap(S::kWallsAndNeighbours);
+  correctionsAndFreeSurface();  clock.lap(S::kCorrectionsAndFreeSurface);  // [B.28-B.32]
+  wallContactAndRheology();     clock.lap(S::kContactAndRheology);         // [5.12-5.15]
+  predictor();                  clock.lap(S::kPredictor);                  // [5.23]
+  pressureSolve();              clock.lap(S::kPressure);                   // [5.29]
+  corrector();                  clock.lap(S::kCorrector);                  // [5.26]
+  pressureUpdate();             clock.lap(S::kPressureUpdate);
+  shiftingAndAdvection();       clock.lap(S::kShiftingAndAdvection);       // [5.30]
+  timeStep();                   clock.lap(S::kTimeStep);                   // [5.31]
+  // clang-format on
+  addTimes(clock, stats_);
+  recordSolverStats();
+}
+
+// Walls at t_n, their dummies, and the pair lists of the fluid over fluid and dummies.
+void Solver::wallsAndNeighbours() {
   if (params_.reorder_every > 0 && stats_.steps % params_.reorder_every == 0) reorder();
   const int n = static_cast<int>(P_.size());
-  const double V = P_.volume_m3;
-  const double rho = params_.density_kg_m3;
-  const double dt = dt_;
-  const double r0 = params_.spacing_m;
-  d_.dt_s = dt;
+  d_.dt_s = dt_;
   d_.nF = n;
-
-  // --- walls and neighbours
   for (auto& w : walls_) w->advance(time_);
   d_.dummies.clear();
   for (std::size_t i = 0; i < walls_.size(); ++i)
@@ -169,17 +269,14 @@ void Solver::step() {
   d_.nAll = static_cast<int>(d_.xAll.size());
   grid_.build(d_.xAll, kernel_.support(), params_.domain);
   grid_.findNeighbours(d_.xAll, n, n, kernel_, d_.nl);
-  const auto t1 = Clock::now();
+}
 
-  // --- corrections, free surface, wall contact
+// Bonet-Lok corrections [B.28-B.32] and the free surface (P = 0, the Dirichlet part of [5.29]).
+void Solver::correctionsAndFreeSurface() {
+  const int n = d_.nF;
   const double w0 = kernel_.W(0.0);
-  Correction_BonetLok1999::computeBoth(d_.nl, n, V, w0, d_.corrAll, d_.corrFluid);
+  Correction_BonetLok1999::computeBoth(d_.nl, n, P_.volume_m3, w0, d_.corrAll, d_.corrFluid);
   FreeSurface_LeeEtAl2008(params_.surface_threshold).detect(d_);
-  d_.contact.assign(static_cast<std::size_t>(n), StepData::ContactInfo{});
-  d_.nWalls = static_cast<int>(walls_.size());
-  d_.wallDistance.resize(static_cast<std::size_t>(n) * walls_.size());
-  const double contactDist = params_.contact_fraction * r0;
-  std::vector<double>& eta = P_.eta;
   std::size_t nsurf = 0;
   for (int a = 0; a < n; ++a) {
     P_.surface[static_cast<std::size_t>(a)] = d_.surface[static_cast<std::size_t>(a)];
@@ -188,73 +285,78 @@ void Solver::step() {
       P_.p[static_cast<std::size_t>(a)] = 0.0;  // P = 0 on the free surface
     }
   }
+  stats_.surface_particles = nsurf;
+}
+
+// Wall contact, eta_eff [5.12-5.15], near-surface flag and grad P_n: one pass over the pairs.
+void Solver::wallContactAndRheology() {
+  const int n = d_.nF;
+  d_.contact.assign(static_cast<std::size_t>(n), StepData::ContactInfo{});
+  d_.nWalls = static_cast<int>(walls_.size());
+  d_.wallDistance.resize(static_cast<std::size_t>(n) * walls_.size());
   d_.nearSurface.assign(static_cast<std::size_t>(n), 0);
   d_.accel.resize(static_cast<std::size_t>(n));
+  const double contactDist = params_.contact_fraction * params_.spacing_m;
   // One pass over the fluid neighbours for wall contact, rheology, the near-surface flag and
   // the incremental projection's old pressure gradient (each pass streams the whole list).
-  // The pair loops are scheduled dynamically: a particle's work is its neighbour count (full
-  // supports at the bottom of the cell order, surfaces at the top), and its result does not
-  // depend on which thread computes it (LBox.SameResultToTheBitOnOneAndTwoThreads).
-#pragma omp parallel for schedule(dynamic, 512)
+#pragma omp parallel for schedule(dynamic, kPairChunk)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
-    StepData::ContactInfo& c = d_.contact[ia];
-    int q = 0;
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-      const double sd = walls_[w]->signedDistance(P_.x[ia]);
-      d_.wallDistance[ia * walls_.size() + w] = sd;
-      const double layer = walls_[w]->contact().friction_layer_m;
-      if (sd < std::max(contactDist, layer) && q < 2) {
-        c.wall[q] = static_cast<int>(w);
-        c.n[q] = walls_[w]->normal(P_.x[ia]);
-        ++q;
-      }
-    }
-    // velocity gradient (fluid neighbours, corrected) -> shear rate -> eta_eff [5.12-5.15];
-    // near the free surface: on it, or with a free-surface fluid neighbour;
-    // incremental projection: the predictor carries -grad P_n / rho (fluid neighbours,
-    // corrected), the PPE solves for the increment dP = P_(n+1) - P_n
-    const Pair* p = d_.nl.begin(a);
-    Mat3 B = Mat3::Zero();
-    Vec3 c0 = Vec3::Zero();
-    Vec3 A1 = Vec3::Zero();
-    double A0 = 0;
-    std::uint8_t near = d_.surface[ia];
-    const double pa = P_.p[ia];
-    for (int k = 0; k < d_.nl.countFluid[ia]; ++k) {
-      const std::size_t jb = static_cast<std::size_t>(p[k].j);
-      const Vec3 g = p[k].grad();
-      const Vec3 dv = P_.v[jb] - P_.v[ia];
-      B += V * dv * g.transpose();
-      c0 += V * static_cast<double>(p[k].W) * dv;
-      const double dp = P_.p[jb] - pa;
-      A1 += V * dp * g;
-      A0 += V * dp * static_cast<double>(p[k].W);
-      near |= d_.surface[jb];
-    }
-    const Mat3 G = Correction_BonetLok1999::gradient(d_.corrFluid, a, B, c0);
+    findWallContacts(ia, contactDist);
+    // velocity gradient (fluid neighbours, corrected) -> shear rate -> eta_eff [5.12-5.15]
+    const FluidPairSums s = fluidPairSums(d_, P_, a);
+    const Mat3 G = Correction_BonetLok1999::gradient(d_.corrFluid, a, s.B, s.c0);
     const Mat3 D = 0.5 * (G + G.transpose());
     const double gdot = std::sqrt(2.0 * D.squaredNorm());
-    eta[ia] = rheology_.effectiveViscosity(gdot);
-    d_.nearSurface[ia] = near;
-    if (params_.incremental_projection) {
-      Vec3 acc = -Correction_BonetLok1999::gradient(d_.corrFluid, a, A1, A0) / rho;
-      // same safeguard as the corrector: at most max_pressure_shift r0 per step
-      const double aMax = params_.max_pressure_shift * r0 / (dt * dt);
-      const double an = acc.norm();
-      if (an > aMax) acc *= aMax / an;
-      // isolated particles (incomplete, uncorrected neighbourhoods) take no old pressure
-      if (d_.surface[ia] && d_.nl.countFluid[ia] < 8) acc = Vec3::Zero();
-      d_.accel[ia] = acc;
-    } else {
-      d_.accel[ia] = Vec3::Zero();
+    P_.eta[ia] = rheology_.effectiveViscosity(gdot);
+    d_.nearSurface[ia] = s.near;
+    d_.accel[ia] = params_.incremental_projection ? oldPressureAcceleration(a, s.A1, s.A0)
+                                                  : Vec3(Vec3::Zero());
+  }
+  compressionCheck();
+}
+
+// The walls within contact distance of particle ia (at most ContactInfo::kMaxWalls), and its
+// distance from every wall.
+void Solver::findWallContacts(std::size_t ia, double contactDist_m) {
+  StepData::ContactInfo& c = d_.contact[ia];
+  int q = 0;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const double sd = walls_[w]->signedDistance(P_.x[ia]);
+    d_.wallDistance[ia * walls_.size() + w] = sd;
+    const double layer = walls_[w]->contact().friction_layer_m;
+    if (sd < std::max(contactDist_m, layer) && q < StepData::ContactInfo::kMaxWalls) {
+      c.wall[q] = static_cast<int>(w);
+      c.n[q] = walls_[w]->normal(P_.x[ia]);
+      ++q;
     }
   }
-  // compression check: mean kernel sum of the particles whose support holds neither free
-  // surface nor wall (a full fluid neighbourhood, so a change of S is a change of spacing)
+}
+
+// Incremental projection: the predictor carries -grad P_n / rho (fluid neighbours,
+// corrected), the PPE solves for the increment dP = P_(n+1) - P_n.
+Vec3 Solver::oldPressureAcceleration(int a, const Vec3& A1, double A0) const {
+  const std::size_t ia = static_cast<std::size_t>(a);
+  const double rho = params_.density_kg_m3;
+  const double r0 = params_.spacing_m;
+  const double dt = dt_;
+  Vec3 acc = -Correction_BonetLok1999::gradient(d_.corrFluid, a, A1, A0) / rho;
+  // same safeguard as the corrector: at most max_pressure_shift r0 per step
+  const double aMax = params_.max_pressure_shift * r0 / (dt * dt);
+  const double an = acc.norm();
+  if (an > aMax) acc *= aMax / an;
+  // isolated particles (incomplete, uncorrected neighbourhoods) take no old pressure
+  if (d_.surface[ia] && d_.nl.countFluid[ia] < params_.old_pressure_min_neighbours)
+    acc = Vec3::Zero();
+  return acc;
+}
+
+// Compression check: mean kernel sum of the particles whose support holds neither free
+// surface nor wall (a full fluid neighbourhood, so a change of S is a change of spacing).
+void Solver::compressionCheck() {
   double sSum = 0;
   std::size_t sCount = 0;
-  for (int a = 0; a < n; ++a) {
+  for (int a = 0; a < d_.nF; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     if (d_.nearSurface[ia] || d_.nl.count[ia] != d_.nl.countFluid[ia]) continue;
     sSum += d_.corrAll.S[ia];
@@ -262,12 +364,15 @@ void Solver::step() {
   }
   meanInteriorS_ = sCount ? sSum / static_cast<double>(sCount) : 0.0;
   interiorCount_ = sCount;
-  const auto t2 = Clock::now();
+}
 
-  // --- predictor [5.23] (implicit viscosity), warm-started from the last step's viscous
-  // acceleration; v* - v_n = dt (g + accel + div tau / rho) gives the next one
+// Predictor [5.23] (implicit viscosity), warm-started from the last step's viscous
+// acceleration; v* - v_n = dt (g + accel + div tau / rho) gives the next one.
+void Solver::predictor() {
+  const int n = d_.nF;
+  const double dt = dt_;
   d_.viscousAccelGuess = params_.viscous_warm_start ? &P_.aVisc : nullptr;
-  viscosity_->predict(d_, eta, P_.v, vStar_);
+  viscosity_->predict(d_, P_.eta, P_.v, vStar_);
   if (params_.viscous_warm_start) {
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
@@ -275,105 +380,134 @@ void Solver::step() {
       P_.aVisc[ia] = (vStar_[ia] - P_.v[ia]) / dt - d_.gravity - d_.accel[ia];
     }
   }
-  const auto t3 = Clock::now();
+}
 
-  // --- pressure Poisson equation [5.29]
-  // warm start: the last step's increment (the pressure itself without the increments);
-  // a small gain (23,581 particles, first 0.5 s: 51.1 iterations per step instead of 53.3)
+// Pressure Poisson equation [5.29] for the increment dP (or for P without the incremental
+// projection), warm-started from the last step's solution.
+void Solver::pressureSolve() {
   dP_ = params_.incremental_projection ? P_.dp : P_.p;
-  dP_.resize(static_cast<std::size_t>(n), 0.0);
+  dP_.resize(static_cast<std::size_t>(d_.nF), 0.0);
   pressure_.solve(d_, vStar_, dP_);
   if (params_.incremental_projection) P_.dp = dP_;
-  const auto t4 = Clock::now();
+}
 
+// Corrector [5.26]: v = v* - dt grad dP / rho (corrected gradient, walls with
+// P_w = P_a + dP_aw).
+void Solver::corrector() {
+  const int n = d_.nF;
   long limited = 0;
-  // --- corrector [5.26]: v = v* - dt grad P / rho (corrected gradient, walls with P_w = P_a + dP_aw)
-#pragma omp parallel for schedule(dynamic, 512) reduction(+ : limited)
+#pragma omp parallel for schedule(dynamic, kPairChunk) reduction(+ : limited)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
-    const Pair* p = d_.nl.begin(a);
-    Vec3 A1 = Vec3::Zero();
-    double A0 = 0;
-    const double pa = dP_[ia];
-    const int nf = d_.nl.countFluid[ia];
-    // free-surface particles: fluid neighbours only (walls act on them kinematically below)
-    const bool surf = d_.surface[ia] != 0;
-    const int nk = surf ? nf : d_.nl.count[ia];
-    for (int k = 0; k < nk; ++k) {
-      const double dp = k < nf ? dP_[static_cast<std::size_t>(p[k].j)] - pa
-                               : wallPressureJump(d_, a, vStar_[ia], p[k]);
-      A1 += V * dp * p[k].grad();
-      A0 += V * dp * static_cast<double>(p[k].W);
-    }
-    const Vec3 gradP = Correction_BonetLok1999::gradient(surf ? d_.corrFluid : d_.corrAll, a, A1, A0);
-    Vec3 dv = -dt / rho * gradP;
-    // safeguard: the pressure correction may not move a particle by more than
-    // max_pressure_shift r0 in one step (counted in SolverStats::limited)
-    const double dvMax = params_.max_pressure_shift * r0 / dt;
-    const double dvn = dv.norm();
-    if (dvn > dvMax) {
-      dv *= dvMax / dvn;
-      ++limited;
-    }
-    Vec3 v = vStar_[ia] + dv;
-    // free-surface particles touching a wall get no PPE support: no inward normal velocity
-    if (d_.surface[ia]) {
-      const StepData::ContactInfo& c = d_.contact[ia];
-      for (int q = 0; q < 2; ++q) {
-        if (c.wall[q] < 0) continue;
-        const std::size_t wq = static_cast<std::size_t>(c.wall[q]);
-        if (d_.wallDistance[ia * walls_.size() + wq] >= params_.contact_fraction * r0) continue;
-        const Vec3 vw = walls_[wq]->velocity();
-        const double vn = (v - vw).dot(c.n[q]);
-        if (vn < 0) v -= vn * c.n[q];
-      }
-    }
+    bool wasLimited = false;
+    Vec3 v = vStar_[ia] + pressureCorrection(a, wasLimited);
+    if (wasLimited) ++limited;
+    if (d_.surface[ia]) noInflowAtContactWalls(ia, v);
     P_.v[ia] = v;
   }
-  for (int a = 0; a < n; ++a) {
-    const std::size_t ia = static_cast<std::size_t>(a);
-    P_.p[ia] = params_.incremental_projection && !d_.surface[ia] ? P_.p[ia] + params_.pressure_accumulation * dP_[ia] : dP_[ia];
-  }
+  stats_.limited += limited;
+}
 
-  // --- shifting and position update [5.30]
-  if (params_.shifting == "lind2012") {
-    Shifting_Lind2012(params_.shifting_coefficient, params_.shifting_max_fraction)
-        .compute(d_, kernel_.h(), P_.v, dr_);
-  } else {
-    dr_.assign(static_cast<std::size_t>(n), Vec3::Zero());
+// -dt grad dP / rho of particle a, at most max_pressure_shift r0 / dt (limited: capped).
+Vec3 Solver::pressureCorrection(int a, bool& limited) const {
+  const std::size_t ia = static_cast<std::size_t>(a);
+  const double V = P_.volume_m3;
+  const double rho = params_.density_kg_m3;
+  const double dt = dt_;
+  const double r0 = params_.spacing_m;
+  const Pair* p = d_.nl.begin(a);
+  Vec3 A1 = Vec3::Zero();
+  double A0 = 0;
+  const double pa = dP_[ia];
+  const int nf = d_.nl.countFluid[ia];
+  // free-surface particles: fluid neighbours only (walls act on them kinematically)
+  const bool surf = d_.surface[ia] != 0;
+  const int nk = surf ? nf : d_.nl.count[ia];
+  for (int k = 0; k < nk; ++k) {
+    const double dp = k < nf ? dP_[static_cast<std::size_t>(p[k].j)] - pa
+                             : wallPressureJump(d_, a, vStar_[ia], p[k]);
+    A1 += V * dp * p[k].grad();
+    A0 += V * dp * static_cast<double>(p[k].W);
   }
-  const double clampDist = params_.clamp_fraction * r0;
+  const Vec3 gradP = Correction_BonetLok1999::gradient(surf ? d_.corrFluid : d_.corrAll, a, A1, A0);
+  Vec3 dv = -dt / rho * gradP;
+  // safeguard: the pressure correction may not move a particle by more than
+  // max_pressure_shift r0 in one step (counted in SolverStats::limited)
+  const double dvMax = params_.max_pressure_shift * r0 / dt;
+  const double dvn = dv.norm();
+  if (dvn > dvMax) {
+    dv *= dvMax / dvn;
+    limited = true;
+  }
+  return dv;
+}
+
+// Free-surface particles touching a wall get no PPE support: no inward normal velocity.
+void Solver::noInflowAtContactWalls(std::size_t ia, Vec3& v) const {
+  const double contactDist = params_.contact_fraction * params_.spacing_m;
+  const StepData::ContactInfo& c = d_.contact[ia];
+  for (int q = 0; q < StepData::ContactInfo::kMaxWalls; ++q) {
+    if (c.wall[q] < 0) continue;
+    const std::size_t wq = static_cast<std::size_t>(c.wall[q]);
+    if (d_.wallDistance[ia * walls_.size() + wq] >= contactDist) continue;
+    const Vec3 vw = walls_[wq]->velocity();
+    const double vn = (v - vw).dot(c.n[q]);
+    if (vn < 0) v -= vn * c.n[q];
+  }
+}
+
+// Pressure update: P_(n+1) = P_n + omega dP (incremental projection), P = 0 on the surface.
+void Solver::pressureUpdate() {
+  for (int a = 0; a < d_.nF; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    P_.p[ia] = params_.incremental_projection && !d_.surface[ia]
+                   ? P_.p[ia] + params_.pressure_accumulation * dP_[ia]
+                   : dP_[ia];
+  }
+}
+
+// Shifting and position update [5.30]: x_(n+1) = x_n + dt v_(n+1) + dr, walls at t_(n+1).
+void Solver::shiftingAndAdvection() {
+  const int n = d_.nF;
+  shifting_->compute(d_, kernel_.h(), P_.v, dr_);
+  const double clampDist = params_.clamp_fraction * params_.spacing_m;
   long clamps = 0;
-  const double tNext = time_ + dt;
+  const double tNext = time_ + dt_;
   for (auto& w : walls_) w->advance(tNext);
 #pragma omp parallel for schedule(static) reduction(+ : clamps)
-  for (int a = 0; a < n; ++a) {
-    const std::size_t ia = static_cast<std::size_t>(a);
-    Vec3 x = P_.x[ia] + dt * P_.v[ia] + dr_[ia];
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-      const double sd = walls_[w]->signedDistance(x);
-      if (sd < clampDist) {
-        const Vec3 nw = walls_[w]->normal(x);
-        x += (clampDist - sd) * nw;
-        const double vn = (P_.v[ia] - walls_[w]->velocity()).dot(nw);
-        if (vn < 0) P_.v[ia] -= vn * nw;
-        ++clamps;
-      }
-    }
-    params_.domain.wrap(x);
-    P_.x[ia] = x;
-  }
+  for (int a = 0; a < n; ++a) clamps += advect(static_cast<std::size_t>(a), clampDist);
   time_ = tNext;
+  stats_.clamps += clamps;
+}
+
+// Moves particle ia; safeguard: a particle closer than clampDist_m to a wall is put back to
+// that distance and loses its velocity into the wall. Returns the number of such clamps.
+int Solver::advect(std::size_t ia, double clampDist_m) {
+  int clamps = 0;
+  Vec3 x = P_.x[ia] + dt_ * P_.v[ia] + dr_[ia];
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const double sd = walls_[w]->signedDistance(x);
+    if (sd < clampDist_m) {
+      const Vec3 nw = walls_[w]->normal(x);
+      x += (clampDist_m - sd) * nw;
+      const double vn = (P_.v[ia] - walls_[w]->velocity()).dot(nw);
+      if (vn < 0) P_.v[ia] -= vn * nw;
+      ++clamps;
+    }
+  }
+  params_.domain.wrap(x);
+  P_.x[ia] = x;
+  return clamps;
+}
+
+// Time step [5.31] of the next step.
+void Solver::timeStep() {
   ++stats_.steps;
   dt_ = computeDt();
-  const auto t5 = Clock::now();
+}
 
-  stats_.neighbour_s += seconds(t0, t1);
-  stats_.correction_s += seconds(t1, t2);
-  stats_.viscosity_s += seconds(t2, t3);
-  stats_.pressure_s += seconds(t3, t4);
-  stats_.rest_s += seconds(t4, t5);
-  stats_.total_s += seconds(t0, t5);
+void Solver::recordSolverStats() {
+  const int n = d_.nF;
   stats_.pressure_iterations += pressure_.iterations();
   stats_.viscosity_iterations += viscosity_->iterations();
   stats_.last_pressure_iterations = pressure_.iterations();
@@ -382,11 +516,8 @@ void Solver::step() {
   stats_.last_viscosity_error = viscosity_->error();
   if (pressure_.info() != Eigen::Success) ++stats_.pressure_nonconverged;
   if (viscosity_->info() != Eigen::Success) ++stats_.viscosity_nonconverged;
-  stats_.clamps += clamps;
-  stats_.limited += limited;
   stats_.wall_dummies = d_.dummies.x.size();
   stats_.mean_neighbours = n ? static_cast<double>(d_.nl.totalPairs()) / n : 0.0;
-  stats_.surface_particles = nsurf;
 }
 
 }  // namespace sccmix::sim

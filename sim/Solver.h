@@ -9,7 +9,9 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +21,7 @@
 #include "sim/Particles.h"
 #include "sim/PressureSolver_ShaoLo2003.h"
 #include "sim/Rheology_Papanastasiou1987.h"
+#include "sim/ShiftingMethod.h"
 #include "sim/StepData.h"
 #include "sim/ViscositySolver.h"
 #include "sim/Walls.h"
@@ -29,19 +32,20 @@ struct SolverParams {
   double density_kg_m3 = 2454.0;
   double plastic_viscosity_pa_s = 9.69;
   double yield_stress_pa = 0.0;
-  double papanastasiou_m_s = 1e5;      ///< m of [5.1]
-  double eta_max_pa_s = 1e4;           ///< cap of eta_eff (implicit solve conditioning)
-  double spacing_m = 0.006;            ///< r0 (particle spacing, cube root of the volume)
-  double h_over_spacing = 1.3;         ///< h / r0; support 2h
+  double papanastasiou_m_s = 1e5;  ///< m of [5.1]
+  double eta_max_pa_s = 1e4;       ///< cap of eta_eff (implicit solve conditioning)
+  double spacing_m = 0.006;        ///< r0 (particle spacing, cube root of the volume)
+  double h_over_spacing = 1.3;     ///< h / r0; support 2h
   Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);
   // Time step [5.31]: dt = min(a1 r0 / v_max, a2 r0^2 rho / eta, a3 sqrt(h/|g|), dt_max), and
   // max_step_length_m / v_max
   double a1 = 0.2;
-  double a2 = 0.0;                     ///< 0: no viscous limit (the viscous solve is implicit)
-  double a3 = 0.25;                    ///< body-force limit (Monaghan 1992), not in the thesis
+  double a2 = 0.0;   ///< 0: no viscous limit (the viscous solve is implicit)
+  double a3 = 0.25;  ///< body-force limit (Monaghan 1992), not in the thesis
   double dt_max_s = 5e-3;
-  int isolated_neighbours = 8;         ///< fewer fluid neighbours: a thin part, e.g. a droplet (dt only)
-  double a1_isolated = 1.0;            ///< a thin part moves at most this * r0 per step
+  /// Fewer fluid neighbours: a thin part, e.g. a droplet (the time step's rule only).
+  int isolated_neighbours = 8;
+  double a1_isolated = 1.0;  ///< a thin part moves at most this * r0 per step
   /// > 0: no particle but thin parts moves more than this per step, whatever the
   /// spacing: dt <= max_step_length_m / v_max beside a1 r0 / v_max. a1 bounds the step by the
   /// spacing (the neighbour search, stability); this bounds it by the flow's own length scales,
@@ -49,28 +53,33 @@ struct SolverParams {
   /// steps in time than a fine one (see SlumpParams::defaultSolver). 0: none.
   double max_step_length_m = 0.0;
   std::string viscosity = "implicit";  ///< see Methods.h
-  std::string shifting = "lind2012";   ///< "lind2012" or "none"
-  /// A of D = A h |v| dt. 1.0: with 2.0 the dam break's geometric volume grew by 1.37 % by
-  /// T = 2.5 (1.5: 0.94 %, 1.0: 0.69 %; 0.5 breaks up), the shifting pushing the layer under
-  /// the free surface outwards; Mix 4's t500 moved from 2.163 to 2.152 s (docs/sph.md).
+  std::string shifting = "lind2012";   ///< "lind2012" or "none" (see Methods.h)
+  /// A of D = A h |v| dt (Lind et al. 2012, Skillen et al. 2013). Larger values push the
+  /// layer under the free surface outwards and let the geometric volume grow; 0.5 lets the
+  /// dam break break up (docs/validation.md).
   double shifting_coefficient = 1.0;
   double shifting_max_fraction = 0.1;  ///< |dr| <= fraction * r0 per step
-  /// S_a < threshold * S_ref -> free surface. 0.9: with 0.8 the dam break's volume grew by
-  /// 4.5 % by T = 3, with 0.9 and alpha 0.1 by 1.7 % (docs/sph.md).
+  /// S_a < threshold * S_ref -> free surface. Lower thresholds flag too few particles and
+  /// let the dam break's volume grow (docs/validation.md).
   double surface_threshold = 0.9;
-  double contact_fraction = 1.0;       ///< wall contact within this * r0 (friction: see WallContact)
-  double clamp_fraction = 0.25;        ///< safeguard: no particle closer than this * r0 to a wall
-  double max_pressure_shift = 0.5;     ///< safeguard: |dt^2 grad P / rho| <= this * r0 per step
-  int reorder_every = 20;              ///< steps between reorderings of the particles by cell
+  double contact_fraction = 1.0;    ///< wall contact within this * r0 (friction: see WallContact)
+  double clamp_fraction = 0.25;     ///< safeguard: no particle closer than this * r0 to a wall
+  double max_pressure_shift = 0.5;  ///< safeguard: |dt^2 grad P / rho| <= this * r0 per step
+  int reorder_every = 20;           ///< steps between reorderings of the particles by cell
   /// Warm start of the viscous solve from the last step's viscous acceleration (false: from
   /// v_n + (g + accel) dt). Only with ViscositySettings::tolerance_relative_to_viscous_force
   /// (else a start that carries the last viscous force over may pass unchanged for a
   /// solution, step after step): for viscous-dominated flows (the SCC scenes), where it cuts
-  /// the viscous iterations by 5-6x; off for water-like flows (docs/sph.md, seventh session).
+  /// the viscous iterations several times; off for water-like flows (docs/validation.md).
   bool viscous_warm_start = false;
   /// Incremental pressure projection (predictor with -grad P_n / rho, PPE for the
   /// increment; Goda 1979 / Van Kan 1986): removes the splitting error at rest.
   bool incremental_projection = true;
+  /// Incremental projection: a free-surface particle with fewer fluid neighbours than this
+  /// takes no old pressure gradient into its predictor. Its neighbourhood is too incomplete
+  /// for the corrected gradient of P_n (a drop, a strand). Not isolated_neighbours, which is
+  /// the time step's thin-part rule and which the scenes raise.
+  int old_pressure_min_neighbours = 8;
   /// omega of P_(n+1) = P_n + omega dP. The corrector always applies the full increment;
   /// omega < 1 damps the modes of the pressure update whose gain would exceed 2 (next to
   /// walls and corners, where the predictor's corrected gradient and the PPE Laplacian differ).
@@ -82,17 +91,38 @@ struct SolverParams {
 
 /// Accumulated cost and solver behaviour, for benchmarks and reports.
 struct SolverStats {
+  /// The phases of Solver::step, in their order: the index of phase_s.
+  enum Phase : int {
+    kWallsAndNeighbours,         ///< walls moved to t_n, their dummies, the pair lists
+    kCorrectionsAndFreeSurface,  ///< Bonet-Lok corrections [B.28-B.32], free surface
+    kContactAndRheology,         ///< wall contact, eta_eff [5.12-5.15], grad P_n: one pass
+    kPredictor,                  ///< implicit viscosity [5.23]
+    kPressure,                   ///< pressure Poisson equation [5.29]
+    kCorrector,                  ///< v = v* - dt grad P / rho [5.26]
+    kPressureUpdate,             ///< P_(n+1) = P_n + omega dP
+    kShiftingAndAdvection,       ///< shifting and position update [5.30]
+    kTimeStep,                   ///< next time step [5.31]
+    kPhaseCount
+  };
+  /// Name of a phase ("walls and neighbours", ...), for reports.
+  static const char* phaseName(int phase);
+
   long steps = 0;
-  double neighbour_s = 0, correction_s = 0, viscosity_s = 0, pressure_s = 0, rest_s = 0, total_s = 0;
+  /// Wall time, s: neighbour_s = kWallsAndNeighbours; correction_s = kCorrectionsAndFreeSurface
+  /// and kContactAndRheology; viscosity_s = kPredictor; pressure_s = kPressure; rest_s = the
+  /// phases from kCorrector on; total_s = all.
+  double neighbour_s = 0, correction_s = 0, viscosity_s = 0, pressure_s = 0, rest_s = 0,
+         total_s = 0;
   long pressure_iterations = 0, viscosity_iterations = 0;
   long pressure_nonconverged = 0, viscosity_nonconverged = 0;
   int last_pressure_iterations = 0, last_viscosity_iterations = 0;
   double last_pressure_error = 0, last_viscosity_error = 0;
-  long clamps = 0;                ///< wall safeguard activations (particle-steps)
-  long limited = 0;               ///< pressure-correction safeguard activations (particle-steps)
-  std::size_t wall_dummies = 0;   ///< dummy particles of the last step
-  double mean_neighbours = 0;     ///< of the last step
+  long clamps = 0;               ///< wall safeguard activations (particle-steps)
+  long limited = 0;              ///< pressure-correction safeguard activations (particle-steps)
+  std::size_t wall_dummies = 0;  ///< dummy particles of the last step
+  double mean_neighbours = 0;    ///< of the last step
   std::size_t surface_particles = 0;
+  std::array<double, kPhaseCount> phase_s{};  ///< wall time of each phase, s
 };
 
 class Solver {
@@ -133,6 +163,26 @@ class Solver {
   double kernelSumRef() const { return d_.kernelSumRef; }
 
  private:
+  // The phases of step(), in order (SolverStats::Phase).
+  void wallsAndNeighbours();
+  void correctionsAndFreeSurface();
+  void wallContactAndRheology();
+  void predictor();
+  void pressureSolve();
+  void corrector();
+  void pressureUpdate();
+  void shiftingAndAdvection();
+  void timeStep();
+
+  // Parts of the phases, per fluid particle a (ia = a as an index).
+  void findWallContacts(std::size_t ia, double contactDist_m);
+  Vec3 oldPressureAcceleration(int a, const Vec3& A1, double A0) const;
+  void compressionCheck();
+  Vec3 pressureCorrection(int a, bool& limited) const;
+  void noInflowAtContactWalls(std::size_t ia, Vec3& v) const;
+  int advect(std::size_t ia, double clampDist_m);
+  void recordSolverStats();
+
   void reorder();
   double computeDt() const;
 
@@ -143,6 +193,7 @@ class Solver {
   Kernel_CubicSpline kernel_;
   Rheology_Papanastasiou1987 rheology_;
   std::unique_ptr<ViscositySolver> viscosity_;
+  std::unique_ptr<ShiftingMethod> shifting_;
   PressureSolver_ShaoLo2003 pressure_;
   NeighbourGrid grid_;
   StepData d_;
@@ -157,8 +208,9 @@ class Solver {
 /// Layers of wall dummies needed: a particle kept clamp_fraction r0 off the wall must find
 /// the wall filled to one kernel support (2h) below it.
 inline int wallLayersNeeded(const SolverParams& p) {
+  constexpr double kRounding = 1e-9;  // a need of a whole number of layers up to rounding
   const double need = 2.0 * p.h_over_spacing - p.clamp_fraction - 0.5;
-  return std::max(1, static_cast<int>(std::ceil(need - 1e-9)));
+  return std::max(1, static_cast<int>(std::ceil(need - kRounding)));
 }
 
 /// Kernel sum of a full simple-cubic lattice neighbourhood (self included).

@@ -7,14 +7,14 @@
 #include "sim/Correction_BonetLok1999.h"
 #include "sim/NeighbourGrid.h"
 #include "sim/Types.h"
-#include "sim/Walls.h"
+#include "sim/Wall.h"
 
 namespace sccmix::sim {
 
 struct StepData {
-  int nF = 0;                 ///< number of fluid particles (indices [0, nF) of xAll)
-  int nAll = 0;               ///< fluid + wall dummies
-  double volume_m3 = 0;       ///< particle volume (fluid and dummies)
+  int nF = 0;            ///< number of fluid particles (indices [0, nF) of xAll)
+  int nAll = 0;          ///< fluid + wall dummies
+  double volume_m3 = 0;  ///< particle volume (fluid and dummies)
   double density_kg_m3 = 0;
   double dt_s = 0;
   double spacing_m = 0;
@@ -25,26 +25,29 @@ struct StepData {
   /// The viscous solve's warm start: the last step's viscous acceleration per fluid particle
   /// (null: v_n + (g + accel) dt).
   const std::vector<Vec3>* viscousAccelGuess = nullptr;
-  std::vector<Vec3> xAll;     ///< positions: fluid, then dummies
-  std::vector<Vec3> vAll;     ///< velocities: fluid (current), then dummies (wall velocity)
+  std::vector<Vec3> xAll;  ///< positions: fluid, then dummies
+  std::vector<Vec3> vAll;  ///< velocities: fluid (current), then dummies (wall velocity)
   WallDummies dummies;
   const std::vector<const Wall*>* walls = nullptr;
   NeighbourLists nl;
-  CorrectionSet corrAll;      ///< Bonet-Lok over fluid and wall neighbours
-  CorrectionSet corrFluid;    ///< Bonet-Lok over fluid neighbours only (pressure gradient)
+  CorrectionSet corrAll;              ///< Bonet-Lok over fluid and wall neighbours
+  CorrectionSet corrFluid;            ///< Bonet-Lok over fluid neighbours only (pressure gradient)
   std::vector<std::uint8_t> surface;  ///< free-surface flag (Dirichlet P = 0)
   std::vector<std::uint8_t> nearSurface;  ///< on the free surface or with a surface neighbour
-  /// Contact of fluid particle a with a wall: up to two walls per particle.
+  /// Contact of fluid particle a with a wall: up to kMaxWalls walls per particle (an edge
+  /// or a corner between two walls), the wall's index (-1: none) and normal.
   struct ContactInfo {
-    int wall[2] = {-1, -1};
-    Vec3 n[2];
+    static constexpr int kMaxWalls = 2;
+    int wall[kMaxWalls] = {-1, -1};
+    Vec3 n[kMaxWalls];
   };
   std::vector<ContactInfo> contact;
   /// Signed distance of fluid particle a from wall w: wallDistance[a * nWalls + w].
   std::vector<double> wallDistance;
   int nWalls = 0;
   double distanceToWall(int a, int w) const {
-    return wallDistance[static_cast<std::size_t>(a) * static_cast<std::size_t>(nWalls) + static_cast<std::size_t>(w)];
+    return wallDistance[static_cast<std::size_t>(a) * static_cast<std::size_t>(nWalls) +
+                        static_cast<std::size_t>(w)];
   }
 };
 

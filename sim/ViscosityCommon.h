@@ -8,6 +8,12 @@
 
 namespace sccmix::sim::detail {
 
+/// Floor of a fluid particle's distance from the wall in the extrapolation below, in
+/// spacings (a particle on the wall surface keeps a finite factor).
+constexpr double kMinWallDistanceSpacings = 1e-3;
+/// Cap of the extrapolation factor f of the dummies' velocity (Morris et al. 1997).
+constexpr double kMaxExtrapolation = 1.5;
+
 /// Diagonal block and right-hand side contributions of walls and friction for particle a:
 /// D += sum_w k_aw M_w + sum_c cf P_t;  rhs += sum_w k_aw M_w v_w + sum_c cf P_t v_wall.
 ///
@@ -27,24 +33,29 @@ inline void wallTerms(const StepData& d, int a, double etaA, double refSpacing, 
   for (int k = nf; k < n; ++k) {
     const std::size_t w = static_cast<std::size_t>(p[k].j - d.nF);
     const double kaw = V * 2.0 * etaA * (-static_cast<double>(p[k].F));
-    const double beta = walls[static_cast<std::size_t>(d.dummies.wall[w])]->contact().no_slip_fraction;
+    const double beta =
+        walls[static_cast<std::size_t>(d.dummies.wall[w])]->contact().no_slip_fraction;
     const Vec3& nw = d.dummies.n[w];
     const Mat3 M = beta * Mat3::Identity() + (1.0 - beta) * nw * nw.transpose();
     // Morris et al. (1997): the dummy's velocity is extrapolated across the wall surface,
     // v_a - v_w = f (v_a - v_wall), f = min(1.5, 1 + d_w / d_a), so that the no-slip
     // condition holds at the wall surface, not at the dummies.
     const int wi = d.dummies.wall[w];
-    const double da = std::max(d.distanceToWall(a, wi), 1e-3 * d.spacing_m);
-    const double dw = std::max(0.0, -(static_cast<double>(p[k].rx) * nw[0] + static_cast<double>(p[k].ry) * nw[1] + static_cast<double>(p[k].rz) * nw[2]) - da);
-    const double f = std::min(1.5, 1.0 + dw / da);
+    const double da = std::max(d.distanceToWall(a, wi), kMinWallDistanceSpacings * d.spacing_m);
+    const double dw = std::max(
+        0.0, -(static_cast<double>(p[k].rx) * nw[0] + static_cast<double>(p[k].ry) * nw[1] +
+               static_cast<double>(p[k].rz) * nw[2]) -
+                 da);
+    const double f = std::min(kMaxExtrapolation, 1.0 + dw / da);
     D += (kaw * f) * M;
     rhs += (kaw * f) * (M * walls[static_cast<std::size_t>(wi)]->velocity());
   }
   const StepData::ContactInfo& c = d.contact[static_cast<std::size_t>(a)];
-  for (int q = 0; q < 2; ++q) {
+  for (int q = 0; q < StepData::ContactInfo::kMaxWalls; ++q) {
     if (c.wall[q] < 0) continue;
     const Wall* wall = walls[static_cast<std::size_t>(c.wall[q])];
-    const double layer = wall->contact().friction_layer_m > 0 ? wall->contact().friction_layer_m : d.spacing_m;
+    const double layer =
+        wall->contact().friction_layer_m > 0 ? wall->contact().friction_layer_m : d.spacing_m;
     double cf = wall->contact().friction_n_s_m / (refSpacing * refSpacing * layer);
     if (cf <= 0) continue;
     if (wall->contact().friction_at_surface && wall->contact().friction_layer_m <= 0 && etaA > 0) {

@@ -7,6 +7,11 @@
 
 namespace sccmix::sim {
 
+namespace {
+/// dt_sub <= kStability rho / max_a (Gershgorin bound of the operator's diagonal row sum).
+constexpr double kStability = 0.5;
+}  // namespace
+
 void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<double>& eta,
                                            const std::vector<Vec3>& vIn, std::vector<Vec3>& vOut) {
   const int n = d.nF;
@@ -30,7 +35,7 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
     s = 2 * s + D.norm();
     maxDiag = std::max(maxDiag, s);
   }
-  const double dtStable = maxDiag > 0 ? 0.5 * rho / maxDiag : d.dt_s;
+  const double dtStable = maxDiag > 0 ? kStability * rho / maxDiag : d.dt_s;
   const int nsub = std::max(1, static_cast<int>(std::ceil(d.dt_s / dtStable)));
   const double h = d.dt_s / nsub;
   v_ = vIn;
@@ -43,7 +48,8 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
       Vec3 f = Vec3::Zero();
       for (int k = 0; k < d.nl.countFluid[ia]; ++k) {
         const std::size_t b = static_cast<std::size_t>(p[k].j);
-        f += V * 2.0 * std::sqrt(eta[ia] * eta[b]) * (-static_cast<double>(p[k].F)) * (v_[b] - v_[ia]);
+        f += V * 2.0 * std::sqrt(eta[ia] * eta[b]) * (-static_cast<double>(p[k].F)) *
+             (v_[b] - v_[ia]);
       }
       Mat3 D = Mat3::Zero();
       Vec3 r = Vec3::Zero();
@@ -51,7 +57,8 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
       f += r - D * v_[ia];
       acc_[ia] = f / rho + d.gravity + (d.accel.empty() ? Vec3::Zero() : d.accel[ia]);
     }
-    for (int a = 0; a < n; ++a) v_[static_cast<std::size_t>(a)] += h * acc_[static_cast<std::size_t>(a)];
+    for (int a = 0; a < n; ++a)
+      v_[static_cast<std::size_t>(a)] += h * acc_[static_cast<std::size_t>(a)];
   }
   vOut = v_;
   iterations_ = nsub;

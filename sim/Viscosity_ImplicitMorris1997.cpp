@@ -8,18 +8,57 @@
 
 namespace sccmix::sim {
 
+namespace {
+/// Particles per chunk of the dynamically scheduled setup loop (their work differs).
+constexpr int kPairChunk = 512;
+/// Rows per block of the naive start's residual.
+constexpr int kBlock = 512;
+}  // namespace
+
 void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<double>& eta,
                                            const std::vector<Vec3>& vIn, std::vector<Vec3>& vOut) {
+  const int n = d.nF;
+  assemble(d, eta, vIn);
+  auto apply = [this](const std::vector<double>& x, std::vector<double>& y, int r0, int r1) {
+    applyRows(x, y, r0, r1);
+  };
+  auto precond = [this](const std::vector<double>& r, std::vector<double>& z, int r0, int r1) {
+    precondRows(r, z, r0, r1);
+  };
+  // Optionally the tolerance is relative to the residual of the naive start v_n + (g + accel)
+  // dt, i.e. to the viscous and wall forces themselves: relative to |b| (dominated by
+  // rho v / dt) it would let a warm start that carries the last step's viscous force over
+  // unchanged pass for a solution (a dam break then blows up, taking no iterations).
+  const double refNorm = settings.tolerance_relative_to_viscous_force ? naiveResidualNorm(n) : 0.0;
+  cg_.setReferenceNorm(refNorm);
+  cg_.setTolerance(settings.tolerance);
+  cg_.setMaxIterations(settings.max_iterations);
+  cg_.solve(apply, precond, n, 3, rhs_, x_);
+  info_ = cg_.info();
+  iterations_ = cg_.iterations();
+  error_ = cg_.error();
+  vOut.resize(static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    vOut[ia] = Vec3(x_[3 * ia], x_[3 * ia + 1], x_[3 * ia + 2]);
+  }
+}
+
+void Viscosity_ImplicitMorris1997::assemble(const StepData& d, const std::vector<double>& eta,
+                                            const std::vector<Vec3>& vIn) {
   const int n = d.nF;
   const double V = d.volume_m3;
   const double rhoDt = d.density_kg_m3 / d.dt_s;
   const double refSpacing = settings.friction_reference_spacing_m;
   const std::vector<Vec3>* guess =
-      d.viscousAccelGuess && d.viscousAccelGuess->size() == static_cast<std::size_t>(n) ? d.viscousAccelGuess : nullptr;
+      d.viscousAccelGuess && d.viscousAccelGuess->size() == static_cast<std::size_t>(n)
+          ? d.viscousAccelGuess
+          : nullptr;
   rowStart_.resize(static_cast<std::size_t>(n) + 1);
   rowStart_[0] = 0;
   for (int a = 0; a < n; ++a)
-    rowStart_[static_cast<std::size_t>(a) + 1] = rowStart_[static_cast<std::size_t>(a)] + d.nl.countFluid[static_cast<std::size_t>(a)];
+    rowStart_[static_cast<std::size_t>(a) + 1] =
+        rowStart_[static_cast<std::size_t>(a)] + d.nl.countFluid[static_cast<std::size_t>(a)];
   k_.resize(static_cast<std::size_t>(rowStart_[static_cast<std::size_t>(n)]));
   col_.resize(k_.size());
   D_.resize(static_cast<std::size_t>(n));
@@ -28,7 +67,7 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
   x_.resize(3 * static_cast<std::size_t>(n));
   xNaive_.resize(3 * static_cast<std::size_t>(n));
   yNaive_.resize(3 * static_cast<std::size_t>(n));
-#pragma omp parallel for schedule(dynamic, 512)
+#pragma omp parallel for schedule(dynamic, kPairChunk)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
     const Pair* p = d.nl.begin(a);
@@ -60,65 +99,54 @@ void Viscosity_ImplicitMorris1997::predict(const StepData& d, const std::vector<
       xNaive_[3 * ia + static_cast<std::size_t>(c)] = vIn[ia][c] + acc[c] * d.dt_s;
     }
   }
-  auto apply = [&](const std::vector<double>& x, std::vector<double>& y, int r0, int r1) {
-    for (int a = r0; a < r1; ++a) {
-      const std::size_t ia = static_cast<std::size_t>(a);
-      const float* ka = k_.data() + rowStart_[ia];
-      const int* ca = col_.data() + rowStart_[ia];
-      const int nf = rowStart_[ia + 1] - rowStart_[ia];
-      const Vec3 xa(x[3 * ia], x[3 * ia + 1], x[3 * ia + 2]);
-      Vec3 s = D_[ia] * xa;
-      double s0 = 0, s1 = 0, s2 = 0;
-      for (int k = 0; k < nf; ++k) {
-        const std::size_t jb = 3 * static_cast<std::size_t>(ca[k]);
-        const double kab = ka[k];
-        s0 += kab * x[jb];
-        s1 += kab * x[jb + 1];
-        s2 += kab * x[jb + 2];
-      }
-      y[3 * ia] = s[0] - s0;
-      y[3 * ia + 1] = s[1] - s1;
-      y[3 * ia + 2] = s[2] - s2;
-    }
-  };
-  auto precond = [&](const std::vector<double>& r, std::vector<double>& z, int r0, int r1) {
-    for (int a = r0; a < r1; ++a) {
-      const std::size_t ia = static_cast<std::size_t>(a);
-      const Vec3 ra(r[3 * ia], r[3 * ia + 1], r[3 * ia + 2]);
-      const Vec3 za = Dinv_[ia] * ra;
-      z[3 * ia] = za[0];
-      z[3 * ia + 1] = za[1];
-      z[3 * ia + 2] = za[2];
-    }
-  };
-  // Optionally the tolerance is relative to the residual of the naive start v_n + (g + accel)
-  // dt, i.e. to the viscous and wall forces themselves: relative to |b| (dominated by
-  // rho v / dt) it would let a warm start that carries the last step's viscous force over
-  // unchanged pass for a solution (the dam break then blew up at T = 3.7 with no iterations).
-  double refNorm = 0;
-  if (settings.tolerance_relative_to_viscous_force) {
-    constexpr int kBlock = 512;
-    const int nb = (n + kBlock - 1) / kBlock;
-#pragma omp parallel for schedule(static)
-    for (int blk = 0; blk < nb; ++blk) {
-      const int r0 = blk * kBlock, r1 = std::min(n, r0 + kBlock);
-      apply(xNaive_, yNaive_, r0, r1);
-      for (std::size_t i = 3 * static_cast<std::size_t>(r0); i < 3 * static_cast<std::size_t>(r1); ++i) yNaive_[i] = rhs_[i] - yNaive_[i];
-    }
-    refNorm = std::sqrt(deterministicDot(yNaive_, yNaive_, blockSums_));
-  }
-  cg_.setReferenceNorm(refNorm);
-  cg_.setTolerance(settings.tolerance);
-  cg_.setMaxIterations(settings.max_iterations);
-  cg_.solve(apply, precond, n, 3, rhs_, x_);
-  info_ = cg_.info();
-  iterations_ = cg_.iterations();
-  error_ = cg_.error();
-  vOut.resize(static_cast<std::size_t>(n));
-  for (int a = 0; a < n; ++a) {
+}
+
+void Viscosity_ImplicitMorris1997::applyRows(const std::vector<double>& x, std::vector<double>& y,
+                                             int r0, int r1) const {
+  for (int a = r0; a < r1; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
-    vOut[ia] = Vec3(x_[3 * ia], x_[3 * ia + 1], x_[3 * ia + 2]);
+    const float* ka = k_.data() + rowStart_[ia];
+    const int* ca = col_.data() + rowStart_[ia];
+    const int nf = rowStart_[ia + 1] - rowStart_[ia];
+    const Vec3 xa(x[3 * ia], x[3 * ia + 1], x[3 * ia + 2]);
+    Vec3 s = D_[ia] * xa;
+    double s0 = 0, s1 = 0, s2 = 0;
+    for (int k = 0; k < nf; ++k) {
+      const std::size_t jb = 3 * static_cast<std::size_t>(ca[k]);
+      const double kab = ka[k];
+      s0 += kab * x[jb];
+      s1 += kab * x[jb + 1];
+      s2 += kab * x[jb + 2];
+    }
+    y[3 * ia] = s[0] - s0;
+    y[3 * ia + 1] = s[1] - s1;
+    y[3 * ia + 2] = s[2] - s2;
   }
+}
+
+void Viscosity_ImplicitMorris1997::precondRows(const std::vector<double>& r, std::vector<double>& z,
+                                               int r0, int r1) const {
+  for (int a = r0; a < r1; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    const Vec3 ra(r[3 * ia], r[3 * ia + 1], r[3 * ia + 2]);
+    const Vec3 za = Dinv_[ia] * ra;
+    z[3 * ia] = za[0];
+    z[3 * ia + 1] = za[1];
+    z[3 * ia + 2] = za[2];
+  }
+}
+
+double Viscosity_ImplicitMorris1997::naiveResidualNorm(int n) {
+  const int nb = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static)
+  for (int blk = 0; blk < nb; ++blk) {
+    const int r0 = blk * kBlock, r1 = std::min(n, r0 + kBlock);
+    applyRows(xNaive_, yNaive_, r0, r1);
+    for (std::size_t i = 3 * static_cast<std::size_t>(r0); i < 3 * static_cast<std::size_t>(r1);
+         ++i)
+      yNaive_[i] = rhs_[i] - yNaive_[i];
+  }
+  return std::sqrt(deterministicDot(yNaive_, yNaive_, blockSums_));
 }
 
 }  // namespace sccmix::sim

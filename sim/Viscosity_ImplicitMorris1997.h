@@ -41,6 +41,16 @@ class Viscosity_ImplicitMorris1997 : public ViscositySolver {
                std::vector<Vec3>& vOut) override;
 
  private:
+  /// The system: off-diagonal k_ab (k_, col_), diagonal blocks D_ and their inverses, the
+  /// right-hand side, the start x_ and the naive start v_n + (g + accel) dt.
+  void assemble(const StepData& d, const std::vector<double>& eta, const std::vector<Vec3>& vIn);
+  /// y = A x for the rows [r0, r1).
+  void applyRows(const std::vector<double>& x, std::vector<double>& y, int r0, int r1) const;
+  /// z = D^-1 r (block Jacobi) for the rows [r0, r1).
+  void precondRows(const std::vector<double>& r, std::vector<double>& z, int r0, int r1) const;
+  /// |b - A x_naive|, summed in fixed blocks (deterministic).
+  double naiveResidualNorm(int n);
+
   ConjugateGradient cg_;
   std::vector<float> k_;
   std::vector<int> col_, rowStart_;

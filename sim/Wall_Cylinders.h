@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "sim/Walls.h"
+#include "sim/Wall.h"
 
 namespace sccmix::sim {
 

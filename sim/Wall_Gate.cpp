@@ -6,10 +6,17 @@
 
 namespace sccmix::sim {
 
-Wall_Gate::Wall_Gate(double x0_m, double y0_m, double y1_m, double z_top_m, double opening_m, double spacing_m,
-                     int layers, double lift_speed_m_s, double lift_start_s)
-    : x0_(x0_m), y0_(y0_m), y1_(y1_m), ztop_(z_top_m), opening_(opening_m), s_(spacing_m), T_(layers * spacing_m),
-      speed_(lift_speed_m_s), start_(lift_start_s) {
+Wall_Gate::Wall_Gate(double x0_m, double y0_m, double y1_m, double z_top_m, double opening_m,
+                     double spacing_m, int layers, double lift_speed_m_s, double lift_start_s)
+    : x0_(x0_m),
+      y0_(y0_m),
+      y1_(y1_m),
+      ztop_(z_top_m),
+      opening_(opening_m),
+      s_(spacing_m),
+      T_(layers * spacing_m),
+      speed_(lift_speed_m_s),
+      start_(lift_start_s) {
   if (!(y1_ > y0_) || !(ztop_ > opening_) || !(opening_ > 0))
     throw std::invalid_argument("gate: needs y1 > y0 and a top above the opening height > 0");
 }
@@ -37,7 +44,8 @@ double Wall_Gate::distance(const Vec3& x, Vec3* away) const {
     return out;
   }
   // inside: the nearest face (the signed distance is negative)
-  const double faces[6] = {x.x() - lo.x(), hi.x() - x.x(), x.y() - lo.y(), hi.y() - x.y(), x.z() - lo.z(), hi.z() - x.z()};
+  const double faces[6] = {x.x() - lo.x(), hi.x() - x.x(), x.y() - lo.y(),
+                           hi.y() - x.y(), x.z() - lo.z(), hi.z() - x.z()};
   int best = 0;
   for (int k = 1; k < 6; ++k)
     if (faces[k] < faces[best]) best = k;
@@ -49,7 +57,9 @@ double Wall_Gate::distance(const Vec3& x, Vec3* away) const {
   return -faces[best];
 }
 
-double Wall_Gate::signedDistance(const Vec3& x) const { return distance(x, nullptr); }
+double Wall_Gate::signedDistance(const Vec3& x) const {
+  return distance(x, nullptr);
+}
 
 Vec3 Wall_Gate::normal(const Vec3& x) const {
   Vec3 n;

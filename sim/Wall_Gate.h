@@ -1,7 +1,7 @@
 // The L-box gate (EN 12350-10): a vertical slab across the trough that slides up.
 #pragma once
 
-#include "sim/Walls.h"
+#include "sim/Wall.h"
 
 namespace sccmix::sim {
 
@@ -13,8 +13,8 @@ namespace sccmix::sim {
 /// its lower edge.
 class Wall_Gate : public Wall {
  public:
-  Wall_Gate(double x0_m, double y0_m, double y1_m, double z_top_m, double opening_m, double spacing_m, int layers,
-            double lift_speed_m_s, double lift_start_s);
+  Wall_Gate(double x0_m, double y0_m, double y1_m, double z_top_m, double opening_m,
+            double spacing_m, int layers, double lift_speed_m_s, double lift_start_s);
   std::string name() const override { return "gate"; }
   double signedDistance(const Vec3& x) const override;
   Vec3 normal(const Vec3& x) const override;

@@ -4,12 +4,22 @@
 
 #include <cmath>
 
-#include "sim/ConjugateGradient.h"
 #include "sim/CoarseCorrection_Aggregation.h"
+#include "sim/ConjugateGradient.h"
 
 using namespace sccmix::sim;
 
 namespace {
+/// CG tolerance and iteration cap of the comparison (tight: the solutions must agree).
+constexpr double kTolerance = 1e-10;
+constexpr int kMaxIterations = 5000;
+/// Bound of the difference of the two solutions, relative to the largest value.
+constexpr double kMaxRelativeDifference = 1e-6;
+/// The two-level preconditioner takes fewer than 1 / kMinSpeedup of Jacobi's iterations.
+constexpr int kMinSpeedup = 3;
+/// Cell size of the aggregates, in spacings.
+constexpr double kCell = 4.0;
+
 /// 7-point graph Laplacian of an nx x ny x nz lattice (spacing 1) with a Dirichlet top layer
 /// (as a free surface above a column); unit weights, CSR of the off-diagonal entries.
 struct Lattice {
@@ -19,7 +29,8 @@ struct Lattice {
   std::vector<double> diag, b;
   std::vector<int> rowStart, col;
   std::vector<float> w;
-  Lattice(int nx_, int ny_, int nz_, bool periodicX) : nx(nx_), ny(ny_), nz(nz_), n(nx_ * ny_ * nz_) {
+  Lattice(int nx_, int ny_, int nz_, bool periodicX)
+      : nx(nx_), ny(ny_), nz(nz_), n(nx_ * ny_ * nz_) {
     auto id = [&](int i, int j, int k) { return (k * ny + j) * nx + i; };
     x.resize(static_cast<std::size_t>(n));
     dirichlet.assign(static_cast<std::size_t>(n), 0);
@@ -33,7 +44,8 @@ struct Lattice {
           x[a] = Vec3(i, j, k);
           dirichlet[a] = k == nz - 1;
           b[a] = dirichlet[a] ? 0.0 : std::sin(0.3 * i) + 0.01 * k;  // a smooth and a rough part
-          const int nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+          const int nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k},
+                                {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
           for (const auto& q : nb) {
             int qi = q[0];
             if (periodicX) qi = (qi + nx) % nx;
@@ -54,16 +66,22 @@ struct Lattice {
       for (int a = r0; a < r1; ++a) {
         const std::size_t ia = static_cast<std::size_t>(a);
         double s = dirichlet[ia] ? v[ia] : diag[ia] * v[ia];
-        for (int e = rowStart[ia]; e < rowStart[ia + 1]; ++e) s -= w[static_cast<std::size_t>(e)] * v[static_cast<std::size_t>(col[static_cast<std::size_t>(e)])];
+        for (int e = rowStart[ia]; e < rowStart[ia + 1]; ++e)
+          s -= w[static_cast<std::size_t>(e)] *
+               v[static_cast<std::size_t>(col[static_cast<std::size_t>(e)])];
         y[ia] = s;
       }
     };
     auto precond = [&](const std::vector<double>& r, std::vector<double>& z, int r0, int r1) {
-      for (int a = r0; a < r1; ++a) z[static_cast<std::size_t>(a)] = dirichlet[static_cast<std::size_t>(a)] ? 0.0 : r[static_cast<std::size_t>(a)] / diag[static_cast<std::size_t>(a)];
+      for (int a = r0; a < r1; ++a)
+        z[static_cast<std::size_t>(a)] =
+            dirichlet[static_cast<std::size_t>(a)]
+                ? 0.0
+                : r[static_cast<std::size_t>(a)] / diag[static_cast<std::size_t>(a)];
     };
     ConjugateGradient cg;
-    cg.setTolerance(1e-10);
-    cg.setMaxIterations(5000);
+    cg.setTolerance(kTolerance);
+    cg.setMaxIterations(kMaxIterations);
     sol.assign(static_cast<std::size_t>(n), 0.0);
     cg.solve(apply, precond, n, 1, b, sol, coarse);
     EXPECT_EQ(cg.info(), Eigen::Success);
@@ -75,7 +93,7 @@ struct Lattice {
 TEST(CoarseCorrection, SameSolutionAsJacobiInFewerIterationsOnATallColumn) {
   const Lattice L(8, 8, 80, false);  // 80 layers under the free surface
   CoarseCorrection_Aggregation coarse;
-  ASSERT_TRUE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, 4.0));
+  ASSERT_TRUE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, kCell));
   EXPECT_EQ(coarse.coarseSize(), 2 * 2 * 20);  // cells of 4 spacings holding unknowns
   std::vector<double> xJ, x2;
   NoCoarseCorrection none;
@@ -86,14 +104,15 @@ TEST(CoarseCorrection, SameSolutionAsJacobiInFewerIterationsOnATallColumn) {
     maxDiff = std::max(maxDiff, std::abs(xJ[a] - x2[a]));
     maxAbs = std::max(maxAbs, std::abs(xJ[a]));
   }
-  std::printf("tall column: Jacobi %d iterations, two-level %d; max difference %.2e of %.3g\n", itJacobi, itTwoLevel, maxDiff, maxAbs);
-  EXPECT_LT(maxDiff, 1e-6 * maxAbs);
-  EXPECT_LT(itTwoLevel, itJacobi / 3);
+  std::printf("tall column: Jacobi %d iterations, two-level %d; max difference %.2e of %.3g\n",
+              itJacobi, itTwoLevel, maxDiff, maxAbs);
+  EXPECT_LT(maxDiff, kMaxRelativeDifference * maxAbs);
+  EXPECT_LT(itTwoLevel, itJacobi / kMinSpeedup);
 }
 
 TEST(CoarseCorrection, NoCoarseLevelAcrossAPeriodicWrap) {
   const Lattice L(16, 4, 8, true);
   CoarseCorrection_Aggregation coarse;
-  EXPECT_FALSE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, 4.0));
+  EXPECT_FALSE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, kCell));
   EXPECT_FALSE(coarse.active());
 }

@@ -1,14 +1,13 @@
 // Newtonian dam break: front position against Martin & Moyce (1952), n^2 = 2 column
-// (height 2a, width a), data as digitised in PySPH (SPEC §8). Quasi-2D: a thin slab,
-// periodic across.
+// (height 2a, width a), data as digitised in PySPH. Quasi-2D: a thin slab, periodic across.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <vector>
 #include <cstdio>
+#include <functional>
 #include <iterator>
+#include <vector>
 
 #include "SceneHelpers.h"
 #include "sim/measure/FluidVolume.h"
@@ -25,7 +24,16 @@ const MMPoint kMartinMoyce[] = {{0.832, 1.217}, {1.219, 1.474}, {1.997, 2.292}, 
                                 {3.345, 4.134}, {4.034, 4.944}, {4.418, 5.881}, {5.091, 6.980}};
 constexpr double kColumnWidth_m = 0.05715;  // a = 2.25 in
 constexpr double kSpacing_m = kColumnWidth_m / 16;
-const double kTimeScale_s = std::sqrt(kColumnWidth_m / (2 * 9.81));  // T = t / kTimeScale_s
+constexpr double kG_m_s2 = 9.81;
+const double kTimeScale_s = std::sqrt(kColumnWidth_m / (2 * kG_m_s2));  // T = t / kTimeScale_s
+constexpr double kPercent = 100.0;
+/// A run that takes more steps has a collapsed time step.
+constexpr long kMaxSteps = 2000;
+/// Bounds of the front's error relative to the experiment: mean over the points, and each.
+constexpr double kMaxMeanFrontError = 0.10;
+constexpr double kMaxFrontError = 0.20;
+/// Bound of the geometric volume's drift.
+constexpr double kMaxVolumeDrift = 0.01;
 
 /// Column a wide, 2a high, at the back wall of an 8a tank, free-slip walls; a slab of
 /// 8 spacings, periodic across.
@@ -41,17 +49,18 @@ Solver makeDamBreak() {
   p.domain.hi = Vec3(0, Ly, 0);
   Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(a, Ly, 2 * a), s);
   std::vector<std::unique_ptr<Wall>> walls;
-  walls.push_back(std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(8 * a, Ly, 4 * a),
-                                             std::array<bool, 6>{true, true, false, false, true, false}, s,
-                                             scenes::wallLayers(p), p.domain));
+  walls.push_back(
+      std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(8 * a, Ly, 4 * a),
+                                 std::array<bool, 6>{true, true, false, false, true, false}, s,
+                                 scenes::wallLayers(p), p.domain));
   walls[0]->setContact({0.0, 0.0});  // free slip
   return Solver(p, std::move(P), std::move(walls));
 }
 }  // namespace
 
-// The simulated front leads the experiment by about 15 % at T < 1.5 and by 4-12 % later:
 // Martin & Moyce's early points lag every numerical solution (the gate's removal), so the
-// test bounds the mean error over the points by 10 % and each point by 20 % (docs/sph.md).
+// test bounds the mean error over the points and, more loosely, each point
+// (docs/validation.md).
 TEST(DamBreak, FrontFollowsMartinMoyce) {
   Solver solver = makeDamBreak();
   const double a = kColumnWidth_m, s = kSpacing_m;
@@ -59,7 +68,8 @@ TEST(DamBreak, FrontFollowsMartinMoyce) {
   for (const MMPoint& m : kMartinMoyce) {
     while (solver.time_s() < m.T * kTimeScale_s) {
       solver.step();
-      ASSERT_LT(solver.stats().steps, 2000) << "time step collapsed at t = " << solver.time_s() << " s";
+      ASSERT_LT(solver.stats().steps, kMaxSteps)
+          << "time step collapsed at t = " << solver.time_s() << " s";
     }
     // front: 3rd farthest particle on the floor, plus half a spacing
     std::vector<double> xs;
@@ -71,19 +81,21 @@ TEST(DamBreak, FrontFollowsMartinMoyce) {
     const double rel = std::abs(Z - m.Z) / m.Z;
     maxRel = std::max(maxRel, rel);
     sumRel += rel;
-    std::printf("dam break: T %.3f  Z sim %.3f  exp %.3f  (%.1f %%)\n", m.T, Z, m.Z, 100 * rel);
+    std::printf("dam break: T %.3f  Z sim %.3f  exp %.3f  (%.1f %%)\n", m.T, Z, m.Z,
+                kPercent * rel);
   }
   std::printf("dam break: steps %ld, clamps %ld\n", solver.stats().steps, solver.stats().clamps);
   const double meanRel = sumRel / static_cast<double>(std::size(kMartinMoyce));
-  std::printf("dam break: mean error %.1f %%, max %.1f %%\n", 100 * meanRel, 100 * maxRel);
-  EXPECT_LT(meanRel, 0.10);
-  EXPECT_LT(maxRel, 0.20);
+  std::printf("dam break: mean error %.1f %%, max %.1f %%\n", kPercent * meanRel,
+              kPercent * maxRel);
+  EXPECT_LT(meanRel, kMaxMeanFrontError);
+  EXPECT_LT(maxRel, kMaxFrontError);
 }
 
 // Geometric volume of the collapsing column (colour-function iso-surface,
 // sim/measure/FluidVolume.h, counted with the ramp so that it does not alias on the voxel
-// grid, and clipped at the tank's walls). With the shifting coefficient 2.0 it grew by 1.37 %
-// by T = 2.5, with 1.0 (the default) by 0.69 % at most (docs/sph.md).
+// grid, and clipped at the tank's walls): the shifting (SolverParams::shifting_coefficient)
+// and the free surface's threshold set its drift (docs/validation.md).
 TEST(DamBreak, VolumeDriftUnderOnePercent) {
   Solver solver = makeDamBreak();
   FluidVolumeSettings measure;
@@ -100,12 +112,13 @@ TEST(DamBreak, VolumeDriftUnderOnePercent) {
   for (double T = 0.25; T <= 3.0 + 1e-9; T += 0.25) {
     while (solver.time_s() < T * kTimeScale_s) {
       solver.step();
-      ASSERT_LT(solver.stats().steps, 2000) << "time step collapsed at t = " << solver.time_s() << " s";
+      ASSERT_LT(solver.stats().steps, kMaxSteps)
+          << "time step collapsed at t = " << solver.time_s() << " s";
     }
     const double drift = volume() / v0 - 1;
     maxDrift = std::max(maxDrift, std::abs(drift));
-    std::printf("dam break: T %.2f  volume %+.2f %%\n", T, 100 * drift);
+    std::printf("dam break: T %.2f  volume %+.2f %%\n", T, kPercent * drift);
   }
-  std::printf("dam break: largest volume drift %.2f %%\n", 100 * maxDrift);
-  EXPECT_LT(maxDrift, 0.01);
+  std::printf("dam break: largest volume drift %.2f %%\n", kPercent * maxDrift);
+  EXPECT_LT(maxDrift, kMaxVolumeDrift);
 }

@@ -18,6 +18,11 @@ using namespace sccmix::sim;
 namespace {
 constexpr double kRadius_m = 0.05;
 constexpr double kA0_per_s = 10.0;
+constexpr double kPercent = 100.0;
+/// A run that takes more steps has a collapsed time step.
+constexpr long kMaxSteps = 2000;
+/// RK4 steps of the analytic solution.
+constexpr int kRk4Steps = 2000;
 
 struct Axes {
   double a, b;
@@ -48,9 +53,8 @@ Axes analyticAxes(double t_s) {
     d[1] = -s[2] * s[1];
     d[2] = s[2] * s[2] * (s[1] * s[1] - s[0] * s[0]) / (s[0] * s[0] + s[1] * s[1]);
   };
-  const int steps = 2000;
-  const double h = t_s / steps;
-  for (int i = 0; i < steps; ++i) {
+  const double h = t_s / kRk4Steps;
+  for (int i = 0; i < kRk4Steps; ++i) {
     double k1[3], k2[3], k3[3], k4[3], t[3];
     f(y, k1);
     for (int j = 0; j < 3; ++j) t[j] = y[j] + 0.5 * h * k1[j];
@@ -73,7 +77,8 @@ Solver makeDrop(int perRadius) {
   p.gravity_m_s2 = Vec3::Zero();
   p.domain.periodic[2] = true;
   p.domain.hi = Vec3(0, 0, Lz);
-  const Particles block = scenes::latticeBlock(Vec3(-kRadius_m, -kRadius_m, 0), Vec3(kRadius_m, kRadius_m, Lz), s);
+  const Particles block =
+      scenes::latticeBlock(Vec3(-kRadius_m, -kRadius_m, 0), Vec3(kRadius_m, kRadius_m, Lz), s);
   Particles P;
   P.volume_m3 = block.volume_m3;
   for (const Vec3& x : block.x)
@@ -98,14 +103,14 @@ DropErrors runDrop(int perRadius, double Tend) {
   for (double T = 0.1; T <= Tend + 1e-9; T += 0.1) {
     while (solver.time_s() < T / kA0_per_s) {
       solver.step();
-      if (solver.stats().steps > 2000) return {1, 1, 1};
+      if (solver.stats().steps > kMaxSteps) return {1, 1, 1};
     }
     const Axes m = momentAxes(solver.particles());
     const Axes x = analyticAxes(solver.time_s());
     const double a = m.a / initial.a * kRadius_m, b = m.b / initial.b * kRadius_m;
     const double ea = a / x.a - 1, eb = b / x.b - 1, ev = (m.a * m.b) / (initial.a * initial.b) - 1;
-    std::printf("drop (%d per radius): A0 t %.1f  a %+.2f %%  b %+.2f %%  area %+.2f %%\n", perRadius, T, 100 * ea,
-                100 * eb, 100 * ev);
+    std::printf("drop (%d per radius): A0 t %.1f  a %+.2f %%  b %+.2f %%  area %+.2f %%\n",
+                perRadius, T, kPercent * ea, kPercent * eb, kPercent * ev);
     e.a = std::max(e.a, std::abs(ea));
     e.b = std::max(e.b, std::abs(eb));
     e.area = std::max(e.area, std::abs(ev));
@@ -114,21 +119,24 @@ DropErrors runDrop(int perRadius, double Tend) {
 }
 }  // namespace
 
-// To an aspect ratio of 2.6 (A0 t = 0.5) the semi-axes follow the analytic solution within
-// 1 % and the area stays within 1 % (12 particles per radius: a +0.3 %, b +0.6 %, area +0.8 %).
+// To an aspect ratio of 2.6 (A0 t = 0.5) the semi-axes follow the analytic solution and the
+// area stays constant within kMaxError (docs/validation.md).
+constexpr double kMaxError = 0.01;
+
 TEST(EllipticalDrop, FollowsAnalyticSemiAxesAndKeepsItsArea) {
   const DropErrors e = runDrop(12, 0.5);
-  EXPECT_LT(e.a, 0.01);
-  EXPECT_LT(e.b, 0.01);
-  EXPECT_LT(e.area, 0.01);
+  EXPECT_LT(e.a, kMaxError);
+  EXPECT_LT(e.b, kMaxError);
+  EXPECT_LT(e.area, kMaxError);
 }
 
-// Known failure (issue 4 open): beyond A0 t = 0.6 the thin axis stops thinning at the
-// centre (b +3 % at A0 t 0.7, +12 % at 1.0 with 12 per radius; the same with 20 per radius,
-// so not a resolution effect) while the geometric area stays within 1.6 %: the drop's
-// shape, not its volume, departs from the ellipse (docs/sph.md).
+// A known defect, disabled: beyond A0 t = 0.6 the thin axis stops thinning at the centre,
+// at any resolution, while the geometric area stays nearly constant: the drop's shape, not
+// its volume, departs from the ellipse (docs/validation.md).
+constexpr double kMaxErrorToFive = 0.02;
+
 TEST(EllipticalDrop, DISABLED_FollowsAnalyticToAspectRatioFive) {
   const DropErrors e = runDrop(12, 1.0);
-  EXPECT_LT(e.a, 0.02);
-  EXPECT_LT(e.b, 0.02);
+  EXPECT_LT(e.a, kMaxErrorToFive);
+  EXPECT_LT(e.b, kMaxErrorToFive);
 }

@@ -14,6 +14,19 @@ using namespace sccmix::sim;
 
 namespace {
 constexpr double kSpacing = 0.01;
+constexpr double kPercent = 100.0;
+/// A cube's twelve sharp edges are rounded off by the colour function: a block's volume
+/// within this share of the exact one.
+constexpr double kBlockTolerance = 0.02;
+/// The same volume at half the voxel size, and of a ball (few sharp edges).
+constexpr double kVoxelTolerance = 0.005;
+constexpr double kBallTolerance = 0.01;
+/// The same volume for a jittered arrangement of the same particles.
+constexpr double kArrangementTolerance = 0.005;
+/// The ramp's variation under sub-voxel shifts: at most this share of the step count's, and
+/// at most kMaxRampVariation.
+constexpr double kRampToStepRatio = 0.25;
+constexpr double kMaxRampVariation = 0.006;
 
 double volumeOf(const Particles& P, double voxelFraction = 0.5) {
   FluidVolumeSettings s;
@@ -26,23 +39,23 @@ TEST(FluidVolume, LatticeBlockAndVoxelRefinement) {
   const Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(0.2, 0.15, 0.1), kSpacing);
   const double exact = 0.2 * 0.15 * 0.1;
   const double coarse = volumeOf(P, 0.5), fine = volumeOf(P, 0.25);
-  std::printf("fluid volume of a block: %.4f %% (voxel r0/2), %.4f %% (r0/4) off\n", 100 * (coarse / exact - 1),
-              100 * (fine / exact - 1));
-  // a cube's twelve sharp edges are rounded off by the colour function (about 1 % here)
-  EXPECT_NEAR(coarse / exact, 1.0, 0.02);
-  EXPECT_NEAR(fine / exact, 1.0, 0.02);
-  EXPECT_NEAR(fine / coarse, 1.0, 0.005);
+  std::printf("fluid volume of a block: %.4f %% (voxel r0/2), %.4f %% (r0/4) off\n",
+              kPercent * (coarse / exact - 1), kPercent * (fine / exact - 1));
+  EXPECT_NEAR(coarse / exact, 1.0, kBlockTolerance);
+  EXPECT_NEAR(fine / exact, 1.0, kBlockTolerance);
+  EXPECT_NEAR(fine / coarse, 1.0, kVoxelTolerance);
 }
 
 TEST(FluidVolume, SphereOfLatticeParticles) {
-  Particles block = scenes::latticeBlock(Vec3(-0.15, -0.15, -0.15), Vec3(0.15, 0.15, 0.15), kSpacing);
+  Particles block =
+      scenes::latticeBlock(Vec3(-0.15, -0.15, -0.15), Vec3(0.15, 0.15, 0.15), kSpacing);
   Particles ball;
   ball.volume_m3 = block.volume_m3;
   for (const Vec3& x : block.x)
     if (x.norm() < 0.12) ball.x.push_back(x);
   ball.resize(ball.x.size());
   const double particles = static_cast<double>(ball.size()) * ball.volume_m3;
-  EXPECT_NEAR(volumeOf(ball) / particles, 1.0, 0.01);
+  EXPECT_NEAR(volumeOf(ball) / particles, 1.0, kBallTolerance);
 }
 
 // A jittered lattice has the same number of particles in the same region: the same volume.
@@ -68,14 +81,14 @@ TEST(FluidVolume, IndependentOfTheArrangement) {
     return s / count;
   };
   const double sa = centreSum(lattice), sb = centreSum(jittered);
-  std::printf("jittered lattice: volume %+.3f %%, mean kernel sum in the centre %+.3f %%\n", 100 * (b / a - 1),
-              100 * (sb / sa - 1));
-  EXPECT_NEAR(b / a, 1.0, 0.005);
+  std::printf("jittered lattice: volume %+.3f %%, mean kernel sum in the centre %+.3f %%\n",
+              kPercent * (b / a - 1), kPercent * (sb / sa - 1));
+  EXPECT_NEAR(b / a, 1.0, kArrangementTolerance);
 }
 
 // Moving a block by fractions of a voxel should not change its volume. The step count
-// C >= 0.5 flips whole planes of voxels when a flat face sits at a voxel centre (2.5 % for
-// this small block); the ramp changes continuously (0.45 %).
+// C >= 0.5 flips whole planes of voxels when a flat face sits at a voxel centre; the ramp
+// changes continuously.
 TEST(FluidVolume, RampIsInvariantUnderSubVoxelShifts) {
   const Particles block = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(0.1, 0.08, 0.06), kSpacing);
   // a particle far off fixes the voxel grid (it starts one support below the lowest particle)
@@ -94,15 +107,14 @@ TEST(FluidVolume, RampIsInvariantUnderSubVoxelShifts) {
     rampLo = std::min(rampLo, vr);
     rampHi = std::max(rampHi, vr);
   }
-  std::printf("sub-voxel shifts: step measure varies by %.2f %%, ramp by %.3f %%\n", 100 * (stepHi / stepLo - 1),
-              100 * (rampHi / rampLo - 1));
-  EXPECT_LT(rampHi / rampLo - 1, 0.25 * (stepHi / stepLo - 1));
-  EXPECT_LT(rampHi / rampLo - 1, 0.006);
+  std::printf("sub-voxel shifts: step measure varies by %.2f %%, ramp by %.3f %%\n",
+              kPercent * (stepHi / stepLo - 1), kPercent * (rampHi / rampLo - 1));
+  EXPECT_LT(rampHi / rampLo - 1, kRampToStepRatio * (stepHi / stepLo - 1));
+  EXPECT_LT(rampHi / rampLo - 1, kMaxRampVariation);
 }
 
 // A block standing on a wall: clipped at the wall nothing below it counts, and mirrored
-// behind it the block's bottom face and edges are no longer rounded off (only the free ones
-// are: this small block has many, -2.2 %).
+// behind it the block's bottom face and edges are not rounded off (only the free ones are).
 TEST(FluidVolume, ClippedAndMirroredAtAWall) {
   const Particles P = scenes::latticeBlock(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.05), kSpacing);
   const double exact = 0.1 * 0.1 * 0.05;
@@ -113,8 +125,9 @@ TEST(FluidVolume, ClippedAndMirroredAtAWall) {
   const double vFree = fluidVolume_m3(P.x, P.volume_m3, kSpacing, Domain{}, free);
   const double vClip = fluidVolume_m3(P.x, P.volume_m3, kSpacing, Domain{}, clipped);
   const double vMirror = fluidVolume_m3(P.x, P.volume_m3, kSpacing, Domain{}, mirrored);
-  std::printf("block on a wall: free %+.2f %%, clipped %+.2f %%, mirrored %+.2f %%\n", 100 * (vFree / exact - 1),
-              100 * (vClip / exact - 1), 100 * (vMirror / exact - 1));
+  std::printf("block on a wall: free %+.2f %%, clipped %+.2f %%, mirrored %+.2f %%\n",
+              kPercent * (vFree / exact - 1), kPercent * (vClip / exact - 1),
+              kPercent * (vMirror / exact - 1));
   EXPECT_LT(vClip, vFree);
   EXPECT_LT(std::abs(vMirror / exact - 1), std::abs(vClip / exact - 1));
 }

@@ -1,4 +1,4 @@
-// Hydrostatic column: p = rho g depth in a resting column (SPEC §8).
+// Hydrostatic column: p = rho g depth in a resting column (docs/validation.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +8,16 @@
 #include "SceneHelpers.h"
 
 using namespace sccmix::sim;
+
+namespace {
+constexpr double kPercent = 100.0;
+constexpr double kG_m_s2 = 9.81;
+/// Bounds of the pressure error below the surface layer, relative to rho g H.
+constexpr double kMaxMeanError = 0.05;
+constexpr double kMaxError = 0.10;
+/// Bound of the column's height change, relative to H.
+constexpr double kMaxHeightChange = 0.1;
+}  // namespace
 
 TEST(Hydrostatic, PressureMatchesRhoGDepth) {
   const double s = 0.01, H = 0.2, W = 0.1;
@@ -26,30 +36,31 @@ TEST(Hydrostatic, PressureMatchesRhoGDepth) {
   double errSum = 0;
   int count = 0;
   double maxErr = 0;
-  const double pBottom = 1000 * 9.81 * H;
+  const double pBottom = p.density_kg_m3 * kG_m_s2 * H;
   for (std::size_t i = 0; i < Q.size(); ++i) {
     const double depth = zTop - Q.x[i].z();
     if (depth < 2 * s) continue;  // surface layer: P = 0 by construction
-    const double err = std::abs(Q.p[i] - 1000 * 9.81 * depth) / pBottom;
+    const double err = std::abs(Q.p[i] - p.density_kg_m3 * kG_m_s2 * depth) / pBottom;
     errSum += err;
     maxErr = std::max(maxErr, err);
     ++count;
   }
   const double meanErr = errSum / count;
   RecordProperty("mean_error", std::to_string(meanErr));
-  std::printf("hydrostatic: mean error %.3f %%, max %.3f %% of rho g H, column top %.4f m, clamps %ld\n",
-              100 * meanErr, 100 * maxErr, zTop, solver.stats().clamps);
-  EXPECT_LT(meanErr, 0.05);
-  EXPECT_LT(maxErr, 0.10);
+  std::printf(
+      "hydrostatic: mean error %.3f %%, max %.3f %% of rho g H, column top %.4f m, clamps %ld\n",
+      kPercent * meanErr, kPercent * maxErr, zTop, solver.stats().clamps);
+  EXPECT_LT(meanErr, kMaxMeanError);
+  EXPECT_LT(maxErr, kMaxError);
   double bottom = 1e9;
   for (const Vec3& x : Q.x) bottom = std::min(bottom, x.z());
-  EXPECT_GT(bottom, 0.0);              // no penetration of the floor
+  EXPECT_GT(bottom, 0.0);  // no penetration of the floor
   std::vector<double> z;
   for (const Vec3& x : Q.x) z.push_back(x.z());
   std::sort(z.begin(), z.end());
   const double z99 = z[static_cast<std::size_t>(0.99 * static_cast<double>(z.size()))];
   std::printf("hydrostatic: highest particle %.4f m, 99th percentile %.4f m\n", zMax, z99);
   // no collapse, no blow-up (the top layer near the side walls rises by about half a
-  // spacing in 0.5 s: a known defect of the wall/free-surface corner, see docs/sph.md)
-  EXPECT_NEAR(z99 + 0.5 * s, H, 0.1 * H);
+  // spacing in 0.5 s: a known defect of the wall/free-surface corner, docs/validation.md)
+  EXPECT_NEAR(z99 + 0.5 * s, H, kMaxHeightChange * H);
 }

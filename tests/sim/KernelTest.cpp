@@ -11,6 +11,26 @@
 
 using namespace sccmix::sim;
 
+namespace {
+/// Bound of the midpoint rule's error of the kernel's integral.
+constexpr double kIntegralTolerance = 1e-3;
+/// Step and tolerance of the finite-difference check of dW/dr.
+constexpr double kFdStep_m = 1e-7;
+constexpr double kFdRelative = 1e-5;
+constexpr double kFdAbsolute = 1e-3;  // of dW/dr, 1/m^4
+/// Continuity at q = 1: W on either side of q = 1 +- kSide agrees to kContinuity W(h).
+constexpr double kSide = 1e-9;
+constexpr double kContinuity = 1e-6;
+/// Bound of |M - I| of the uncorrected lattice moment.
+constexpr double kLatticeMomentTolerance = 0.03;
+/// Bound of the corrected gradient's error on a linear field (float pair data).
+constexpr double kLinearFieldTolerance = 1e-5;
+/// The uncorrected gradient is off by more than this (the test can fail).
+constexpr double kRawErrorAtLeast = 0.1;
+/// Particles with fewer neighbours are left out of the linear-field check.
+constexpr int kMinNeighbours = 8;
+}  // namespace
+
 TEST(Kernel, NormalisedToOne) {
   const double h = 0.01;
   Kernel_CubicSpline k(h);
@@ -21,10 +41,11 @@ TEST(Kernel, NormalisedToOne) {
   for (int i = -n; i < n; ++i)
     for (int j = -n; j < n; ++j)
       for (int l = -n; l < n; ++l) {
-        const double r = dx * std::sqrt((i + 0.5) * (i + 0.5) + (j + 0.5) * (j + 0.5) + (l + 0.5) * (l + 0.5));
+        const double r =
+            dx * std::sqrt((i + 0.5) * (i + 0.5) + (j + 0.5) * (j + 0.5) + (l + 0.5) * (l + 0.5));
         sum += k.W(r) * dx * dx * dx;
       }
-  EXPECT_NEAR(sum, 1.0, 1e-3);
+  EXPECT_NEAR(sum, 1.0, kIntegralTolerance);
   EXPECT_EQ(k.W(2 * h), 0.0);
   EXPECT_EQ(k.dWdr(2.0001 * h), 0.0);
 }
@@ -33,12 +54,12 @@ TEST(Kernel, DerivativeMatchesFiniteDifference) {
   const double h = 0.02;
   Kernel_CubicSpline k(h);
   for (double q : {0.1, 0.5, 0.9, 1.1, 1.5, 1.9}) {
-    const double r = q * h, e = 1e-7;
+    const double r = q * h, e = kFdStep_m;
     const double fd = (k.W(r + e) - k.W(r - e)) / (2 * e);
-    EXPECT_NEAR(k.dWdr(r), fd, 1e-5 * std::abs(fd) + 1e-3) << "q = " << q;
+    EXPECT_NEAR(k.dWdr(r), fd, kFdRelative * std::abs(fd) + kFdAbsolute) << "q = " << q;
   }
   // continuity at q = 1
-  EXPECT_NEAR(k.W(h * (1 - 1e-9)), k.W(h * (1 + 1e-9)), 1e-6 * k.W(h));
+  EXPECT_NEAR(k.W(h * (1 - kSide)), k.W(h * (1 + kSide)), kContinuity * k.W(h));
 }
 
 TEST(Kernel, LatticeMomentIsIdentity) {
@@ -55,13 +76,13 @@ TEST(Kernel, LatticeMomentIsIdentity) {
         const Vec3 g = -r / rn * k.dWdr(rn);  // grad_a W(x_a - x_b), x_b - x_a = r
         M += s * s * s * r * g.transpose();
       }
-  EXPECT_LT((M - Mat3::Identity()).norm(), 0.03);
+  EXPECT_LT((M - Mat3::Identity()).norm(), kLatticeMomentTolerance);
 }
 
 namespace {
 /// Neighbour lists and the Bonet-Lok correction (fluid and wall sets coincide: no walls).
-void correctionsOf(const std::vector<Vec3>& x, double V, const Kernel_CubicSpline& k, NeighbourLists& nl,
-                   CorrectionSet& all) {
+void correctionsOf(const std::vector<Vec3>& x, double V, const Kernel_CubicSpline& k,
+                   NeighbourLists& nl, CorrectionSet& all) {
   NeighbourGrid grid;
   Domain dom;
   grid.build(x, k.support(), dom);
@@ -76,7 +97,6 @@ TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
   // random particles: the corrected gradient of a linear field is exact
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> U(0, 1);
-  const double s = 0.01;
   std::vector<Vec3> x;
   for (int i = 0; i < 3000; ++i) x.emplace_back(0.15 * U(rng), 0.15 * U(rng), 0.15 * U(rng));
   const double V = 0.15 * 0.15 * 0.15 / 3000;
@@ -96,11 +116,11 @@ TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
       A1 += V * df * p[q].grad();
       A0 += V * df * p[q].W;
     }
-    if (nl.count[static_cast<std::size_t>(a)] < 8) continue;
+    if (nl.count[static_cast<std::size_t>(a)] < kMinNeighbours) continue;
     const double err = (Correction_BonetLok1999::gradient(all, a, A1, A0) - c).norm() / c.norm();
     // particles with a full neighbourhood (one support inside the cube): exact; next to
     // the faces the moment matrix may be regularised (Correction_BonetLok1999::
-    // kMinSingularValue), which bounds, but no longer zeroes, the error
+    // kMinSingularValue), which bounds, but does not zero, the error
     const Vec3& xa = x[static_cast<std::size_t>(a)];
     const bool inside = xa.minCoeff() > k.support() && xa.maxCoeff() < 0.15 - k.support();
     if (inside) {
@@ -110,15 +130,14 @@ TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
       maxEdge = std::max(maxEdge, err);
     }
   }
-  (void)s;
-  EXPECT_LT(maxErr, 1e-5);  // float pair data
-  EXPECT_GT(maxRaw, 0.1);   // the uncorrected gradient is not exact: the test can fail
+  EXPECT_LT(maxErr, kLinearFieldTolerance);
+  EXPECT_GT(maxRaw, kRawErrorAtLeast);
   EXPECT_LT(maxEdge, 1.0 / Correction_BonetLok1999::kMinSingularValue);
 }
 
 TEST(BonetLok, ThinSheetGradientStaysBounded) {
-  // a rough single layer of particles (a sheet): the moment matrix is nearly singular across it; the
-  // regularised correction must not amplify a small out-of-plane difference into a kick
+  // a rough single layer of particles (a sheet): the moment matrix is nearly singular across it;
+  // the regularised correction must not amplify a small out-of-plane difference into a kick
   const double s = 0.01;
   std::vector<Vec3> x;
   std::mt19937_64 rng(3);

@@ -9,6 +9,11 @@
 using namespace sccmix::sim;
 
 namespace {
+/// Bound of a pair's stored r_ab against the double displacement, m (float pair data).
+constexpr double kDisplacementTolerance_m = 1e-6;
+/// Fewest neighbours per query point on average (a meaningful number).
+constexpr std::size_t kMinMeanNeighbours = 10;
+
 void compare(const Domain& dom, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(0, 1);
@@ -33,18 +38,21 @@ void compare(const Domain& dom, std::uint64_t seed) {
       } else {
         EXPECT_GE(p[q].j, nFluid);
       }
-      const Vec3 d = dom.minimumImage(x[static_cast<std::size_t>(p[q].j)] - x[static_cast<std::size_t>(a)]);
-      EXPECT_NEAR(p[q].rx, d.x(), 1e-6);
+      const Vec3 d =
+          dom.minimumImage(x[static_cast<std::size_t>(p[q].j)] - x[static_cast<std::size_t>(a)]);
+      EXPECT_NEAR(p[q].rx, d.x(), kDisplacementTolerance_m);
     }
     std::sort(got.begin(), got.end());
     EXPECT_EQ(got, ref[static_cast<std::size_t>(a)]) << "particle " << a;
     total += got.size();
   }
-  EXPECT_GT(total, 10u * nQuery);  // a meaningful number of neighbours
+  EXPECT_GT(total, kMinMeanNeighbours * static_cast<std::size_t>(nQuery));
 }
 }  // namespace
 
-TEST(Neighbours, EqualBruteForceOpenDomain) { compare(Domain{}, 1); }
+TEST(Neighbours, EqualBruteForceOpenDomain) {
+  compare(Domain{}, 1);
+}
 
 TEST(Neighbours, EqualBruteForcePeriodic) {
   Domain dom;

@@ -1,5 +1,5 @@
 // Plane Poiseuille flow of a Bingham fluid (periodic channel, body force) against the
-// analytic profile with its plug of half-width tau_y / G (SPEC §8).
+// analytic profile with its plug of half-width tau_y / G (docs/validation.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +11,10 @@
 using namespace sccmix::sim;
 
 namespace {
+constexpr double kPercent = 100.0;
+/// Bound of the velocity error relative to the analytic centre-line speed.
+constexpr double kMaxError = 0.05;
+
 double analytic(double y, double H, double G, double eta, double tau) {
   const double y0 = tau / G;
   const double ay = std::max(std::abs(y), y0);
@@ -33,9 +37,9 @@ double runChannel(double etaMax, double* plugError) {
   p.domain.hi = Vec3(L, H, L);
   Particles P = scenes::latticeBlock(Vec3(0, -H, 0), Vec3(L, H, L), s);
   std::vector<std::unique_ptr<Wall>> walls;
-  walls.push_back(std::make_unique<Wall_Box>(Vec3(0, -H, 0), Vec3(L, H, L),
-                                             std::array<bool, 6>{false, false, true, true, false, false}, s,
-                                             scenes::wallLayers(p), p.domain));
+  walls.push_back(std::make_unique<Wall_Box>(
+      Vec3(0, -H, 0), Vec3(L, H, L), std::array<bool, 6>{false, false, true, true, false, false}, s,
+      scenes::wallLayers(p), p.domain));
   walls[0]->setContact({1.0, 0.0});  // no slip
   Solver solver(p, std::move(P), std::move(walls));
   while (solver.time_s() < 0.8) solver.step();
@@ -60,7 +64,8 @@ double runChannel(double etaMax, double* plugError) {
     const double err = std::abs(u - ua) / umax;
     maxErr = std::max(maxErr, err);
     if (std::abs(y) < tau / G) *plugError = std::max(*plugError, err);
-    std::printf("poiseuille eta_max %.0e: y %+.4f  u %.5f  analytic %.5f  (%.2f %%)\n", etaMax, y, u, ua, 100 * err);
+    std::printf("poiseuille eta_max %.0e: y %+.4f  u %.5f  analytic %.5f  (%.2f %%)\n", etaMax, y,
+                u, ua, kPercent * err);
   }
   return maxErr;
 }
@@ -69,8 +74,8 @@ double runChannel(double etaMax, double* plugError) {
 TEST(Poiseuille, BinghamProfileWithPlug) {
   double plug = 0;
   const double err = runChannel(1e4, &plug);
-  EXPECT_LT(err, 0.05);
-  EXPECT_LT(plug, 0.05);
+  EXPECT_LT(err, kMaxError);
+  EXPECT_LT(plug, kMaxError);
 }
 
 TEST(Poiseuille, ConvergedInViscosityCap) {
@@ -78,6 +83,6 @@ TEST(Poiseuille, ConvergedInViscosityCap) {
   double plugA = 0, plugB = 0;
   const double a = runChannel(1e3, &plugA);
   const double b = runChannel(1e5, &plugB);
-  EXPECT_LT(a, 0.05);
-  EXPECT_LT(b, 0.05);
+  EXPECT_LT(a, kMaxError);
+  EXPECT_LT(b, kMaxError);
 }

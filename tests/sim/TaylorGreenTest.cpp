@@ -13,10 +13,18 @@
 using namespace sccmix::sim;
 
 namespace {
+constexpr double kPercent = 100.0;
+/// Bound of the fine run's decay-rate error.
+constexpr double kMaxRateError = 0.05;
+/// The fine run's error is at most this share of the coarse run's (convergence).
+constexpr double kMaxErrorRatio = 0.7;
+/// Bound of max|v| / max|v(0)| over a run (the flow only decays, up to rounding).
+constexpr double kMaxSpeedRatio = 1.001;
+
 struct DecayResult {
-  double rate_per_s;      ///< fitted from the kinetic energy, E ~ exp(-2 lambda t)
-  double analytic_per_s;  ///< 3 nu k^2
-  double max_speed_ratio; ///< max over the run of max|v| / max|v(0)|
+  double rate_per_s;       ///< fitted from the kinetic energy, E ~ exp(-2 lambda t)
+  double analytic_per_s;   ///< 3 nu k^2
+  double max_speed_ratio;  ///< max over the run of max|v| / max|v(0)|
 };
 
 DecayResult runTaylorGreen(int perWavelength) {
@@ -58,13 +66,15 @@ TEST(TaylorGreen, ViscousDecayConvergesToAnalytic) {
   const DecayResult coarse = runTaylorGreen(12), fine = runTaylorGreen(24);
   const double errCoarse = std::abs(coarse.rate_per_s / coarse.analytic_per_s - 1);
   const double errFine = std::abs(fine.rate_per_s / fine.analytic_per_s - 1);
-  std::printf("taylor-green: decay rate %.2f /s (12 per wavelength), %.2f /s (24), analytic %.2f /s: "
-              "errors %.1f %%, %.1f %%\n",
-              coarse.rate_per_s, fine.rate_per_s, fine.analytic_per_s, 100 * errCoarse, 100 * errFine);
-  EXPECT_LT(errFine, 0.05);
-  EXPECT_LT(errFine, 0.7 * errCoarse);  // converges as the resolution rises
-  // the flow only decays: a pinned pressure made the stagnation points sinks that the
-  // particles collapsed into (max speed x30 within 25 steps)
-  EXPECT_LT(fine.max_speed_ratio, 1.001);
-  EXPECT_LT(coarse.max_speed_ratio, 1.001);
+  std::printf(
+      "taylor-green: decay rate %.2f /s (12 per wavelength), %.2f /s (24), analytic %.2f /s: "
+      "errors %.1f %%, %.1f %%\n",
+      coarse.rate_per_s, fine.rate_per_s, fine.analytic_per_s, kPercent * errCoarse,
+      kPercent * errFine);
+  EXPECT_LT(errFine, kMaxRateError);
+  EXPECT_LT(errFine, kMaxErrorRatio * errCoarse);  // converges as the resolution rises
+  // the flow only decays: a pinned pressure would make the stagnation points sinks that the
+  // particles collapse into
+  EXPECT_LT(fine.max_speed_ratio, kMaxSpeedRatio);
+  EXPECT_LT(coarse.max_speed_ratio, kMaxSpeedRatio);
 }
