@@ -160,9 +160,8 @@ class ConjugateGradient {
   /// Blocks of A x are handed out dynamically (the rows' lengths differ); each block's sums
   /// land in its own slot, so the order is fixed.
   template <class ApplyRows, class PrecondRows, class Coarse>
-  void start(const ApplyRows& applyRows, const PrecondRows& precondRows, int rows,
-             std::size_t D, const std::vector<double>& b, const std::vector<double>& x,
-             Coarse& coarse) {
+  void start(const ApplyRows& applyRows, const PrecondRows& precondRows, int rows, std::size_t D,
+             const std::vector<double>& b, const std::vector<double>& x, Coarse& coarse) {
     const int nb = (rows + kBlock - 1) / kBlock;
     auto lo = [&](int blk) { return blk * kBlock; };
     auto hi = [&](int blk) { return std::min(rows, (blk + 1) * kBlock); };
@@ -189,14 +188,14 @@ class ConjugateGradient {
   /// r.z per block (s3_) in a pass of its own (init: also p = z). Without one, the block
   /// loops fuse the preconditioner.
   template <class PrecondRows, class Coarse>
-  void coarsePrecondition(const PrecondRows& precondRows, Coarse& coarse, int rows,
-                          std::size_t D, bool init) {
+  void coarsePrecondition(const PrecondRows& precondRows, Coarse& coarse, int rows, std::size_t D,
+                          bool init) {
     const int nb = (rows + kBlock - 1) / kBlock;
     coarse.solveCoarse(r_);
 #pragma omp parallel for schedule(static)
     for (int blk = 0; blk < nb; ++blk)
-      s3_[static_cast<std::size_t>(blk)] = precondDot(
-          precondRows, coarse, blk * kBlock, std::min(rows, (blk + 1) * kBlock), D, init);
+      s3_[static_cast<std::size_t>(blk)] = precondDot(precondRows, coarse, blk * kBlock,
+                                                      std::min(rows, (blk + 1) * kBlock), D, init);
   }
 
   /// z = M^-1 r (+ the coarse term) on rows [r0, r1); returns their r . z; init: also p = z.

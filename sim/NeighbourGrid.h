@@ -63,7 +63,7 @@ class NeighbourGrid {
   /// Cell key of a point (for reordering particles in cell order).
   long cellKey(const Vec3& x) const;
 
-  /// The linear cell index of the cell containing point i in the last build().
+  /// The points' indices in cell order (the last build()): cell c holds a contiguous run.
   const std::vector<int>& sortedIndex() const { return sorted_; }
 
  private:

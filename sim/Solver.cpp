@@ -366,11 +366,12 @@ void Solver::compressionCheck() {
   interiorCount_ = sCount;
 }
 
-// Predictor [5.23] (implicit viscosity), warm-started from the last step's viscous
-// acceleration; v* - v_n = dt (g + accel + div tau / rho) gives the next one.
+// Predictor [5.23]: v* from the implicit viscous solve.
 void Solver::predictor() {
   const int n = d_.nF;
   const double dt = dt_;
+  // warm start from the last step's viscous acceleration; v* - v_n = dt (g + accel +
+  // div tau / rho) gives the next one
   d_.viscousAccelGuess = params_.viscous_warm_start ? &P_.aVisc : nullptr;
   viscosity_->predict(d_, P_.eta, P_.v, vStar_);
   if (params_.viscous_warm_start) {
@@ -382,17 +383,16 @@ void Solver::predictor() {
   }
 }
 
-// Pressure Poisson equation [5.29] for the increment dP (or for P without the incremental
-// projection), warm-started from the last step's solution.
+// Pressure Poisson equation [5.29] for the increment dP (for P without incremental projection).
 void Solver::pressureSolve() {
+  // warm start: the last step's solution
   dP_ = params_.incremental_projection ? P_.dp : P_.p;
   dP_.resize(static_cast<std::size_t>(d_.nF), 0.0);
   pressure_.solve(d_, vStar_, dP_);
   if (params_.incremental_projection) P_.dp = dP_;
 }
 
-// Corrector [5.26]: v = v* - dt grad dP / rho (corrected gradient, walls with
-// P_w = P_a + dP_aw).
+// Corrector [5.26]: v = v* - dt grad dP / rho (corrected gradient, walls P_w = P_a + dP_aw).
 void Solver::corrector() {
   const int n = d_.nF;
   long limited = 0;
