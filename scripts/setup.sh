@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libnlopt-cxx-dev nlohmann-json3-dev
-          libcli11-dev libsqlite3-dev libgtest-dev libbenchmark-dev)
+          libcli11-dev libsqlite3-dev libgtest-dev libbenchmark-dev clang-format python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
