@@ -8,15 +8,17 @@ void writeVtp(std::ostream& os, const Particles& P) {
   const std::size_t n = P.size();
   os << "<?xml version=\"1.0\"?>\n"
      << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-     << "<PolyData>\n<Piece NumberOfPoints=\"" << n
-     << "\" NumberOfVerts=\"" << n << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+     << "<PolyData>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
+     << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
   os << std::setprecision(7);
   os << "<PointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
-  os << "<DataArray type=\"Float32\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  os << "<DataArray type=\"Float32\" Name=\"velocity\" NumberOfComponents=\"3\" "
+        "format=\"ascii\">\n";
   for (const Vec3& v : P.v) os << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
   os << "</DataArray>\n<DataArray type=\"Float32\" Name=\"pressure\" format=\"ascii\">\n";
   for (double p : P.p) os << p << '\n';
-  os << "</DataArray>\n<DataArray type=\"Float32\" Name=\"effective_viscosity\" format=\"ascii\">\n";
+  os << "</DataArray>\n<DataArray type=\"Float32\" Name=\"effective_viscosity\" "
+        "format=\"ascii\">\n";
   for (double e : P.eta) os << e << '\n';
   os << "</DataArray>\n<DataArray type=\"Int32\" Name=\"tag\" format=\"ascii\">\n";
   for (int t : P.tag) os << t << '\n';
@@ -36,10 +38,12 @@ void writeVtp(std::ostream& os, const Particles& P) {
 }
 
 void writePvd(std::ostream& os, const std::vector<std::pair<double, std::string>>& frames) {
-  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
+  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+        "byte_order=\"LittleEndian\">\n<Collection>\n";
   os << std::setprecision(9);
   for (const auto& f : frames)
-    os << "  <DataSet timestep=\"" << f.first << "\" group=\"\" part=\"0\" file=\"" << f.second << "\"/>\n";
+    os << "  <DataSet timestep=\"" << f.first << "\" group=\"\" part=\"0\" file=\"" << f.second
+       << "\"/>\n";
   os << "</Collection>\n</VTKFile>\n";
 }
 

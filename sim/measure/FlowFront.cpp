@@ -26,7 +26,8 @@ SpreadMeasure measureSpread(const Particles& P, const FrontSettings& s) {
       continue;
     }
     const std::size_t rank = std::min(v.size(), static_cast<std::size_t>(std::max(1, s.rank)));
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(rank - 1), v.end(), std::greater<double>());
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(rank - 1), v.end(),
+                     std::greater<double>());
     R[k] = v[rank - 1] + s.edge_m;
   }
   SpreadMeasure m;
@@ -41,14 +42,16 @@ std::vector<HeightProfilePoint> heightProfile(const Particles& P, double bin_m, 
   for (const Vec3& x : P.x) rmax = std::max(rmax, std::hypot(x.x(), x.y()));
   const std::size_t nb = static_cast<std::size_t>(rmax / bin_m) + 1;
   std::vector<std::vector<double>> z(nb);
-  for (const Vec3& x : P.x) z[static_cast<std::size_t>(std::hypot(x.x(), x.y()) / bin_m)].push_back(x.z());
+  for (const Vec3& x : P.x)
+    z[static_cast<std::size_t>(std::hypot(x.x(), x.y()) / bin_m)].push_back(x.z());
   std::vector<HeightProfilePoint> out;
   for (std::size_t b = 0; b < nb; ++b) {
     auto& v = z[b];
     double h = 0;
     if (!v.empty()) {
       const std::size_t rank = std::min<std::size_t>(3, v.size());
-      std::nth_element(v.begin(), v.begin() + static_cast<long>(rank - 1), v.end(), std::greater<double>());
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(rank - 1), v.end(),
+                       std::greater<double>());
       h = v[rank - 1] + edge_m;
     }
     out.push_back({(static_cast<double>(b) + 0.5) * bin_m, h});
@@ -70,10 +73,12 @@ double surfaceHeightAt(const Particles& P, double x, double y, double radius_m, 
   return top[std::min(count, 3) - 1] + edge_m;
 }
 
-double columnHeightAt(const Particles& P, double x, double y, double radius_m, double edge_m, double gap_m) {
+double columnHeightAt(const Particles& P, double x, double y, double radius_m, double edge_m,
+                      double gap_m) {
   std::vector<double> zs;
   for (const Vec3& p : P.x)
-    if ((p.x() - x) * (p.x() - x) + (p.y() - y) * (p.y() - y) <= radius_m * radius_m) zs.push_back(p.z());
+    if ((p.x() - x) * (p.x() - x) + (p.y() - y) * (p.y() - y) <= radius_m * radius_m)
+      zs.push_back(p.z());
   std::sort(zs.begin(), zs.end());
   double top = 0.0;
   bool any = false;
@@ -120,7 +125,8 @@ std::optional<double> firstCrossing(const std::vector<TimeValue>& s, double leve
   return std::nullopt;
 }
 
-std::optional<double> trailingSlope(const std::vector<TimeValue>& s, std::size_t end, double window_s) {
+std::optional<double> trailingSlope(const std::vector<TimeValue>& s, std::size_t end,
+                                    double window_s) {
   if (end >= s.size()) return std::nullopt;
   const double tEnd = s[end].time_s;
   std::size_t begin = end;

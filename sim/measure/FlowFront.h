@@ -15,10 +15,10 @@ struct SpreadMeasure {
 };
 
 struct FrontSettings {
-  int rank = 5;                   ///< the rank-th farthest particle marks the front (ignores strays)
+  int rank = 5;  ///< the rank-th farthest particle marks the front (ignores strays)
   double sector_half_angle_deg = 15.0;  ///< sector around each of +x, -x, +y, -y
-  double max_height_m = 1e300;    ///< only particles below this height (on the plate)
-  double edge_m = 0.0;            ///< added to the radius (half a particle spacing)
+  double max_height_m = 1e300;          ///< only particles below this height (on the plate)
+  double edge_m = 0.0;                  ///< added to the radius (half a particle spacing)
 };
 
 /// Front radius in each of the four sectors around +x, -x, +y, -y about the axis (0, 0):
@@ -44,7 +44,8 @@ double surfaceHeightAt(const Particles& P, double x, double y, double radius_m, 
 /// over gap_m, plus edge_m; 0 where nothing stands within gap_m of the floor. Drops falling
 /// through the column (e.g. dripping from an L-box leg's walls) do not count, unlike in
 /// surfaceHeightAt.
-double columnHeightAt(const Particles& P, double x, double y, double radius_m, double edge_m, double gap_m);
+double columnHeightAt(const Particles& P, double x, double y, double radius_m, double edge_m,
+                      double gap_m);
 
 /// Mean depth of the material standing on the floor z = 0 over the rectangle [x0, x1] x
 /// [y0, y1]: the particles above it that are reached from the floor without a vertical gap
@@ -67,17 +68,18 @@ std::optional<double> firstCrossing(const std::vector<TimeValue>& series, double
 
 /// Least-squares slope of value against time over the samples in [t_end - window_s, t_end],
 /// t_end = s[end].time_s; nullopt if the series does not reach back a whole window.
-std::optional<double> trailingSlope(const std::vector<TimeValue>& s, std::size_t end, double window_s);
+std::optional<double> trailingSlope(const std::vector<TimeValue>& s, std::size_t end,
+                                    double window_s);
 
 /// Stop criterion at sample `end`: its time is at least after_s + window_s and the front
 /// radius (half the spread) moves slower than speed_m_s, by the least-squares slope over the
 /// last window_s.
-bool stoppedAt(const std::vector<TimeValue>& spread, std::size_t end, double speed_m_s, double window_s,
-               double after_s);
+bool stoppedAt(const std::vector<TimeValue>& spread, std::size_t end, double speed_m_s,
+               double window_s, double after_s);
 
-/// The first time at which stoppedAt() holds. A fit, not the two end points: the rank-based front jumps by
-/// a millimetre or two when the particle that marks it changes, and with end points over
-/// 0.5 s such a jump stopped Mix 4 at 12.7 s while its front still moved at 3 mm/s.
+/// The first time at which stoppedAt() holds. A fit, not the two end points: the rank-based
+/// front jumps by a millimetre or two when the particle that marks it changes, and with end
+/// points over 0.5 s such a jump stops Mix 4 at 12.7 s while its front still moves at 3 mm/s.
 std::optional<double> stopTime(const std::vector<TimeValue>& spread, double speed_m_s,
                                double window_s, double after_s);
 

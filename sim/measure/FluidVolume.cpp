@@ -13,8 +13,12 @@ double fluidVolume_m3(const std::vector<Vec3>& fluid, double particleVolume_m3, 
   const Kernel_CubicSpline kernel(settings.smoothing_fraction * spacing_m);
   const double support = kernel.support();
   const auto& walls = settings.walls;
-  auto wallDistance = [&](const Vec3& p, std::size_t w) { return (p - walls[w].point).dot(walls[w].normal); };
-  auto mirror = [&](const Vec3& p, std::size_t w) { return Vec3(p - 2.0 * wallDistance(p, w) * walls[w].normal); };
+  auto wallDistance = [&](const Vec3& p, std::size_t w) {
+    return (p - walls[w].point).dot(walls[w].normal);
+  };
+  auto mirror = [&](const Vec3& p, std::size_t w) {
+    return Vec3(p - 2.0 * wallDistance(p, w) * walls[w].normal);
+  };
   // the fluid, its mirror images behind each wall and behind both walls of a corner
   std::vector<Vec3> x = fluid;
   Vec3 flo = fluid.front(), fhi = fluid.front();
@@ -64,13 +68,17 @@ double fluidVolume_m3(const std::vector<Vec3>& fluid, double particleVolume_m3, 
     for (long dk = -reach[2]; dk <= reach[2]; ++dk) {
       long kk = c[2] + dk;
       const double z = lo[2] + (static_cast<double>(kk) + 0.5) * edge[2] - p[2];
-      if (domain.periodic[2]) kk = ((kk % count[2]) + count[2]) % count[2];
-      else if (kk < 0 || kk >= count[2]) continue;
+      if (domain.periodic[2])
+        kk = ((kk % count[2]) + count[2]) % count[2];
+      else if (kk < 0 || kk >= count[2])
+        continue;
       for (long dj = -reach[1]; dj <= reach[1]; ++dj) {
         long jj = c[1] + dj;
         const double y = lo[1] + (static_cast<double>(jj) + 0.5) * edge[1] - p[1];
-        if (domain.periodic[1]) jj = ((jj % count[1]) + count[1]) % count[1];
-        else if (jj < 0 || jj >= count[1]) continue;
+        if (domain.periodic[1])
+          jj = ((jj % count[1]) + count[1]) % count[1];
+        else if (jj < 0 || jj >= count[1])
+          continue;
         const double yz2 = y * y + z * z;
         if (yz2 >= s2) continue;
         for (long di = -reach[0]; di <= reach[0]; ++di) {
@@ -78,8 +86,10 @@ double fluidVolume_m3(const std::vector<Vec3>& fluid, double particleVolume_m3, 
           const double xx = lo[0] + (static_cast<double>(ii) + 0.5) * edge[0] - p[0];
           const double r2 = xx * xx + yz2;
           if (r2 >= s2) continue;
-          if (domain.periodic[0]) ii = ((ii % count[0]) + count[0]) % count[0];
-          else if (ii < 0 || ii >= count[0]) continue;
+          if (domain.periodic[0])
+            ii = ((ii % count[0]) + count[0]) % count[0];
+          else if (ii < 0 || ii >= count[0])
+            continue;
           C[index(ii, jj, kk)] += static_cast<float>(particleVolume_m3 * kernel.W(std::sqrt(r2)));
         }
       }
@@ -93,14 +103,18 @@ double fluidVolume_m3(const std::vector<Vec3>& fluid, double particleVolume_m3, 
         const double c = C[index(i, j, k)];
         if (c <= 0) continue;
         if (!walls.empty()) {
-          const Vec3 centre = lo + Vec3((static_cast<double>(i) + 0.5) * edge[0], (static_cast<double>(j) + 0.5) * edge[1],
+          const Vec3 centre = lo + Vec3((static_cast<double>(i) + 0.5) * edge[0],
+                                        (static_cast<double>(j) + 0.5) * edge[1],
                                         (static_cast<double>(k) + 0.5) * edge[2]);
           bool fluidSide = true;
-          for (std::size_t w = 0; w < walls.size() && fluidSide; ++w) fluidSide = wallDistance(centre, w) >= 0;
+          for (std::size_t w = 0; w < walls.size() && fluidSide; ++w)
+            fluidSide = wallDistance(centre, w) >= 0;
           if (!fluidSide) continue;
         }
-        if (ramp > 0) inside += std::clamp((c - level) / (2 * ramp) + 0.5, 0.0, 1.0);
-        else inside += c >= level ? 1.0 : 0.0;
+        if (ramp > 0)
+          inside += std::clamp((c - level) / (2 * ramp) + 0.5, 0.0, 1.0);
+        else
+          inside += c >= level ? 1.0 : 0.0;
       }
     }
   }

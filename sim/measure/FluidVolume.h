@@ -21,7 +21,7 @@ struct FluidVolumeSettings {
   /// (h = 0.8 r0: a jittered lattice reads 0.5 % less); 1.0 keeps both near 1 % or below
   /// (tests/sim/FluidVolumeTest.cpp).
   double smoothing_fraction = 1.0;
-  double level = 0.5;           ///< iso-level of C (1 inside the continuum)
+  double level = 0.5;  ///< iso-level of C (1 inside the continuum)
   /// > 0: count a voxel by the ramp clamp((C - level) / (2 ramp) + 1/2, 0, 1) instead of the
   /// step C >= level. The step flips whole voxels where a thin sheet's C hovers at the
   /// level; the ramp changes continuously with the particle positions.
@@ -39,8 +39,8 @@ struct FluidVolumeSettings {
   bool mirror_at_walls = false;
 };
 
-/// Volume of { x : C(x) >= level } (or the ramp's integral), C(x) = sum_b V W(|x - x_b|, h_c), over the
-/// voxel centres of a grid of edge voxel_fraction * spacing_m, in m^3. Periodic axes of
+/// Volume of { x : C(x) >= level } (or the ramp's integral), C(x) = sum_b V W(|x - x_b|, h_c), over
+/// the voxel centres of a grid of edge voxel_fraction * spacing_m, in m^3. Periodic axes of
 /// `domain` wrap (their length should be a multiple of the voxel edge; the edge is adjusted
 /// to divide it). Deterministic (serial splatting). A sheet thinner than about two spacings
 /// has C < level everywhere and is under-counted, and convex edges are rounded off by about
