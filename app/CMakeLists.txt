@@ -16,6 +16,11 @@ add_library(sccmix_app_lib STATIC
   ProportionCommand.cpp
   DesignCommand.cpp
   MixTableCommand.cpp
+  SimDefaults.cpp
+  SimulateCommon.cpp
+  SimulateSlumpCommand.cpp
+  SimulateJRingCommand.cpp
+  SimulateLBoxCommand.cpp
   SimulateCommand.cpp
 )
 target_include_directories(sccmix_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})

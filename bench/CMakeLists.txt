@@ -6,13 +6,13 @@ target_link_libraries(sccmix_bench_lbox PRIVATE sccmix::sim sccmix::warnings scc
 add_executable(sccmix_bench_scaling slump_scaling.cpp)
 target_link_libraries(sccmix_bench_scaling PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
 
-# design search (issue 3, core): one design < 100 ms, five grades < 1 s
+# design search (core): one design < 100 ms, five grades < 1 s
 add_executable(bench_design bench_design.cpp)
 target_link_libraries(bench_design PRIVATE sccmix::core sccmix_app_lib benchmark::benchmark nlohmann_json::nlohmann_json)
 target_include_directories(bench_design PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_design PRIVATE SCCMIX_DATA_DIR="${SCCMIX_SOURCE_DATA_DIR}")
 
-# the issue-3 commands end to end on the built sccmix (app side)
+# the design commands (proportion, design, mix-table) end to end on the built sccmix (app side)
 add_executable(bench_cli bench_cli.cpp)
 target_link_libraries(bench_cli PRIVATE benchmark::benchmark)
 target_compile_definitions(bench_cli PRIVATE SCCMIX_EXE="$<TARGET_FILE:sccmix>"

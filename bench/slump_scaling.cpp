@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "sim/scenes/SlumpTest.h"
+#include "sim/scenes/SlumpFlowScene.h"
 
 using namespace sccmix::sim;
 
@@ -17,20 +17,21 @@ int main(int argc, char** argv) {
   if (counts.empty()) counts = {10000, 23581, 50000, 100000};
   std::printf("threads %d; slump scene, lattice, from rest (settle 0.02 s), %.3f s of lifting\n",
               omp_get_max_threads(), until);
-  std::printf("%10s %8s %12s %12s %12s %12s %12s %14s\n", "particles", "steps", "ms/step", "neigh ms", "visc ms",
-              "press ms", "ppe it/step", "particle-st/s");
+  std::printf("%10s %8s %12s %12s %12s %12s %12s %14s\n", "particles", "steps", "ms/step",
+              "neigh ms", "visc ms", "press ms", "ppe it/step", "particle-st/s");
   for (int n : counts) {
-    SlumpParams p;
+    SlumpFlowParams p;
     p.particles = n;
     p.generation = "lattice";
-    p.settle_s = 0.02;
-    p.until_s = until;
-    const SlumpResult r = runSlumpTest(p);
+    p.run.settle_s = 0.02;
+    p.run.until_s = until;
+    const SlumpFlowResult r = runSlumpFlow(p);
     const SolverStats& s = r.stats;
     const double st = static_cast<double>(s.steps);
-    std::printf("%10d %8ld %12.1f %12.1f %12.1f %12.1f %12.1f %14.3g\n", r.particles, s.steps, 1e3 * s.total_s / st,
-                1e3 * s.neighbour_s / st, 1e3 * s.viscosity_s / st, 1e3 * s.pressure_s / st,
-                static_cast<double>(s.pressure_iterations) / st, r.particles * st / s.total_s);
+    std::printf("%10d %8ld %12.1f %12.1f %12.1f %12.1f %12.1f %14.3g\n", r.particles, s.steps,
+                1e3 * s.total_s / st, 1e3 * s.neighbour_s / st, 1e3 * s.viscosity_s / st,
+                1e3 * s.pressure_s / st, static_cast<double>(s.pressure_iterations) / st,
+                r.particles * st / s.total_s);
     std::fflush(stdout);
   }
   return 0;

@@ -15,8 +15,9 @@ add_library(sccmix_sim
   measure/FlowFront.cpp
   measure/FluidVolume.cpp
   measure/Connectivity.cpp
-  scenes/SlumpTest.cpp
-  scenes/LBoxTest.cpp
+  scenes/SceneRunner.cpp
+  scenes/SlumpFlowScene.cpp
+  scenes/LBoxScene.cpp
   io/VtkWriter.cpp
 )
 add_library(sccmix::sim ALIAS sccmix_sim)

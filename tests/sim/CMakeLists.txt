@@ -1,29 +1,23 @@
 # Verification tests of the SPH engine (coarse resolution, each well under a minute).
-set(SCCMIX_SIM_TESTS
-  KernelTest
-  NeighbourTest
-  HydrostaticTest
-  DamBreakTest
-  PoiseuilleTest
-  SpreadTest
-  TaylorGreenTest
-  FluidVolumeTest
-  ConnectivityTest
-  EllipticalDropTest
-  JRingTest
-  LBoxTest
-  CoarseCorrectionTest
-  ViscousWarmStartTest
-  DensityRelaxationTest
-  TimeStepTest
-  FallingFilmTest
+add_executable(sccmix_sim_tests
+  KernelTest.cpp
+  NeighbourTest.cpp
+  HydrostaticTest.cpp
+  DamBreakTest.cpp
+  PoiseuilleTest.cpp
+  SpreadTest.cpp
+  TaylorGreenTest.cpp
+  FluidVolumeTest.cpp
+  ConnectivityTest.cpp
+  EllipticalDropTest.cpp
+  JRingTest.cpp
+  LBoxTest.cpp
+  CoarseCorrectionTest.cpp
+  ViscousWarmStartTest.cpp
+  DensityRelaxationTest.cpp
+  TimeStepTest.cpp
+  FallingFilmTest.cpp
 )
-foreach(t ${SCCMIX_SIM_TESTS})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
-    list(APPEND SCCMIX_SIM_TEST_SOURCES ${t}.cpp)
-  endif()
-endforeach()
-add_executable(sccmix_sim_tests ${SCCMIX_SIM_TEST_SOURCES})
 target_link_libraries(sccmix_sim_tests PRIVATE sccmix::sim GTest::gtest_main sccmix::warnings sccmix::optimise)
 include(GoogleTest)
 # One OpenMP thread per test: ctest -j runs tests side by side, and the CG

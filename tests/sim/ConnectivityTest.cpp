@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "sim/measure/Connectivity.h"
-#include "sim/scenes/SlumpTest.h"
+#include "sim/scenes/SlumpFlowScene.h"
 
 using namespace sccmix::sim;
 
@@ -26,7 +26,8 @@ TEST(Connectivity, FloatingBlobAndHangingStrand) {
       for (int k = 0; k < 2; ++k) x.emplace_back((5 + i) * s, (5 + j) * s, (15 + k) * s);
   const auto loose = notConnectedToGround(x, 1.5 * s, s);
   ASSERT_EQ(loose.size(), x.size());
-  for (std::size_t i = 0; i < strand; ++i) EXPECT_EQ(loose[i], 0) << "particle " << i << " (layer " << layer << ")";
+  for (std::size_t i = 0; i < strand; ++i)
+    EXPECT_EQ(loose[i], 0) << "particle " << i << " (layer " << layer << ")";
   for (std::size_t i = strand; i < x.size(); ++i) EXPECT_EQ(loose[i], 1) << "particle " << i;
   // a link length shorter than the spacing connects nothing above the ground row
   const auto none = notConnectedToGround(x, 0.9 * s, s);
@@ -34,12 +35,12 @@ TEST(Connectivity, FloatingBlobAndHangingStrand) {
 }
 
 TEST(Connectivity, ConeTakenAwayAtItsRemovalHeight) {
-  SlumpParams p;  // Mix 4's material, coarse
+  SlumpFlowParams p;  // Mix 4's material, coarse
   p.particles = 1500;
   p.generation = "lattice";
-  p.settle_s = 0.01;
-  p.until_s = 2.3;
-  const SlumpResult r = runSlumpTest(p);
+  p.run.settle_s = 0.01;
+  p.run.until_s = 2.3;
+  const SlumpFlowResult r = runSlumpFlow(p);
   ASSERT_TRUE(r.cone_removed_s.has_value());
   // rim at 0.3 m after 2 s at 0.15 m/s (within one time step)
   EXPECT_NEAR(*r.cone_removed_s, p.cone_removal_height_m / p.lift_speed_m_s, 0.02);
@@ -48,6 +49,6 @@ TEST(Connectivity, ConeTakenAwayAtItsRemovalHeight) {
   double top = 0;
   for (const auto& h : r.height_profile) top = std::max(top, h.height_m);
   EXPECT_GT(top, 0.0);
-  EXPECT_LT(top, 0.1);           // the spread only: no strand or drop above it
+  EXPECT_LT(top, 0.1);              // the spread only: no strand or drop above it
   EXPECT_LT(r.max_speed_m_s, 0.5);  // no drop falling from the cone
 }

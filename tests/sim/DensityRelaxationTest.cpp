@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "SceneHelpers.h"
-#include "sim/scenes/SlumpTest.h"
+#include "sim/scenes/SccNumerics.h"
 
 using namespace sccmix::sim;
 
@@ -72,7 +72,7 @@ namespace {
 /// gravity (8 x 8 x 8 spacings in an open-top box), SCC scenes' numerics, Mix 4's material.
 double topLayerShift(bool oneSided) {
   const double s = 0.01, W = 0.08, H = 0.08;
-  SolverParams p = SlumpParams::defaultSolver();
+  SolverParams p = sccNumerics();
   p.density_kg_m3 = 2454.0;
   p.plastic_viscosity_pa_s = 9.69;
   p.yield_stress_pa = 12.0;
@@ -101,13 +101,13 @@ double topLayerShift(bool oneSided) {
 // At the free surface the kernel sum is deficient because the support is cut, not because the
 // material expanded: a two-sided density term reads that as stretching and pulls the surface
 // in, a tension that the free surface cannot carry. On the L-box leg's walls it peeled the film
-// off as drops that fell at 1.3-2.3 m/s and set the time step for seconds (docs/sph.md,
-// eleventh session). The scenes correct only compression next to the surface.
+// off as drops that fall at 1.3-2.3 m/s and set the time step for seconds (docs/validation.md).
+// The scenes correct only compression next to the surface.
 TEST(DensityRelaxation, ScenesDoNotPullAFreeSurfaceAtRestInward) {
-  EXPECT_TRUE(SlumpParams::defaultSolver().pressure.one_sided_near_surface);
+  EXPECT_TRUE(sccNumerics().pressure.one_sided_near_surface);
   const double twoSided = topLayerShift(false), oneSided = topLayerShift(true);
-  std::printf("top layer of a block at rest, one step: %.3g mm (two-sided), %.3g mm (one-sided)\n", 1e3 * twoSided,
-              1e3 * oneSided);
+  std::printf("top layer of a block at rest, one step: %.3g mm (two-sided), %.3g mm (one-sided)\n",
+              1e3 * twoSided, 1e3 * oneSided);
   // measured: -7.7e-3 mm (two-sided) against 1.1e-7 mm (one-sided), spacing 10 mm
   EXPECT_LT(twoSided, -1e-6);  // the two-sided term pulls the skin in (by more than 1e-4 spacings)
   EXPECT_LT(std::abs(oneSided), 0.01 * std::abs(twoSided));

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "sim/Wall_Cylinders.h"
-#include "sim/scenes/SlumpTest.h"
+#include "sim/scenes/SlumpFlowScene.h"
 
 using namespace sccmix::sim;
 
@@ -13,12 +13,12 @@ TEST(Bars, SignedDistanceAndNormalOfASideACapAndAnOpenBase) {
   Cylinder c{Vec3(0, 0, 0), Vec3::UnitZ(), 0.1, 0.008};
   c.capped_base = false;
   const Wall_Cylinders bars({c}, 0.005, 3);
-  EXPECT_NEAR(bars.signedDistance(Vec3(0.018, 0, 0.05)), 0.010, 1e-12);   // beside the bar
+  EXPECT_NEAR(bars.signedDistance(Vec3(0.018, 0, 0.05)), 0.010, 1e-12);  // beside the bar
   EXPECT_NEAR(bars.normal(Vec3(0, 0.018, 0.05)).y(), 1.0, 1e-12);
-  EXPECT_NEAR(bars.signedDistance(Vec3(0, 0, 0.103)), 0.003, 1e-12);      // above its top
+  EXPECT_NEAR(bars.signedDistance(Vec3(0, 0, 0.103)), 0.003, 1e-12);  // above its top
   EXPECT_NEAR(bars.normal(Vec3(0.001, 0, 0.103)).z(), 1.0, 1e-12);
   EXPECT_NEAR(bars.signedDistance(Vec3(0.011, 0, 0.104)), 0.005, 1e-12);  // by the top edge: 3-4-5
-  EXPECT_LT(bars.signedDistance(Vec3(0.002, 0, 0.05)), 0.0);               // inside
+  EXPECT_LT(bars.signedDistance(Vec3(0.002, 0, 0.05)), 0.0);              // inside
   // the base stands on a plate: no end face there, the side goes on
   EXPECT_NEAR(bars.signedDistance(Vec3(0.018, 0, -0.01)), 0.010, 1e-12);
   // dummies: one ring of round(2 pi 5.5 mm / 5 mm) = 7 per 5 mm of height and the axis
@@ -31,17 +31,18 @@ TEST(Bars, SignedDistanceAndNormalOfASideACapAndAnOpenBase) {
 }
 
 TEST(JRing, CoarseRunKeepsItsMirrorSymmetryAndNoParticleEntersABar) {
-  SlumpParams p;
+  SlumpFlowParams p;
   p.particles = 3000;
   p.generation = "lattice";
-  p.until_s = 1.0;
-  p.ring_bars = 16;
-  p.ring_bar_diameter_m = 0.016;
+  p.run.until_s = 1.0;
+  p.ring = JRing{};
+  p.ring->bars = 16;
+  p.ring->bar_diameter_m = 0.016;
   double worst = 1e9;  // smallest distance of a particle from a bar's surface over the run
-  const double R = 0.5 * p.ring_diameter_m, rb = 0.5 * p.ring_bar_diameter_m;
-  const SlumpResult r = runSlumpTest(p, {}, [&](const Solver& s, long) {
+  const double R = 0.5 * p.ring->diameter_m, rb = 0.5 * p.ring->bar_diameter_m;
+  const SlumpFlowResult r = runSlumpFlow(p, {}, [&](const Solver& s, long) {
     for (const Vec3& x : s.particles().x) {
-      if (x.z() > p.ring_bar_height_m) continue;
+      if (x.z() > p.ring->bar_height_m) continue;
       const double phi = std::atan2(x.y(), x.x());
       const int k = static_cast<int>(std::lround(phi / (2 * M_PI / 16) - 0.5));
       const double a = 2 * M_PI * (k + 0.5) / 16;
@@ -50,29 +51,28 @@ TEST(JRing, CoarseRunKeepsItsMirrorSymmetryAndNoParticleEntersABar) {
   });
   ASSERT_TRUE(r.jring.has_value());
   const auto& h = r.jring->outside_height_m;
-  std::printf("jring: spread %.1f mm (x %.1f, y %.1f), P_J %.1f mm, centre %.1f mm, outside %.1f %.1f %.1f %.1f mm, "
-              "closest approach to a bar %.2f mm, steps %ld, largest volume error %.2f %%\n",
-              1e3 * r.spread_m, 1e3 * r.history.back().diameter_x_m, 1e3 * r.history.back().diameter_y_m,
-              1e3 * r.jring->blocking_step_m, 1e3 * r.jring->centre_height_m, 1e3 * h[0], 1e3 * h[1], 1e3 * h[2],
-              1e3 * h[3], 1e3 * worst, r.steps, r.max_volume_error_pct);
+  std::printf(
+      "jring: spread %.1f mm (x %.1f, y %.1f), P_J %.1f mm, centre %.1f mm, outside %.1f %.1f %.1f "
+      "%.1f mm, "
+      "closest approach to a bar %.2f mm, steps %ld, largest volume error %.2f %%\n",
+      1e3 * r.spread_m, 1e3 * r.history.back().diameter_x_m, 1e3 * r.history.back().diameter_y_m,
+      1e3 * r.jring->blocking_step_m, 1e3 * r.jring->centre_height_m, 1e3 * h[0], 1e3 * h[1],
+      1e3 * h[2], 1e3 * h[3], 1e3 * worst, r.steps, r.max_volume_error_pct);
   // the flow reached and passed the ring
   EXPECT_GT(r.spread_m, 2 * R + 0.05);
   // no particle inside a bar (the wall safeguard keeps them clamp_fraction r0 off)
   EXPECT_GT(worst, 0.0);
-  // volume: the interior particles' kernel sum (SlumpResult::max_volume_error_pct) within 8 %
-  // (a disordered lattice alone reads 2-4 % more; this coarse run read 6.0 % with either
-  // preconditioner, Jacobi or two-level, at a1 = 0.3, 6.2 % with a1 = 0.75 and the 3.75 mm
-  // step bound, 1.8 % with the density term one-sided next to the free surface, and reads
-  // 5.2 % with thin parts at 1.5 r0 per step, the 4.5 mm step bound and the 30 mm plate
-  // layer, SlumpParams::defaultSolver)
+  // volume: the interior particles' kernel sum (SlumpFlowResult::max_volume_error_pct) within
+  // 8 % (a disordered lattice alone reads 2-4 % more; this coarse run reads 5.2 % with
+  // sccNumerics() and the 30 mm plate layer)
   EXPECT_LT(std::abs(r.max_volume_error_pct), 8.0);
   // the ring and the cone keep the mirror symmetries x -> -x, y -> -y and the quarter turn:
   // the diameters agree within two spacings, each mirror pair of outside heights (+x/-x,
   // +y/-y) within two, and the quarter turn maps the x pair's mean on the y pair's within
   // one (the lattice is centred on the axis only to within a spacing; at 3,000 particles x
-  // and y differed by up to 1.2 spacings, and a single height, a column of 4-5 particles at
-  // this resolution, by up to 1.7 spacings from its mirror image in runs that differed only
-  // in the friction layer, 21 or 21.5 mm, while the diameters agreed within 0.3 mm)
+  // and y differ by up to 1.2 spacings, and a single height, a column of 4-5 particles at
+  // this resolution, by up to 1.7 spacings from its mirror image between runs that differ
+  // only slightly in the friction layer, while the diameters agree within 0.3 mm)
   EXPECT_NEAR(r.history.back().diameter_x_m, r.history.back().diameter_y_m, 2 * r.spacing_m);
   EXPECT_NEAR(h[0], h[1], 2 * r.spacing_m);
   EXPECT_NEAR(h[2], h[3], 2 * r.spacing_m);

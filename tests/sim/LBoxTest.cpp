@@ -10,14 +10,15 @@
 
 #include "sim/Wall_Gate.h"
 #include "sim/measure/FlowFront.h"
-#include "sim/scenes/LBoxTest.h"
+#include "sim/scenes/LBoxScene.h"
 
 using namespace sccmix::sim;
 
 TEST(Gate, ClosedThenLiftedAtItsSpeedThenOpen) {
   Wall_Gate gate(0.1, 0.0, 0.2, 0.7, 0.15, 0.01, 3, 0.5, 0.0);
   gate.advance(-0.01);
-  EXPECT_NEAR(gate.signedDistance(Vec3(0.09, 0.1, 0.05)), 0.01, 1e-12);  // closed: a wall beside the leg
+  EXPECT_NEAR(gate.signedDistance(Vec3(0.09, 0.1, 0.05)), 0.01,
+              1e-12);  // closed: a wall beside the leg
   EXPECT_NEAR(gate.normal(Vec3(0.09, 0.1, 0.05)).x(), -1.0, 1e-12);
   gate.advance(0.1);  // lifted 50 mm at 0.5 m/s
   EXPECT_NEAR(gate.bottomZ(), 0.05, 1e-12);
@@ -39,9 +40,10 @@ TEST(LBox, ColumnHeightIgnoresDropsAboveTheColumn) {
   for (int k = 0; k < 3; ++k) P.x.push_back(Vec3(0.001, 0.0, 0.0875 + 0.005 * k));
   P.x.push_back(Vec3(0.05, 0.0, 0.2));
   EXPECT_NEAR(columnHeightAt(P, 0.0, 0.0, 0.01, 0.0025, 0.01), 0.05, 1e-12);
-  EXPECT_NEAR(surfaceHeightAt(P, 0.0, 0.0, 0.01, 0.0025), 0.09, 1e-12);       // the drops' height
-  EXPECT_NEAR(columnHeightAt(P, 0.0, 0.0, 0.01, 0.0025, 0.05), 0.1, 1e-12);   // a gap the criterion bridges
-  EXPECT_EQ(columnHeightAt(P, 0.05, 0.0, 0.01, 0.0025, 0.01), 0.0);           // nothing on the floor there
+  EXPECT_NEAR(surfaceHeightAt(P, 0.0, 0.0, 0.01, 0.0025), 0.09, 1e-12);  // the drops' height
+  EXPECT_NEAR(columnHeightAt(P, 0.0, 0.0, 0.01, 0.0025, 0.05), 0.1,
+              1e-12);                                                // a gap the criterion bridges
+  EXPECT_EQ(columnHeightAt(P, 0.05, 0.0, 0.01, 0.0025, 0.01), 0.0);  // nothing on the floor there
 }
 
 TEST(LBox, MeanDepthIsTheStandingVolumePerArea) {
@@ -72,28 +74,30 @@ TEST(LBox, MeanDepthIsTheStandingVolumePerArea) {
 TEST(LBox, RefusesABadDepthRegionAndNamesTheField) {
   LBoxParams p;
   p.spacing_m = 0.02;
-  p.until_s = 0.01;
+  p.run.until_s = 0.01;
   p.depth_wall_margin_spacings = -1.0;
   try {
-    runLBoxTest(p);
+    runLBox(p);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("depth_wall_margin_spacings -1 >= 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("depth_wall_margin_spacings -1 >= 0"), std::string::npos)
+        << e.what();
   }
   p.depth_wall_margin_spacings = 2.0;
   p.depth_region_length_m = 0.0;
   try {
-    runLBoxTest(p);
+    runLBox(p);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("depth_region_length_mm 0 must be > 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("depth_region_length_mm 0 must be > 0"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {
   LBoxParams p;
   p.spacing_m = 0.016;
-  p.until_s = 1.2;
+  p.run.until_s = 1.2;
   p.bars = 3;
   // where the scene puts the walls: box [0, xEnd] x [0, W], gate slab [D, D + T] above the
   // opening, bars evenly across the width downstream of it
@@ -104,10 +108,11 @@ TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {
   std::size_t count = 0;
   bool countChanged = false;
   double maxCompression = 0;  // |mean interior kernel sum / S_ref - 1|: the particles' volume
-  const LBoxResult r = runLBoxTest(p, {}, [&](const Solver& s, long) {
+  const LBoxResult r = runLBox(p, {}, [&](const Solver& s, long) {
     const auto& X = s.particles().x;
     if (s.interiorCount() > 0)
-      maxCompression = std::max(maxCompression, std::abs(s.meanInteriorKernelSum() / s.kernelSumRef() - 1.0));
+      maxCompression =
+          std::max(maxCompression, std::abs(s.meanInteriorKernelSum() / s.kernelSumRef() - 1.0));
     if (count == 0) count = X.size();
     countChanged = countChanged || X.size() != count;
     for (const Vec3& x : X) {
@@ -115,14 +120,18 @@ TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {
       if (s.time_s() > 0 && x.x() > D && x.x() < D + T && x.z() > p.opening_height_m) ++inGate;
       for (int k = 0; k < p.bars; ++k) {
         const double yb = (k + 1) * gap + (k + 0.5) * p.bar_diameter_m;
-        if (x.z() < p.opening_height_m && std::hypot(x.x() - barX, x.y() - yb) < 0.5 * p.bar_diameter_m) ++inBars;
+        if (x.z() < p.opening_height_m &&
+            std::hypot(x.x() - barX, x.y() - yb) < 0.5 * p.bar_diameter_m)
+          ++inBars;
       }
     }
   });
-  std::printf("lbox: t200 %.3f s, t400 %.3f s, front %.0f mm, H1 %.0f mm, H2 %.0f mm, behind bars %.1f %%, steps %ld, "
-              "particles %d, largest interior kernel-sum deviation %.2f %%\n",
-              r.t200_s.value_or(-1), r.t400_s.value_or(-1), 1e3 * r.front_m, 1e3 * r.h1_m, 1e3 * r.h2_m,
-              r.behind_bars_pct, r.steps, r.particles, 100 * maxCompression);
+  std::printf(
+      "lbox: t200 %.3f s, t400 %.3f s, front %.0f mm, H1 %.0f mm, H2 %.0f mm, behind bars %.1f %%, "
+      "steps %ld, "
+      "particles %d, largest interior kernel-sum deviation %.2f %%\n",
+      r.t200_s.value_or(-1), r.t400_s.value_or(-1), 1e3 * r.front_m, 1e3 * r.h1_m, 1e3 * r.h2_m,
+      r.behind_bars_pct, r.steps, r.particles, 100 * maxCompression);
   EXPECT_EQ(outside, 0);
   EXPECT_EQ(inGate, 0);
   EXPECT_EQ(inBars, 0);
@@ -148,12 +157,12 @@ TEST(LBox, CoarseRunStaysInTheBoxOutOfTheBarsAndItsFrontAdvances) {
 TEST(LBox, SameResultToTheBitOnOneAndTwoThreads) {
   LBoxParams p;
   p.spacing_m = 0.016;
-  p.until_s = 0.3;
+  p.run.until_s = 0.3;
   auto run = [&](int threads) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     std::vector<Vec3> x, v;
-    const LBoxResult r = runLBoxTest(p, {}, [&](const Solver& s, long) {
+    const LBoxResult r = runLBox(p, {}, [&](const Solver& s, long) {
       x = s.particles().x;
       v = s.particles().v;
     });

@@ -6,50 +6,52 @@
 #include <cstdio>
 
 #include "sim/RousselCoussot2005.h"
-#include "sim/scenes/SlumpTest.h"
+#include "sim/scenes/SlumpFlowScene.h"
 
 using namespace sccmix::sim;
 
 namespace {
-SlumpParams coarseSpread() {
+SlumpFlowParams coarseSpread() {
   // Roussel & Coussot's relation is quasi-static (no inertia): a viscous Bingham fluid,
   // lifted at 0.5 m/s (Re ~ 1), on a no-slip plate without friction layer
-  SlumpParams p;
-  p.density_kg_m3 = 2400;
-  p.plastic_viscosity_pa_s = 50.0;
-  p.yield_stress_pa = 200.0;
+  SlumpFlowParams p;
+  p.solver.density_kg_m3 = 2400;
+  p.solver.plastic_viscosity_pa_s = 50.0;
+  p.solver.yield_stress_pa = 200.0;
   p.plate_no_slip_fraction = 1.0;  // no-slip plate, as Roussel-Coussot assume
   p.wall_friction_n_s_m = 0.0;
   p.particles = 5000;
   p.generation = "lattice";
   p.lift_speed_m_s = 0.5;
-  p.max_time_s = 2.5;
-  p.stop_front_speed_m_s = 5e-3;   // the regularised (eta_max) fluid creeps at ~1 mm/s
+  p.run.max_time_s = 2.5;
+  p.stop_front_speed_m_s = 5e-3;  // the regularised (eta_max) fluid creeps at ~1 mm/s
   p.stop_window_s = 0.3;
   return p;
 }
 }  // namespace
 
 TEST(Spread, RousselCoussotFinalSpread) {
-  const SlumpParams p = coarseSpread();
+  const SlumpFlowParams p = coarseSpread();
   // step budget: a run that cannot stop within it fails instead of hanging CI
-  const SlumpResult r = runSlumpTest(p, [](const SlumpProgress& g) { return g.steps < 1500; });
-  const double volume = M_PI * 0.3 / 3 * (0.01 + 0.005 + 0.0025);
-  const double R = rousselCoussotRadius_m(p.density_kg_m3, volume, p.yield_stress_pa);
-  std::printf("spread: stopped %d at %.2f s, final %.1f mm, Roussel-Coussot %.1f mm, steps %ld\n", r.stopped ? 1 : 0,
-              r.stop_time_s.value_or(-1), 1e3 * r.final_spread_m.value_or(r.spread_m), 2e3 * R, r.steps);
+  const SlumpFlowResult r = runSlumpFlow(p, [](const RunProgress& g) { return g.steps < 1500; });
+  const double volume = coneVolume_m3(p.cone);
+  const double R = rousselCoussotRadius_m(p.solver.density_kg_m3, volume, p.solver.yield_stress_pa);
+  std::printf("spread: stopped %d at %.2f s, final %.1f mm, Roussel-Coussot %.1f mm, steps %ld\n",
+              r.stopped ? 1 : 0, r.stop_time_s.value_or(-1),
+              1e3 * r.final_spread_m.value_or(r.spread_m), 2e3 * R, r.steps);
   ASSERT_TRUE(r.stopped);
   EXPECT_NEAR(*r.final_spread_m, 2 * R, 0.10 * 2 * R);
 }
 
 TEST(Spread, SameSeedSameResult) {
-  SlumpParams p;
+  SlumpFlowParams p;
   p.particles = 1500;
-  p.until_s = 0.08;
-  p.settle_s = 0.01;
+  p.generation = "random";
+  p.run.until_s = 0.08;
+  p.run.settle_s = 0.01;
   p.seed = 42;
-  const SlumpResult a = runSlumpTest(p);
-  const SlumpResult b = runSlumpTest(p);
+  const SlumpFlowResult a = runSlumpFlow(p);
+  const SlumpFlowResult b = runSlumpFlow(p);
   ASSERT_EQ(a.history.size(), b.history.size());
   for (std::size_t i = 0; i < a.history.size(); ++i) {
     EXPECT_EQ(a.history[i].spread_m, b.history[i].spread_m);
@@ -57,15 +59,17 @@ TEST(Spread, SameSeedSameResult) {
   }
   EXPECT_EQ(a.steps, b.steps);
   p.seed = 43;  // a different seed gives a different particle set
-  const SlumpResult c = runSlumpTest(p);
+  const SlumpFlowResult c = runSlumpFlow(p);
   EXPECT_NE(a.history.back().max_speed_m_s, c.history.back().max_speed_m_s);
 }
 
 TEST(Spread, YieldStressFromSpreadInvertsRousselCoussot) {
+  EXPECT_NEAR(coneVolume_m3(AbramsCone{}), 5.498e-3, 1e-6);  // the Abrams cone holds 5.5 L
   const double R = rousselCoussotRadius_m(2454, 5.498e-3, 12.27);
   EXPECT_NEAR(2 * R, 0.805, 0.002);
   EXPECT_NEAR(rousselCoussotYieldStress_pa(2454, 5.498e-3, 0.4025), 12.27, 0.05);
-  EXPECT_NEAR(2 * rousselCoussotRadius_m(2454, 5.498e-3, 200), 0.46, 0.01);  // SPEC §8: about 460 mm
+  // the thesis's 200 Pa: about 460 mm
+  EXPECT_NEAR(2 * rousselCoussotRadius_m(2454, 5.498e-3, 200), 0.46, 0.01);
 }
 
 // The stop criterion (least-squares slope of the front radius over a window) against

@@ -1,0 +1,280 @@
+#include "SimulateCommon.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "Database.h"
+#include "Warnings.h"
+#include "core/Errors.h"
+#include "core/Recipe.h"
+#include "core/Viscosity.h"
+#include "sim/RousselCoussot2005.h"
+#include "sim/io/VtkWriter.h"
+
+namespace app {
+
+namespace sim = sccmix::sim;
+
+namespace {
+
+std::atomic<bool> gInterrupted{false};
+extern "C" void onSigint(int) {
+  gInterrupted = true;
+}
+
+/// Progress on stderr: a bar on a terminal, plain lines otherwise; Ctrl-C (gInterrupted)
+/// makes it return false, which ends the run cleanly. `what` names the measured length.
+sim::ProgressCallback makeProgress(bool quiet, const char* what) {
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  auto lastLine = std::make_shared<double>(-1.0);
+  return [=](const sim::RunProgress& g) {
+    if (!quiet) {
+      const double frac = g.end_time_s > 0 ? std::min(1.0, g.time_s / g.end_time_s) : 0.0;
+      const double sps = g.wall_time_s > 0 ? static_cast<double>(g.steps) / g.wall_time_s : 0.0;
+      const double eta = frac > 0 ? g.wall_time_s * (1 - frac) / frac : 0.0;
+      if (tty) {
+        const int w = 30, fill = static_cast<int>(frac * w);
+        std::fprintf(stderr, "\r[%.*s%*s] t %6.3f s  %s %5.0f mm  %5.1f steps/s  ETA %4.0f s ",
+                     fill, "##############################", w - fill, "", g.time_s, what,
+                     1e3 * g.length_m, sps, eta);
+      } else if (g.time_s - *lastLine >= 0.1) {
+        *lastLine = g.time_s;
+        std::fprintf(stderr, "t %.3f s, steps %ld, %s %.0f mm, %.1f steps/s, ETA %.0f s\n",
+                     g.time_s, g.steps, what, 1e3 * g.length_m, sps, eta);
+      }
+    }
+    return !gInterrupted.load();
+  };
+}
+
+using Frames = std::vector<std::pair<double, std::string>>;
+
+/// VTK snapshots every o.every steps into o.vtk_dir (none without --vtk); frames collects
+/// (time, file) for the .pvd written at the end.
+sim::SnapshotCallback makeVtkSnapshots(const SceneOptions& o, const std::string& scene,
+                                       Frames& frames) {
+  if (o.vtk_dir.empty()) return {};
+  std::filesystem::create_directories(o.vtk_dir);
+  return [&o, scene, &frames](const sim::Solver& s, long step) {
+    if (step % o.every != 0) return;
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%06ld.vtp", scene.c_str(), step);
+    std::ofstream f(std::filesystem::path(o.vtk_dir) / name);
+    if (!f)
+      throw core::FileError("cannot write " + (std::filesystem::path(o.vtk_dir) / name).string());
+    sim::writeVtp(f, s.particles());
+    frames.emplace_back(s.time_s(), name);
+  };
+}
+
+void writePvdIfAny(const SceneOptions& o, const std::string& scene, const Frames& frames) {
+  if (o.vtk_dir.empty()) return;
+  std::ofstream f(std::filesystem::path(o.vtk_dir) / (scene + ".pvd"));
+  sim::writePvd(f, frames);
+}
+
+/// The yield stress and where it came from (see applySceneOptions).
+double resolveYieldStress(const SceneOptions& o, const SceneInputs& in, double coneVolume_m3,
+                          double defaultYieldStress_pa, std::string& source) {
+  if (o.tau_y_pa) {
+    source = "option";
+    return *o.tau_y_pa;
+  }
+  if (o.spread_mm) {
+    source = "roussel-coussot";
+    return sim::rousselCoussotYieldStress_pa(in.density_kg_m3, coneVolume_m3,
+                                             0.5e-3 * *o.spread_mm);
+  }
+  if (o.recipe_tau_y && in.loaded.recipe.yield_stress_pa) {
+    source = "recipe";
+    return *in.loaded.recipe.yield_stress_pa;
+  }
+  source = "default";
+  return defaultYieldStress_pa;
+}
+
+}  // namespace
+
+std::string helpDefault(bool known, const std::string& value) {
+  return known ? "default " + value : "default from data/sim/defaults.json";
+}
+
+void addSceneOptions(CLI::App& cmd, SceneOptions& o, const SceneHelp& help) {
+  const sim::SceneParams* d = help.defaults;
+  const sim::SceneParams fixed;  // seed and generation: not in the data
+  auto num = [d](double v) { return helpDefault(d != nullptr, core::formatNumber(v)); };
+  cmd.add_option("RECIPE", o.recipe, "Reference mix id (mix1 ... mix8) or recipe file")->required();
+  auto* np = cmd.add_option("--particles", o.particles,
+                            "Number of particles (" + num(d ? d->particles : 0) + ")")
+                 ->check(CLI::Range(200, 5000000));
+  cmd.add_option("--spacing-mm", o.spacing_mm, "Particle spacing in mm (instead of --particles)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(np);
+  cmd.add_option("--until", o.until_s,
+                 "Simulated time in s (default: until " + help.end + ", at most " +
+                     (d ? core::formatNumber(d->run.max_time_s) + " s)"
+                        : "the max_time_s of data/sim/defaults.json)"))
+      ->check(CLI::PositiveNumber);
+  auto* ty = cmd.add_option("--tau-y", o.tau_y_pa,
+                            "Yield stress in Pa (" + num(d ? d->solver.yield_stress_pa : 0) +
+                                "; see also --spread-mm, --recipe-tau-y)")
+                 ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--spread-mm", o.spread_mm,
+                 "Measured spread in mm: the yield stress from Roussel & Coussot's relation")
+      ->check(CLI::Range(250.0, 1500.0))
+      ->excludes(ty);
+  cmd.add_flag("--recipe-tau-y", o.recipe_tau_y,
+               "Use the recipe's yield stress (the thesis's 200 Pa for the reference mixes)");
+  cmd.add_option("--friction", o.friction_n_s_m,
+                 "Wall friction coefficient in N s/m (" + num(d ? d->wall_friction_n_s_m : 0) + ")")
+      ->check(CLI::NonNegativeNumber);
+  const std::string layer = d && d->wall_friction_layer_m <= 0
+                                ? "default none"
+                                : num(d ? 1e3 * d->wall_friction_layer_m : 0);
+  cmd.add_option("--friction-layer-mm", o.friction_layer_mm,
+                 "Thickness of the wall-friction layer " + help.layerWhere + " in mm (" + layer +
+                     (d && d->wall_friction_layer_m > 0 ? help.layerNote : "") + ")")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option(
+      "--seed", o.seed,
+      "Seed of the random particle generation (default " + std::to_string(fixed.seed) + ")");
+  cmd.add_option("--generation", o.generation,
+                 "Particle generation: lattice or random (as in the thesis; default " +
+                     fixed.generation + ")")
+      ->check(CLI::IsMember({"lattice", "random"}));
+  cmd.add_flag("--json", o.json, "JSON output");
+  cmd.add_option("--csv", o.csv, "Write the measured history (every 0.01 s) to this CSV file");
+  auto* vtk =
+      cmd.add_option("--vtk", o.vtk_dir, "Write VTK snapshots (.vtp + .pvd) to this directory");
+  cmd.add_option("--every", o.every, "Steps between VTK snapshots")
+      ->check(CLI::PositiveNumber)
+      ->needs(vtk)
+      ->capture_default_str();
+}
+
+SceneInputs loadSceneInputs(const std::string& recipe, const AppContext& ctx) {
+  SceneInputs in{loadRecipeFile(recipe, ctx), 0, 0};
+  printWarnings(ctx, in.loaded.warnings);
+  in.density_kg_m3 = core::computeRecipeSummary(in.loaded.recipe).fresh_density_kg_m3;
+  core::ViscosityOptions vo;
+  vo.paste_model = ctx.pasteModel();
+  in.plastic_viscosity_pa_s = core::estimateViscosity(in.loaded.recipe, vo).plastic_viscosity_pa_s;
+  return in;
+}
+
+std::string applySceneOptions(const SceneOptions& o, const SceneInputs& in, double coneVolume_m3,
+                              sim::SceneParams& p) {
+  p.solver.density_kg_m3 = in.density_kg_m3;
+  p.solver.plastic_viscosity_pa_s = in.plastic_viscosity_pa_s;
+  std::string source;
+  p.solver.yield_stress_pa =
+      resolveYieldStress(o, in, coneVolume_m3, p.solver.yield_stress_pa, source);
+  if (o.particles) p.particles = *o.particles;
+  if (o.spacing_mm) p.spacing_m = *o.spacing_mm * 1e-3;
+  if (o.friction_n_s_m) p.wall_friction_n_s_m = *o.friction_n_s_m;
+  if (o.friction_layer_mm) p.wall_friction_layer_m = 1e-3 * *o.friction_layer_mm;
+  if (o.seed) p.seed = *o.seed;
+  if (o.generation) p.generation = *o.generation;
+  if (o.until_s) p.run.until_s = *o.until_s;
+  return source;
+}
+
+void runWithDisplay(const AppContext& ctx, const SceneOptions& o, const std::string& scene,
+                    const char* what, const SceneRun& run) {
+  gInterrupted = false;
+  auto previous = std::signal(SIGINT, onSigint);
+  const bool quiet = ctx.options().quiet;
+  const auto progress = makeProgress(quiet, what);
+  Frames frames;
+  const auto snapshot = makeVtkSnapshots(o, scene, frames);
+  try {
+    run(progress, snapshot);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+  if (isatty(STDERR_FILENO) != 0 && !quiet) std::fprintf(stderr, "\n");
+  writePvdIfAny(o, scene, frames);
+}
+
+nlohmann::json optionalJson(const std::optional<double>& v, double scale) {
+  return v ? nlohmann::json(scale * *v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json optionalJson(const std::optional<std::string>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+std::string optionalText(const std::optional<double>& v, double scale) {
+  if (!v) return "null";
+  std::ostringstream s;
+  s << *v * scale;
+  return s.str();
+}
+
+void putRunFigures(nlohmann::ordered_json& j, const sim::RunResult& r) {
+  j["simulated_time_s"] = r.simulated_time_s;
+  j["wall_time_s"] = r.wall_time_s;
+  j["particles"] = r.particles;
+  j["spacing_mm"] = 1e3 * r.spacing_m;
+  j["steps"] = r.steps;
+}
+
+nlohmann::ordered_json timingJson(const sim::SolverStats& st, int particles) {
+  const double steps = std::max<double>(1.0, static_cast<double>(st.steps));
+  nlohmann::ordered_json t;
+  t["neighbour_search_s"] = st.neighbour_s;
+  t["corrections_rheology_s"] = st.correction_s;
+  t["viscosity_s"] = st.viscosity_s;
+  t["pressure_s"] = st.pressure_s;
+  t["rest_s"] = st.rest_s;
+  t["total_s"] = st.total_s;
+  t["pressure_iterations_per_step"] = static_cast<double>(st.pressure_iterations) / steps;
+  t["viscosity_iterations_per_step"] = static_cast<double>(st.viscosity_iterations) / steps;
+  t["particle_steps_per_s"] = st.total_s > 0 ? particles * steps / st.total_s : 0.0;
+  return t;
+}
+
+void putMaterial(nlohmann::ordered_json& j, const sim::SceneParams& p,
+                 const std::string& yieldStressSource) {
+  j["density_kg_m3"] = p.solver.density_kg_m3;
+  j["plastic_viscosity_pa_s"] = p.solver.plastic_viscosity_pa_s;
+  j["yield_stress_pa"] = p.solver.yield_stress_pa;
+  j["yield_stress_source"] = yieldStressSource;
+  j["wall_friction_n_s_m"] = p.wall_friction_n_s_m;
+  j["wall_friction_layer_mm"] = 1e3 * p.wall_friction_layer_m;
+}
+
+std::string storeRun(const AppContext& ctx, const std::string& scene, const LoadedRecipe& loaded,
+                     const nlohmann::ordered_json& j,
+                     std::initializer_list<const char*> parameterKeys, double wall_s) {
+  SimulationRunRecord rec;
+  rec.scene = scene;
+  rec.recipe_json = recipeToJson(loaded.recipe).dump();
+  nlohmann::ordered_json params;
+  for (const char* key : parameterKeys)
+    if (j.contains(key)) params[key] = j[key];
+  rec.parameters_json = params.dump();
+  rec.results_json = j.dump();
+  rec.wall_time_s = wall_s;
+  return "run:" + std::to_string(openProjectDatabase(ctx)->storeSimulationRun(rec));
+}
+
+void throwIfInterrupted(const sim::RunResult& r) {
+  if (r.interrupted)
+    throw core::CommandFailed("interrupted; results so far were written",
+                              core::ExitCode::Interrupted);
+}
+
+}  // namespace app

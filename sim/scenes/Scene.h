@@ -1,0 +1,115 @@
+// What a scene (a flow test run in the ISPH solver: slump flow, J-ring, L-box) implements,
+// and what every scene's run shares: the common parameters, the run control, the progress
+// report and the common part of the results. SceneRunner.h runs a scene.
+//
+// A scene builds its particles, walls and solver parameters once; the runner then steps the
+// solver and, at every time t >= 0:
+//   afterStep(t)                  every step (e.g. taking the cone away);
+//   every sample_interval_s:
+//     sample(t)                   measure and record; the figures for the progress report;
+//     (progress report)           the run ends here if the callback says so;
+//     schedule(t)                 switch the solver's time-step caps when due;
+//     done(t)                     the end criterion (stop, level-off): ends a run without until_s;
+// and after the run finish() takes the scene's final measurements.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/Solver.h"
+#include "sim/scenes/SccNumerics.h"
+
+namespace sccmix::sim {
+
+/// Time 0 is the start of the test (the cone's lifting, the gate's opening).
+struct RunControl {
+  double settle_s = 0.05;  ///< rest in the closed mould before time 0 (not sampled)
+  double until_s = 0.0;    ///< > 0: run to this time; 0: until done(), at most max_time_s
+  double max_time_s = 30.0;
+  double sample_interval_s = 0.01;  ///< between samples (history, progress, criteria)
+};
+
+/// Mix 4 of the thesis in the SCC numerics: 2454 kg/m3, 9.69 Pa s, and 12 Pa, the yield stress
+/// of its 805 mm spread by Roussel and Coussot's relation (docs/validation.md).
+inline SolverParams sccMix4() {
+  SolverParams s = sccNumerics();
+  s.density_kg_m3 = 2454.0;
+  s.plastic_viscosity_pa_s = 9.69;
+  s.yield_stress_pa = 12.0;
+  return s;
+}
+
+/// What every SCC scene takes.
+struct SceneParams {
+  /// The material (density_kg_m3, plastic_viscosity_pa_s, yield_stress_pa: Bingham) and the
+  /// numerics. spacing_m is derived, not read: the scene sets it to the generated particles'
+  /// spacing (the cube root of a particle's volume).
+  SolverParams solver = sccMix4();
+  double wall_friction_n_s_m = 0.55;   ///< slip with friction on the walls (WallContact)
+  double wall_friction_layer_m = 0.0;  ///< > 0: friction layer (WallContact; the scene says where)
+  int particles = 0;                   ///< fluid particles; used when spacing_m <= 0
+  double spacing_m = 0.0;              ///< > 0: the generation's spacing instead of a count
+  /// "lattice" (simple cubic) or "random" (random sequential addition, as in the thesis).
+  std::string generation = "lattice";
+  std::uint64_t seed = 1;  ///< of the random generation
+  RunControl run;
+};
+
+/// The progress of a run, reported after every sample.
+struct RunProgress {
+  double time_s, end_time_s;
+  long steps;
+  double wall_time_s;
+  double length_m;  ///< the scene's measured length (slump flow: the spread; L-box: the front)
+  double max_speed_m_s;
+  double dt_s;
+};
+
+/// Return false to end the run (e.g. on Ctrl-C); the results so far are still returned.
+using ProgressCallback = std::function<bool(const RunProgress&)>;
+/// Called after every step (the caller decides which steps to write out).
+using SnapshotCallback = std::function<void(const Solver&, long step)>;
+
+/// The common part of every scene's results.
+struct RunResult {
+  double simulated_time_s = 0;
+  double wall_time_s = 0;  ///< from the generation to the end, final measurements included
+  long steps = 0;
+  int particles = 0;     ///< generated (before any removal)
+  double spacing_m = 0;  ///< derived from the generated particles
+  bool interrupted = false;
+  SolverStats stats;
+};
+
+/// What a scene's build() hands to the runner, which makes the solver of it.
+struct SceneSetup {
+  SolverParams solver;  ///< spacing_m set to the particles' spacing
+  Particles particles;
+  std::vector<std::unique_ptr<Wall>> walls;
+};
+
+/// A sample's figures for the progress report.
+struct SampleFigures {
+  double length_m = 0;  ///< RunProgress::length_m
+  double max_speed_m_s = 0;
+};
+
+/// A scene: the order of the calls is in the file comment above.
+class Scene {
+ public:
+  virtual ~Scene() = default;
+  virtual const RunControl& control() const = 0;
+  /// The fluid particles, the walls and the solver parameters; called once, first.
+  virtual SceneSetup build() = 0;
+  virtual void afterStep(Solver& /*solver*/, double /*t*/) {}
+  virtual SampleFigures sample(const Solver& solver, double t) = 0;
+  virtual void schedule(Solver& /*solver*/, double /*t*/) {}
+  /// True once the end criterion holds (checked after each sample).
+  virtual bool done(const Solver& solver, double t) = 0;
+  virtual void finish(const Solver& solver) = 0;
+};
+
+}  // namespace sccmix::sim

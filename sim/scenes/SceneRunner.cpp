@@ -1,0 +1,49 @@
+#include "sim/scenes/SceneRunner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+namespace sccmix::sim {
+
+RunResult runScene(Scene& scene, const ProgressCallback& progress,
+                   const SnapshotCallback& snapshot) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const auto wallTime = [&wall0] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  const RunControl& rc = scene.control();
+  SceneSetup setup = scene.build();
+  Solver solver(setup.solver, std::move(setup.particles), std::move(setup.walls), -rc.settle_s);
+
+  RunResult res;
+  res.particles = static_cast<int>(solver.particles().size());
+  res.spacing_m = solver.params().spacing_m;
+  const double endTime = rc.until_s > 0 ? rc.until_s : rc.max_time_s;
+  double nextSample = 0.0;
+  while (solver.time_s() < endTime - 1e-12) {
+    solver.step();
+    if (snapshot) snapshot(solver, solver.stats().steps);
+    const double t = solver.time_s();
+    if (t < 0) continue;
+    scene.afterStep(solver, t);
+    if (t + 1e-12 < nextSample) continue;
+    nextSample += rc.sample_interval_s;
+    const SampleFigures f = scene.sample(solver, t);
+    if (progress && !progress(RunProgress{t, endTime, solver.stats().steps, wallTime(), f.length_m,
+                                          f.max_speed_m_s, solver.dt_s()})) {
+      res.interrupted = true;
+      break;
+    }
+    scene.schedule(solver, t);
+    if (scene.done(solver, t) && rc.until_s <= 0) break;
+  }
+  scene.finish(solver);
+  res.simulated_time_s = std::max(0.0, solver.time_s());
+  res.steps = solver.stats().steps;
+  res.stats = solver.stats();
+  res.wall_time_s = wallTime();
+  return res;
+}
+
+}  // namespace sccmix::sim
