@@ -13,7 +13,7 @@
 #define SCCMIX_INSTALL_DATA_DIR "/usr/local/share/sccmix/data"
 #endif
 
-namespace app {
+namespace sccmix::app {
 
 namespace fs = std::filesystem;
 
@@ -107,4 +107,4 @@ const core::PasteViscosityModel* AppContext::pasteModel() const {
   return pasteModel_.get();
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -11,7 +11,7 @@
 #include "core/Materials.h"
 #include "core/PasteViscosity.h"
 
-namespace app {
+namespace sccmix::app {
 
 struct GlobalOptions {
   std::string data_dir;  ///< empty: $SCCMIX_DATA_DIR, then the built-in default
@@ -43,4 +43,4 @@ class AppContext {
   mutable bool pasteModelLoaded_ = false;
 };
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -29,12 +29,9 @@ target_compile_definitions(sccmix_app_lib PUBLIC
   SCCMIX_SOURCE_DATA_DIR="${SCCMIX_SOURCE_DATA_DIR}"
   SCCMIX_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/sccmix/data")
 target_link_libraries(sccmix_app_lib
-  PUBLIC sccmix::core nlohmann_json::nlohmann_json CLI11::CLI11 SQLite::SQLite3 Threads::Threads
+  PUBLIC sccmix::core sccmix::sim nlohmann_json::nlohmann_json CLI11::CLI11 SQLite::SQLite3 Threads::Threads
   PRIVATE sccmix::warnings)
 
-if(TARGET sccmix_sim)
-  target_link_libraries(sccmix_app_lib PUBLIC sccmix::sim)
-endif()
 
 add_executable(sccmix main.cpp)
 target_link_libraries(sccmix PRIVATE sccmix_app_lib sccmix::warnings)

@@ -6,7 +6,7 @@
 
 #include "AppContext.h"
 
-namespace app {
+namespace sccmix::app {
 
 void setupRecipeCommand(CLI::App& parent, AppContext& ctx);     // recipe show
 void setupViscosityCommand(CLI::App& parent, AppContext& ctx);  // viscosity
@@ -17,4 +17,4 @@ void setupDesignCommand(CLI::App& parent, AppContext& ctx);     // design
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx);   // mix-table
 void setupSimulateCommand(CLI::App& parent, AppContext& ctx);   // simulate slump
 
-}  // namespace app
+}  // namespace sccmix::app

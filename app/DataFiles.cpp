@@ -8,7 +8,7 @@
 #include "JsonFile.h"
 #include "core/Errors.h"
 
-namespace app {
+namespace sccmix::app {
 
 namespace fs = std::filesystem;
 using core::InputError;
@@ -230,4 +230,4 @@ core::CorrelationTable correlationTableFromDb(const Database& db, const std::str
   return t;
 }
 
-}  // namespace app
+}  // namespace sccmix::app

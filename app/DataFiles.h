@@ -15,7 +15,7 @@
 #include "core/Correlation.h"
 #include "core/Grades.h"
 
-namespace app {
+namespace sccmix::app {
 
 std::vector<core::Grade> gradesFromJson(const nlohmann::json& j, const std::string& source,
                                         const core::MaterialLibrary& materials);
@@ -32,4 +32,4 @@ core::CorrelationTable loadCorrelationTableFile(const std::string& path);
 /// (seeded: thesis_mix4). Throws core::FileError when there is none.
 core::CorrelationTable correlationTableFromDb(const Database& db, const std::string& name = "");
 
-}  // namespace app
+}  // namespace sccmix::app

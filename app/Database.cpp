@@ -6,7 +6,7 @@
 #include "JsonFile.h"
 #include "core/Correlation.h"
 
-namespace app {
+namespace sccmix::app {
 
 namespace {
 
@@ -648,4 +648,4 @@ std::unique_ptr<Database> openProjectDatabase(const AppContext& ctx) {
   return db;
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -29,7 +29,7 @@
 
 #include "AppContext.h"
 
-namespace app {
+namespace sccmix::app {
 
 class DatabaseError : public core::FileError {
  public:
@@ -218,4 +218,4 @@ class Database {
 /// (data/tables/thesis_mix4.json) and the material library.
 std::unique_ptr<Database> openProjectDatabase(const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

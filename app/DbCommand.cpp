@@ -13,7 +13,7 @@
 #include "Warnings.h"
 #include "core/Errors.h"
 
-namespace app {
+namespace sccmix::app {
 
 using nlohmann::json;
 using nlohmann::ordered_json;
@@ -386,4 +386,4 @@ void runDbImport(const DbCommandOptions& o, const AppContext& ctx) {
               << out["name"].get<std::string>() << ")\n";
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -22,7 +22,7 @@
 
 #include "Database.h"
 
-namespace app {
+namespace sccmix::app {
 
 struct DbRef {
   std::string kind;        ///< recipe, design, run, table, material
@@ -66,4 +66,4 @@ void runDbShow(const DbCommandOptions& options, const AppContext& ctx);
 void runDbExport(const DbCommandOptions& options, const AppContext& ctx);
 void runDbImport(const DbCommandOptions& options, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -13,7 +13,7 @@
 #include "Warnings.h"
 #include "core/Errors.h"
 
-namespace app {
+namespace sccmix::app {
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
@@ -282,4 +282,4 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
               << " (* extrapolated beyond the table)\n";
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -25,7 +25,7 @@
 #include "TextTable.h"
 #include "core/DesignSearch.h"
 
-namespace app {
+namespace sccmix::app {
 
 struct DesignCommandOptions {
   std::string grade;
@@ -72,4 +72,4 @@ std::int64_t storeDesign(Database& db, const core::DesignRequest& request,
 void setupDesignCommand(CLI::App& parent, AppContext& ctx);
 void runDesign(const DesignCommandOptions& options, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -15,7 +15,7 @@
 #define SCCMIX_VERSION "0.0.0"
 #endif
 
-namespace app {
+namespace sccmix::app {
 
 using nlohmann::json;
 using nlohmann::ordered_json;
@@ -170,4 +170,4 @@ void runExport(const ExportCommandOptions& o, const AppContext& ctx) {
     writeFileAtomically(o.out, text);
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -21,7 +21,7 @@
 #include "RecipeFile.h"
 #include "core/BatchTicket.h"
 
-namespace app {
+namespace sccmix::app {
 
 struct ExportCommandOptions {
   std::string recipe;
@@ -51,4 +51,4 @@ std::string batchTicketCsv(const core::BatchTicket& t);
 void setupExportCommand(CLI::App& parent, AppContext& ctx);
 void runExport(const ExportCommandOptions& options, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -7,7 +7,7 @@
 
 #include "AppContext.h"
 
-namespace app {
+namespace sccmix::app {
 
 std::string readTextFile(const std::string& path, const std::string& what) {
   std::error_code ec;
@@ -65,4 +65,4 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace app {
+namespace sccmix::app {
 
 /// Reads and parses a JSON file; `what` names it in messages ("recipe").
 /// Throws core::FileError (missing/unreadable) or core::UsageError (syntax, with line and column).
@@ -20,4 +20,4 @@ void writeFileAtomically(const std::string& path, const std::string& text);
 
 std::string readTextFile(const std::string& path, const std::string& what);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -6,7 +6,7 @@
 #define SCCMIX_VERSION "0.0.0"
 #endif
 
-namespace app {
+namespace sccmix::app {
 
 using nlohmann::ordered_json;
 
@@ -57,4 +57,4 @@ core::FreshClasses classesFromPrediction(const core::ClassRules& rules,
   return core::classifyFresh(rules, fp);
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -8,7 +8,7 @@
 #include "core/Correlation.h"
 #include "core/Recipe.h"
 
-namespace app {
+namespace sccmix::app {
 
 /// {t500_s, t200_s, t400_s, level_off_s, table, extrapolated}; absent times are null.
 nlohmann::ordered_json predictionJson(const core::FlowTimePrediction& p);
@@ -24,4 +24,4 @@ nlohmann::ordered_json recipeJsonWithProvenance(const core::Recipe& recipe,
 core::FreshClasses classesFromPrediction(const core::ClassRules& rules,
                                          const core::FlowTimePrediction& p);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -13,7 +13,7 @@
 #include "MixOutput.h"
 #include "TextTable.h"
 
-namespace app {
+namespace sccmix::app {
 
 using nlohmann::ordered_json;
 
@@ -167,4 +167,4 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
   }
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace app {
+namespace sccmix::app {
 
 struct MixTableCommandOptions {
   std::vector<std::string> grades = {"35", "45", "60", "80", "100"};
@@ -28,4 +28,4 @@ struct MixTableCommandOptions {
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx);
 void runMixTable(const MixTableCommandOptions& options, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

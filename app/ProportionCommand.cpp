@@ -14,7 +14,7 @@
 #include "Warnings.h"
 #include "core/Errors.h"
 
-namespace app {
+namespace sccmix::app {
 
 using nlohmann::ordered_json;
 
@@ -271,4 +271,4 @@ void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
                         core::ExitCode::Infeasible);
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -30,7 +30,7 @@
 
 #include "core/Proportioning_DeebKarihaloo2013.h"
 
-namespace app {
+namespace sccmix::app {
 
 struct ProportionCommandOptions {
   double target_viscosity_pa_s = 10;
@@ -59,4 +59,4 @@ core::ProportioningInput proportioningInput(const ProportionCommandOptions& opti
 void setupProportionCommand(CLI::App& parent, AppContext& ctx);
 void runProportion(const ProportionCommandOptions& options, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -9,7 +9,7 @@
 #include "TextTable.h"
 #include "Warnings.h"
 
-namespace app {
+namespace sccmix::app {
 
 void setupRecipeCommand(CLI::App& parent, AppContext& ctx) {
   auto* recipe = parent.add_subcommand("recipe", "Inspect recipes (kg per m3 of concrete)");
@@ -68,4 +68,4 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   std::cout << r.str();
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -4,7 +4,7 @@
 #include "AppContext.h"
 #include <string>
 
-namespace app {
+namespace sccmix::app {
 
 struct RecipeShowOptions {
   std::string recipe;  ///< id (mix1..mix8) or path
@@ -15,4 +15,4 @@ struct RecipeShowOptions {
 void setupRecipeCommand(CLI::App& parent, AppContext& ctx);
 void runRecipeShow(const RecipeShowOptions& options, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

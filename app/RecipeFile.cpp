@@ -7,7 +7,7 @@
 #include "JsonFile.h"
 #include "core/Errors.h"
 
-namespace app {
+namespace sccmix::app {
 
 namespace fs = std::filesystem;
 using core::InputError;
@@ -188,4 +188,4 @@ std::vector<std::string> referenceMixIds(const AppContext& ctx) {
   return ids;
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -7,7 +7,7 @@
 #include "AppContext.h"
 #include "core/Recipe.h"
 
-namespace app {
+namespace sccmix::app {
 
 struct LoadedRecipe {
   core::Recipe recipe;
@@ -33,4 +33,4 @@ nlohmann::json recipeToJson(const core::Recipe& recipe);
 /// Reference mix ids found in data/mixes.
 std::vector<std::string> referenceMixIds(const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -11,7 +11,7 @@
 #include "JsonFile.h"
 #include "core/Errors.h"
 
-namespace app {
+namespace sccmix::app {
 
 namespace {
 
@@ -192,4 +192,4 @@ const SimDefaults* simDefaultsForHelp() {
   }
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -11,7 +11,7 @@
 #include "sim/scenes/LBoxScene.h"
 #include "sim/scenes/SlumpFlowScene.h"
 
-namespace app {
+namespace sccmix::app {
 
 /// `simulate jring`'s ring and the rating of its result.
 struct JRingDefaults {
@@ -46,4 +46,4 @@ const SimDefaults& loadSimDefaults(const AppContext& ctx);
 /// cannot be read.
 const SimDefaults* simDefaultsForHelp();
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -5,7 +5,7 @@
 #include "SimulateLBoxCommand.h"
 #include "SimulateSlumpCommand.h"
 
-namespace app {
+namespace sccmix::app {
 
 void setupSimulateCommand(CLI::App& parent, AppContext& ctx) {
   auto* simulate =
@@ -18,4 +18,4 @@ void setupSimulateCommand(CLI::App& parent, AppContext& ctx) {
   setupSimulateLBoxCommand(*simulate, ctx, help);
 }
 
-}  // namespace app
+}  // namespace sccmix::app

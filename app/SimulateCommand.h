@@ -5,8 +5,8 @@
 
 #include "AppContext.h"
 
-namespace app {
+namespace sccmix::app {
 
 void setupSimulateCommand(CLI::App& parent, AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -21,7 +21,7 @@
 #include "sim/RousselCoussot2005.h"
 #include "sim/io/VtkWriter.h"
 
-namespace app {
+namespace sccmix::app {
 
 namespace sim = sccmix::sim;
 
@@ -277,4 +277,4 @@ void throwIfInterrupted(const sim::RunResult& r) {
                               core::ExitCode::Interrupted);
 }
 
-}  // namespace app
+}  // namespace sccmix::app

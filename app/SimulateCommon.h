@@ -14,7 +14,7 @@
 #include "RecipeFile.h"
 #include "sim/scenes/Scene.h"
 
-namespace app {
+namespace sccmix::app {
 
 /// The options every `simulate` subcommand takes; those unset leave the scene's defaults
 /// (data/sim/defaults.json, SimDefaults.h).
@@ -101,4 +101,4 @@ std::string storeRun(const AppContext& ctx, const std::string& scene, const Load
 /// Throws core::CommandFailed (exit 130) if the run was interrupted (after its output).
 void throwIfInterrupted(const sccmix::sim::RunResult& r);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -11,7 +11,7 @@
 #include "core/Classes_EN206.h"
 #include "core/Errors.h"
 
-namespace app {
+namespace sccmix::app {
 
 namespace sim = sccmix::sim;
 
@@ -125,4 +125,4 @@ void runSimulateJRing(const SimulateJRingOptions& o, const AppContext& ctx) {
   reportSlumpFlow(run, o.scene, "jring", j, ringLine(j, run, barDiameter_mm), ctx);
 }
 
-}  // namespace app
+}  // namespace sccmix::app

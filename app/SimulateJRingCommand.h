@@ -9,7 +9,7 @@
 #include "SimDefaults.h"
 #include "SimulateCommon.h"
 
-namespace app {
+namespace sccmix::app {
 
 struct SimulateJRingOptions {
   SceneOptions scene;
@@ -23,4 +23,4 @@ struct SimulateJRingOptions {
 void setupSimulateJRingCommand(CLI::App& simulate, AppContext& ctx, const SimDefaults* help);
 void runSimulateJRing(const SimulateJRingOptions& o, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -12,7 +12,7 @@
 #include "core/Errors.h"
 #include "sim/scenes/LBoxScene.h"
 
-namespace app {
+namespace sccmix::app {
 
 namespace sim = sccmix::sim;
 
@@ -114,4 +114,4 @@ void runSimulateLBox(const SimulateLBoxOptions& o, const AppContext& ctx) {
   throwIfInterrupted(r);
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -8,7 +8,7 @@
 #include "SimDefaults.h"
 #include "SimulateCommon.h"
 
-namespace app {
+namespace sccmix::app {
 
 struct SimulateLBoxOptions {
   SceneOptions scene;
@@ -19,4 +19,4 @@ struct SimulateLBoxOptions {
 void setupSimulateLBoxCommand(CLI::App& simulate, AppContext& ctx, const SimDefaults* help);
 void runSimulateLBox(const SimulateLBoxOptions& o, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -8,7 +8,7 @@
 #include "JsonFile.h"
 #include "Warnings.h"
 
-namespace app {
+namespace sccmix::app {
 
 namespace sim = sccmix::sim;
 
@@ -141,4 +141,4 @@ void reportSlumpFlow(const SlumpFlowRun& run, const SceneOptions& o, const std::
   throwIfInterrupted(r);
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -12,7 +12,7 @@
 #include "SimulateCommon.h"
 #include "sim/scenes/SlumpFlowScene.h"
 
-namespace app {
+namespace sccmix::app {
 
 struct SimulateSlumpOptions {
   SceneOptions scene;
@@ -51,4 +51,4 @@ nlohmann::ordered_json slumpFlowJson(
 void reportSlumpFlow(const SlumpFlowRun& run, const SceneOptions& o, const std::string& scene,
                      nlohmann::ordered_json& j, const std::string& ringLine, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-namespace app {
+namespace sccmix::app {
 
 std::string fixed(double v, int digits) {
   char buf[64];
@@ -68,4 +68,4 @@ std::string TextTable::csv() const {
   return out.str();
 }
 
-}  // namespace app
+}  // namespace sccmix::app

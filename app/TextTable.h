@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace app {
+namespace sccmix::app {
 
 class TextTable {
  public:
@@ -24,4 +24,4 @@ class TextTable {
 /// Fixed-point formatting with `digits` decimals.
 std::string fixed(double v, int digits);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -10,7 +10,7 @@
 #include "Warnings.h"
 #include "core/Viscosity.h"
 
-namespace app {
+namespace sccmix::app {
 
 void setupViscosityCommand(CLI::App& parent, AppContext& ctx) {
   auto opt = std::make_shared<ViscosityCommandOptions>();
@@ -78,4 +78,4 @@ void runViscosity(const ViscosityCommandOptions& o, const AppContext& ctx) {
   std::cout << "plastic viscosity:                " << fixed(r.plastic_viscosity_pa_s, 2) << " Pa s\n";
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace app {
+namespace sccmix::app {
 
 struct ViscosityCommandOptions {
   std::string recipe;
@@ -22,4 +22,4 @@ struct ViscosityCommandOptions {
 void setupViscosityCommand(CLI::App& parent, AppContext& ctx);
 void runViscosity(const ViscosityCommandOptions& options, const AppContext& ctx);
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-namespace app {
+namespace sccmix::app {
 
 void printWarning(const AppContext& ctx, const std::string& w) {
   if (!ctx.options().quiet) std::cerr << "sccmix: warning: " << w << "\n";
@@ -12,4 +12,4 @@ void printWarnings(const AppContext& ctx, const std::vector<std::string>& warnin
   for (const auto& w : warnings) printWarning(ctx, w);
 }
 
-}  // namespace app
+}  // namespace sccmix::app

@@ -4,8 +4,8 @@
 
 #include "AppContext.h"
 
-namespace app {
+namespace sccmix::app {
 /// Prints warnings to stderr ("sccmix: warning: ...") unless --quiet.
 void printWarnings(const AppContext& ctx, const std::vector<std::string>& warnings);
 void printWarning(const AppContext& ctx, const std::string& warning);
-}  // namespace app
+}  // namespace sccmix::app

@@ -22,8 +22,8 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   // Global options (--db, --data-dir, -q) may also follow the subcommand.
   cli.fallthrough();
-  app::AppContext ctx;
-  app::GlobalOptions& global = ctx.parsedOptions();
+  sccmix::app::AppContext ctx;
+  sccmix::app::GlobalOptions& global = ctx.parsedOptions();
   cli.add_option("--data-dir", global.data_dir,
                  "Directory with materials.json, mixes/, grades.json ... (default: "
                  "$SCCMIX_DATA_DIR, else the installed data)");
@@ -31,22 +31,22 @@ int main(int argc, char** argv) {
   cli.add_flag("-q,--quiet", global.quiet, "No warnings or progress on stderr");
   // Subcommands run from CLI11 callbacks after parsing, when `global` is filled;
   // each gets the one context explicitly.
-  app::setupRecipeCommand(cli, ctx);
-  app::setupViscosityCommand(cli, ctx);
-  app::setupDbCommand(cli, ctx);
-  app::setupExportCommand(cli, ctx);
-  app::setupProportionCommand(cli, ctx);
-  app::setupDesignCommand(cli, ctx);
-  app::setupMixTableCommand(cli, ctx);
-  app::setupSimulateCommand(cli, ctx);
+  sccmix::app::setupRecipeCommand(cli, ctx);
+  sccmix::app::setupViscosityCommand(cli, ctx);
+  sccmix::app::setupDbCommand(cli, ctx);
+  sccmix::app::setupExportCommand(cli, ctx);
+  sccmix::app::setupProportionCommand(cli, ctx);
+  sccmix::app::setupDesignCommand(cli, ctx);
+  sccmix::app::setupMixTableCommand(cli, ctx);
+  sccmix::app::setupSimulateCommand(cli, ctx);
 
-  using core::ExitCode;
+  using sccmix::core::ExitCode;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0; every other parse error is a usage error.
     return cli.exit(e) == 0 ? static_cast<int>(ExitCode::Ok) : static_cast<int>(ExitCode::Usage);
-  } catch (const core::Error& e) {
+  } catch (const sccmix::core::Error& e) {
     std::cerr << "sccmix: " << e.prefix() << e.what() << "\n";
     return e.exitCode();
   } catch (const std::exception& e) {

@@ -1,10 +1,10 @@
 # Benchmarks of the SPH engine (speed is measured here, never in tests).
-add_executable(sccmix_bench_slump slump_run.cpp)
-target_link_libraries(sccmix_bench_slump PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
-add_executable(sccmix_bench_lbox lbox_run.cpp)
-target_link_libraries(sccmix_bench_lbox PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
-add_executable(sccmix_bench_scaling slump_scaling.cpp)
-target_link_libraries(sccmix_bench_scaling PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
+add_executable(bench_slump bench_slump.cpp)
+target_link_libraries(bench_slump PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
+add_executable(bench_lbox bench_lbox.cpp)
+target_link_libraries(bench_lbox PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
+add_executable(bench_scaling bench_scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
 
 # design search (core): one design < 100 ms, five grades < 1 s
 add_executable(bench_design bench_design.cpp)

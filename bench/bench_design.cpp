@@ -12,14 +12,14 @@
 namespace {
 
 /// A reference mix of data/mixes, read by the app's own reader (as `sccmix design` does).
-core::Recipe referenceMix(const std::string& id) {
-  static const app::AppContext ctx(app::GlobalOptions{SCCMIX_DATA_DIR, "", true});
-  return app::loadRecipe(id, ctx);
+sccmix::core::Recipe referenceMix(const std::string& id) {
+  static const sccmix::app::AppContext ctx(sccmix::app::GlobalOptions{SCCMIX_DATA_DIR, "", true});
+  return sccmix::app::loadRecipe(id, ctx);
 }
 
-core::DesignRequest request(const std::vector<core::Grade>& grades, const std::string& id) {
-  core::DesignRequest rq;
-  rq.grade = core::findGrade(grades, id);
+sccmix::core::DesignRequest request(const std::vector<sccmix::core::Grade>& grades, const std::string& id) {
+  sccmix::core::DesignRequest rq;
+  rq.grade = sccmix::core::findGrade(grades, id);
   rq.materials = testmix::thesisLibrary();
   rq.reference_mix = referenceMix(rq.grade.reference_mix);
   rq.count = 4;
@@ -30,7 +30,7 @@ void BM_DesignGrade60FourMixes(benchmark::State& state) {
   const auto grades = testmix::dataGrades();
   const auto rq = request(grades, "60");
   for (auto _ : state) {
-    auto r = core::designMixes(rq);
+    auto r = sccmix::core::designMixes(rq);
     if (r.mixes.size() != 4) state.SkipWithError("grade 60: fewer than 4 mixes");
     benchmark::DoNotOptimize(r);
   }
@@ -39,11 +39,11 @@ BENCHMARK(BM_DesignGrade60FourMixes)->Unit(benchmark::kMillisecond);
 
 void BM_MixTableFiveGrades(benchmark::State& state) {
   const auto grades = testmix::dataGrades();
-  std::vector<core::DesignRequest> rqs;
+  std::vector<sccmix::core::DesignRequest> rqs;
   for (const char* id : {"35", "45", "60", "80", "100"}) rqs.push_back(request(grades, id));
   for (auto _ : state) {
     for (const auto& rq : rqs) {
-      auto r = core::designMixes(rq);
+      auto r = sccmix::core::designMixes(rq);
       if (r.mixes.size() != 4) state.SkipWithError("a grade gave fewer than 4 mixes");
       benchmark::DoNotOptimize(r);
     }

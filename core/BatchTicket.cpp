@@ -5,7 +5,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 namespace {
 int kindRank(MaterialKind k) {
@@ -69,4 +69,4 @@ BatchTicket makeBatchTicket(const Recipe& recipe, const BatchOptions& o) {
   return t;
 }
 
-}  // namespace core
+}  // namespace sccmix::core

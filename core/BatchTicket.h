@@ -13,7 +13,7 @@
 
 #include "Recipe.h"
 
-namespace core {
+namespace sccmix::core {
 
 struct BatchOptions {
   double batch_volume_m3 = 1.0;  ///< (0, max_batch_volume_m3]
@@ -44,4 +44,4 @@ struct BatchTicket {
 /// (0, max] or a recipe of zero volume.
 BatchTicket makeBatchTicket(const Recipe& recipe, const BatchOptions& options);
 
-}  // namespace core
+}  // namespace sccmix::core

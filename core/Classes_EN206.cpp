@@ -4,7 +4,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 ClassRules en206Classes() {
   ClassRules r;
@@ -99,4 +99,4 @@ std::string jringBlockingRating(double sf_minus_sfj_mm, double minimal_mm, doubl
   return "noticeable to extreme blocking";
 }
 
-}  // namespace core
+}  // namespace sccmix::core

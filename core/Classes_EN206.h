@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-namespace core {
+namespace sccmix::core {
 
 struct ClassLimit {
   std::string name;      ///< "SF1"
@@ -85,4 +85,4 @@ FreshClasses classifyFresh(const ClassRules& rules, const FreshProperties& prope
 /// `noticeable_mm` (50) "minimal to noticeable blocking", above "noticeable to extreme blocking".
 std::string jringBlockingRating(double sf_minus_sfj_mm, double minimal_mm = 25.0, double noticeable_mm = 50.0);
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -5,7 +5,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 void validateCorrelationTable(const CorrelationTable& t) {
   const auto& x = t.plastic_viscosity_pa_s;
@@ -131,4 +131,4 @@ CorrelationTable thesisMix4Table() {
   return t;
 }
 
-}  // namespace core
+}  // namespace sccmix::core

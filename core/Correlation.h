@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-namespace core {
+namespace sccmix::core {
 
 struct CorrelationTable {
   std::string name;    ///< e.g. "thesis_mix4"
@@ -69,4 +69,4 @@ FlowTimePrediction predictFlowTimes(const CorrelationTable& table, double plasti
 /// the same numbers are in data/tables/thesis_mix4.json.
 CorrelationTable thesisMix4Table();
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -7,7 +7,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 namespace {
 
@@ -378,4 +378,4 @@ std::vector<double> DesignProblem::startPoint() const {
   return x;
 }
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -17,7 +17,7 @@
 #include "Recipe.h"
 #include "Viscosity_GhanbariKarihaloo2009.h"
 
-namespace core {
+namespace sccmix::core {
 
 /// The concrete volume every mix fills, m3.
 constexpr double kDesignVolumeM3 = 1.0;
@@ -161,4 +161,4 @@ class DesignProblem {
   mutable int evals_ = 0;
 };
 
-}  // namespace core
+}  // namespace sccmix::core

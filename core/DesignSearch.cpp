@@ -15,7 +15,7 @@
 #include "Errors.h"
 #include "Viscosity.h"
 
-namespace core {
+namespace sccmix::core {
 
 const char* toString(DesignObjective o) {
   switch (o) {
@@ -522,4 +522,4 @@ DesignResult designMixes(const DesignRequest& request) {
   return Designer(request).run();
 }
 
-}  // namespace core
+}  // namespace sccmix::core

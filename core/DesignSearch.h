@@ -71,7 +71,7 @@
 #include "Recipe.h"
 #include "Viscosity_GhanbariKarihaloo2009.h"
 
-namespace core {
+namespace sccmix::core {
 
 enum class DesignObjective { Closest, MinCement, MinCost, MinCo2 };
 const char* toString(DesignObjective objective);
@@ -163,4 +163,4 @@ double mixDistance(const Recipe& a, const Recipe& b, const std::vector<std::stri
 /// fewer distinct mixes than asked are results.
 DesignResult designMixes(const DesignRequest& request);
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -6,7 +6,7 @@
 #include <nlopt.hpp>
 #include <utility>
 
-namespace core {
+namespace sccmix::core {
 
 namespace {
 
@@ -165,4 +165,4 @@ std::vector<double> DesignSolver_NLopt::solve(const std::vector<double>& x0, int
   return x;
 }
 
-}  // namespace core
+}  // namespace sccmix::core

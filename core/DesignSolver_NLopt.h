@@ -11,7 +11,7 @@
 #include "DesignProblem.h"
 #include "Viscosity_GhanbariKarihaloo2009.h"
 
-namespace core {
+namespace sccmix::core {
 
 /// What a local solve minimises, and under which constraints.
 enum class DesignAim {
@@ -85,4 +85,4 @@ class DesignSolver_NLopt {
   double error_ = 0;
 };
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace core {
+namespace sccmix::core {
 
 std::string formatNumber(double v) {
   char buf[64];
@@ -10,4 +10,4 @@ std::string formatNumber(double v) {
   return buf;
 }
 
-}  // namespace core
+}  // namespace sccmix::core

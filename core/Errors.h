@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace core {
+namespace sccmix::core {
 
 /// The executable's exit codes (README, "Exit codes").
 enum class ExitCode : int {
@@ -71,4 +71,4 @@ class CommandFailed : public Error {
 /// Formats a double compactly for messages (up to 6 significant digits).
 std::string formatNumber(double v);
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -7,7 +7,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 std::optional<Fibres> Grade::fibres() const {
   if (!(fibres_volume_fraction > 0)) return std::nullopt;
@@ -158,4 +158,4 @@ const Grade& findGrade(const std::vector<Grade>& grades, const std::string& quer
                              : ""));
 }
 
-}  // namespace core
+}  // namespace sccmix::core

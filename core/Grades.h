@@ -39,7 +39,7 @@
 
 #include "Recipe.h"
 
-namespace core {
+namespace sccmix::core {
 
 struct ConstituentBounds {
   double min_kg_m3 = 0;
@@ -87,4 +87,4 @@ std::optional<double> cubeStrengthOfClass(const std::string& name);
 /// Throws InputError listing the known grades when nothing matches.
 const Grade& findGrade(const std::vector<Grade>& grades, const std::string& query);
 
-}  // namespace core
+}  // namespace sccmix::core

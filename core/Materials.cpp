@@ -2,7 +2,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 namespace {
 struct KindName {
@@ -70,4 +70,4 @@ std::vector<std::string> MaterialLibrary::names() const {
   return out;
 }
 
-}  // namespace core
+}  // namespace sccmix::core

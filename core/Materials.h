@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace core {
+namespace sccmix::core {
 
 /// Role of a constituent in the mix model: which volume (paste, solids) and
 /// which viscosity step ([4.1]-[4.2]) it counts in.
@@ -55,4 +55,4 @@ class MaterialLibrary {
   std::map<std::string, Material> materials_;
 };
 
-}  // namespace core
+}  // namespace sccmix::core

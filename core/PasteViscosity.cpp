@@ -4,7 +4,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 double PasteComposition::cementFraction() const {
   const double vc = cement_kg_m3 / cement_density_kg_m3;
@@ -54,4 +54,4 @@ std::unique_ptr<PasteViscosityModel> makePasteViscosityModel(const std::string& 
 
 std::vector<std::string> pasteViscosityModelNames() { return {"krieger_dougherty_sp", "none"}; }
 
-}  // namespace core
+}  // namespace sccmix::core

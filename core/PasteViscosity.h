@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace core {
+namespace sccmix::core {
 
 struct PasteComposition {
   double cement_kg_m3 = 0;
@@ -80,4 +80,4 @@ std::unique_ptr<PasteViscosityModel> makePasteViscosityModel(const std::string& 
                                                              const PasteModelParameters& p = {});
 std::vector<std::string> pasteViscosityModelNames();
 
-}  // namespace core
+}  // namespace sccmix::core

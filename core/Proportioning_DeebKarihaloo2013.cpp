@@ -7,7 +7,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 void phasesFromT(double target, double eta_p, const std::vector<PhaseShare>& t,
                  const SuspensionParameters& model, double product_tolerance, double& u, double& x,
@@ -275,4 +275,4 @@ ProportioningResult proportionToViscosity(const ProportioningInput& input,
   return Proportioning_DeebKarihaloo2013(input, materials).run();
 }
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -72,7 +72,7 @@
 #include "Viscosity.h"
 #include "Viscosity_GhanbariKarihaloo2009.h"
 
-namespace core {
+namespace sccmix::core {
 
 /// t_i of one solid phase [7.4]; `phase` names a material of the library
 /// (a solid: CRM, filler, sand, coarse aggregate).
@@ -186,4 +186,4 @@ class Proportioning_DeebKarihaloo2013 {
 ProportioningResult proportionToViscosity(const ProportioningInput& input,
                                           const MaterialLibrary& materials);
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -4,7 +4,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 double Recipe::massOfKind(MaterialKind kind) const {
   double m = 0;
@@ -126,4 +126,4 @@ RecipeSummary computeRecipeSummary(const Recipe& r, const VolumeTolerance& tol) 
   return s;
 }
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -8,7 +8,7 @@
 
 #include "Materials.h"
 
-namespace core {
+namespace sccmix::core {
 
 struct Constituent {
   std::string name;      ///< as written in the recipe, e.g. "quartz_sand_9_300um"
@@ -92,4 +92,4 @@ std::vector<std::string> validateRecipe(const Recipe& recipe, const VolumeTolera
 /// Volumes and ratios of a recipe (validates it first).
 RecipeSummary computeRecipeSummary(const Recipe& recipe, const VolumeTolerance& tol = {});
 
-}  // namespace core
+}  // namespace sccmix::core

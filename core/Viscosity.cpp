@@ -5,7 +5,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 std::vector<PhaseVolume> solidPhases(const Recipe& recipe, const std::vector<std::string>& order) {
   // Group the solid constituents into phases (size fractions share one).
@@ -123,4 +123,4 @@ ViscosityResult estimateViscosity(const Recipe& recipe, const ViscosityOptions& 
   return r;
 }
 
-}  // namespace core
+}  // namespace sccmix::core

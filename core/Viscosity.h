@@ -10,7 +10,7 @@
 #include "Recipe.h"
 #include "Viscosity_GhanbariKarihaloo2009.h"
 
-namespace core {
+namespace sccmix::core {
 
 struct ViscosityOptions {
   SuspensionParameters suspension;
@@ -39,4 +39,4 @@ PasteComposition pasteOf(const Recipe& recipe);
 
 ViscosityResult estimateViscosity(const Recipe& recipe, const ViscosityOptions& options = {});
 
-}  // namespace core
+}  // namespace sccmix::core

@@ -5,7 +5,7 @@
 
 #include "Errors.h"
 
-namespace core {
+namespace sccmix::core {
 
 double Viscosity_GhanbariKarihaloo2009::factor(double phi, const std::string& field) const {
   if (!(phi >= 0 && phi < 1))
@@ -55,4 +55,4 @@ std::vector<ViscosityStep> Viscosity_GhanbariKarihaloo2009::stepwise(
   return steps;
 }
 
-}  // namespace core
+}  // namespace sccmix::core

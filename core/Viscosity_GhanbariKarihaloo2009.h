@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace core {
+namespace sccmix::core {
 
 /// Model constants, named so that a user can change them.
 struct SuspensionParameters {
@@ -71,4 +71,4 @@ class Viscosity_GhanbariKarihaloo2009 {
   SuspensionParameters p_;
 };
 
-}  // namespace core
+}  // namespace sccmix::core

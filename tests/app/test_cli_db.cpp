@@ -18,24 +18,24 @@ std::string freshDb(const std::string& name) {
 }  // namespace
 
 TEST(DbRef, Parses) {
-  auto r = app::parseDbRef("recipe:3");
+  auto r = sccmix::app::parseDbRef("recipe:3");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->kind, "recipe");
   EXPECT_EQ(r->id, 3);
-  r = app::parseDbRef("design:2:4");
+  r = sccmix::app::parseDbRef("design:2:4");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->kind, "design");
   EXPECT_EQ(*r->mix, 4);
-  r = app::parseDbRef("7", "run");
+  r = sccmix::app::parseDbRef("7", "run");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->kind, "run");
-  r = app::parseDbRef("table:thesis_mix4");
+  r = sccmix::app::parseDbRef("table:thesis_mix4");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->name, "thesis_mix4");
-  EXPECT_FALSE(app::parseDbRef("mix4"));
-  EXPECT_FALSE(app::parseDbRef("data/mixes/mix4.json"));
-  EXPECT_THROW(app::parseDbRef("recipe:1:2"), core::UsageError);
-  EXPECT_THROW(app::parseDbRef("recipe:x"), core::UsageError);
+  EXPECT_FALSE(sccmix::app::parseDbRef("mix4"));
+  EXPECT_FALSE(sccmix::app::parseDbRef("data/mixes/mix4.json"));
+  EXPECT_THROW(sccmix::app::parseDbRef("recipe:1:2"), sccmix::core::UsageError);
+  EXPECT_THROW(sccmix::app::parseDbRef("recipe:x"), sccmix::core::UsageError);
 }
 
 TEST(CliDb, FreshDatabaseHasTheDefaultTable) {
@@ -144,8 +144,8 @@ TEST(CliDb, ErrorsAndExitCodes) {
 TEST(CliDb, SimulationRunsStoredByTheEngineAreListedAndShown) {
   const std::string db = freshDb("cli_db_runs");
   {
-    app::Database d(db);
-    app::SimulationRunRecord run;
+    sccmix::app::Database d(db);
+    sccmix::app::SimulationRunRecord run;
     run.scene = "slump";
     run.recipe_json = R"({"id":"mix4"})";
     run.parameters_json = R"({"particles":23581,"tau_y_pa":200})";

@@ -122,13 +122,13 @@ TEST(CliProportion, RecipeRunsThroughViscosityWithTheSameResult) {
 }
 
 TEST(CliProportion, TList) {
-  const auto t = app::parseTList({"sand=0.87", "coarse_aggregate=1/0.87"}, {});
+  const auto t = sccmix::app::parseTList({"sand=0.87", "coarse_aggregate=1/0.87"}, {});
   ASSERT_EQ(t.size(), 2u);
   EXPECT_DOUBLE_EQ(t[1].t, 1 / 0.87);
-  EXPECT_THROW(app::parseTList({"1.5"}, {}), core::UsageError);
-  EXPECT_THROW(app::parseTList({"sand=abc"}, {}), core::UsageError);
-  EXPECT_THROW(app::parseTList({"sand=1/0"}, {}), core::UsageError);
-  EXPECT_THROW(app::parseTList({"sand=1", "sand=1"}, {}), core::UsageError);
+  EXPECT_THROW(sccmix::app::parseTList({"1.5"}, {}), sccmix::core::UsageError);
+  EXPECT_THROW(sccmix::app::parseTList({"sand=abc"}, {}), sccmix::core::UsageError);
+  EXPECT_THROW(sccmix::app::parseTList({"sand=1/0"}, {}), sccmix::core::UsageError);
+  EXPECT_THROW(sccmix::app::parseTList({"sand=1", "sand=1"}, {}), sccmix::core::UsageError);
 }
 
 TEST(CliProportion, BadInputs) {

@@ -194,37 +194,37 @@ TEST(CliBadInput, BadFlagValues) {
 // ---- the reader at the app edge
 
 TEST(RecipeReader, EveryReferenceMixReadsAsARecipe) {
-  app::GlobalOptions g;
+  sccmix::app::GlobalOptions g;
   g.data_dir = SCCMIX_DATA_DIR;
-  const app::AppContext ctx(g);
-  for (const auto& id : app::referenceMixIds(ctx)) {
+  const sccmix::app::AppContext ctx(g);
+  for (const auto& id : sccmix::app::referenceMixIds(ctx)) {
     SCOPED_TRACE(id);
-    const app::LoadedRecipe r = app::loadRecipeFile(id, ctx);
+    const sccmix::app::LoadedRecipe r = sccmix::app::loadRecipeFile(id, ctx);
     EXPECT_GT(r.recipe.massOfMaterial("superplasticiser"), 0);
-    EXPECT_NO_THROW(core::computeRecipeSummary(r.recipe));
+    EXPECT_NO_THROW(sccmix::core::computeRecipeSummary(r.recipe));
   }
-  EXPECT_EQ(app::referenceMixIds(ctx).size(), 8u);
+  EXPECT_EQ(sccmix::app::referenceMixIds(ctx).size(), 8u);
 }
 
 TEST(RecipeReader, RoundTripKeepsViscosity) {
-  app::GlobalOptions g;
+  sccmix::app::GlobalOptions g;
   g.data_dir = SCCMIX_DATA_DIR;
-  const app::AppContext ctx(g);
-  const core::Recipe r = app::loadRecipe("mix6", ctx);
-  const core::Recipe back = app::parseRecipe(app::recipeToJson(r), ctx.materials(), "round trip").recipe;
-  EXPECT_DOUBLE_EQ(core::estimateViscosity(back).plastic_viscosity_pa_s,
-                   core::estimateViscosity(r).plastic_viscosity_pa_s);
+  const sccmix::app::AppContext ctx(g);
+  const sccmix::core::Recipe r = sccmix::app::loadRecipe("mix6", ctx);
+  const sccmix::core::Recipe back = sccmix::app::parseRecipe(sccmix::app::recipeToJson(r), ctx.materials(), "round trip").recipe;
+  EXPECT_DOUBLE_EQ(sccmix::core::estimateViscosity(back).plastic_viscosity_pa_s,
+                   sccmix::core::estimateViscosity(r).plastic_viscosity_pa_s);
 }
 
 TEST(RecipeReader, PerRecipeDensityOverride) {
-  app::GlobalOptions g;
+  sccmix::app::GlobalOptions g;
   g.data_dir = SCCMIX_DATA_DIR;
-  const app::AppContext ctx(g);
+  const sccmix::app::AppContext ctx(g);
   json j = json::parse(std::string("{") + kMix4Body + R"(, "densities_kg_m3": {"coarse_aggregate": 2700}})");
-  const core::Recipe r = app::parseRecipe(j, ctx.materials(), "override").recipe;
+  const sccmix::core::Recipe r = sccmix::app::parseRecipe(j, ctx.materials(), "override").recipe;
   EXPECT_DOUBLE_EQ(r.constituents[r.indexOf("coarse_aggregate")].density_kg_m3, 2700);
   j["densities_kg_m3"] = {{"unobtainium", 1}};
-  EXPECT_THROW(app::parseRecipe(j, ctx.materials(), "override"), core::InputError);
+  EXPECT_THROW(sccmix::app::parseRecipe(j, ctx.materials(), "override"), sccmix::core::InputError);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@
 #include "Database.h"
 
 namespace fs = std::filesystem;
-using app::Database;
+using sccmix::app::Database;
 
 namespace {
 
@@ -25,8 +25,8 @@ std::string freshDbPath(const std::string& name) {
   return p;
 }
 
-app::RecipeRecord sampleRecipe(const std::string& name) {
-  app::RecipeRecord r;
+sccmix::app::RecipeRecord sampleRecipe(const std::string& name) {
+  sccmix::app::RecipeRecord r;
   r.name = name;
   r.source = "test";
   r.json = R"({"schema":"sccmix.recipe/1","id":")" + name +
@@ -35,11 +35,11 @@ app::RecipeRecord sampleRecipe(const std::string& name) {
 }
 
 /// Context of a project on `dataDir` with a fresh database `name`.db.
-app::AppContext projectContext(const std::string& dataDir, const std::string& name) {
-  app::GlobalOptions g;
+sccmix::app::AppContext projectContext(const std::string& dataDir, const std::string& name) {
+  sccmix::app::GlobalOptions g;
   g.data_dir = dataDir;
   g.db_path = freshDbPath(name);
-  return app::AppContext(g);
+  return sccmix::app::AppContext(g);
 }
 
 std::int64_t countRows(Database& db, const std::string& table, const std::string& where = "1") {
@@ -91,7 +91,7 @@ TEST(Database, RefusesANewerSchema) {
   try {
     Database db(path);
     FAIL() << "opened a newer schema";
-  } catch (const app::DatabaseError& e) {
+  } catch (const sccmix::app::DatabaseError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open database " + path), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("999"), std::string::npos) << e.what();
@@ -102,7 +102,7 @@ TEST(Database, OpenErrorNamesThePath) {
   try {
     Database db("/nonexistent-dir/x.db");
     FAIL();
-  } catch (const core::FileError& e) {
+  } catch (const sccmix::core::FileError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open database /nonexistent-dir/x.db"),
               std::string::npos)
         << e.what();
@@ -116,7 +116,7 @@ TEST(Database, NotADatabaseIsAFileError) {
     out << "this is not an SQLite database, just text long enough to have a "
            "header................\n";
   }
-  EXPECT_THROW(Database db(path), app::DatabaseError);
+  EXPECT_THROW(Database db(path), sccmix::app::DatabaseError);
 }
 
 TEST(Database, TransactionRollsBackOnException) {
@@ -161,9 +161,9 @@ TEST(Database, NestedTransactionRollsBackOnlyItsPart) {
 
 TEST(Database, InvalidJsonIsRejectedAndNothingWritten) {
   Database db(freshDbPath("badjson"));
-  app::RecipeRecord bad = sampleRecipe("bad");
+  sccmix::app::RecipeRecord bad = sampleRecipe("bad");
   bad.json = "{not json";
-  EXPECT_THROW(db.addRecipe(bad), app::DatabaseError);
+  EXPECT_THROW(db.addRecipe(bad), sccmix::app::DatabaseError);
   EXPECT_EQ(db.listRecipes().size(), 0u);
 }
 
@@ -178,12 +178,12 @@ TEST(Database, RecordsRoundTrip) {
   EXPECT_FALSE(r->created_utc.empty());
   EXPECT_FALSE(db.recipe(rid + 100));
 
-  app::DesignRecord d;
+  sccmix::app::DesignRecord d;
   d.grade = "60";
   d.objective = "closest";
   d.inputs_json = R"({"grade":"60","count":2})";
   d.results_json = R"({"mixes":[]})";
-  app::RecipeRecord m1 = sampleRecipe("m1"), m2 = sampleRecipe("m2");
+  sccmix::app::RecipeRecord m1 = sampleRecipe("m1"), m2 = sampleRecipe("m2");
   m1.source.clear();  // filled with the design id
   const auto did = db.addDesign(d, {m1, m2});
   const auto dd = db.design(did);
@@ -194,7 +194,7 @@ TEST(Database, RecordsRoundTrip) {
   EXPECT_EQ(db.recipe(dd->recipe_ids[0])->source, "design:" + std::to_string(did));
   EXPECT_EQ(db.recipe(dd->recipe_ids[1])->source, "test");
 
-  app::SimulationRunRecord run;
+  sccmix::app::SimulationRunRecord run;
   run.scene = "slump";
   run.recipe_id = rid;
   run.recipe_json = r->json;
@@ -212,10 +212,10 @@ TEST(Database, RecordsRoundTrip) {
 
   // A run naming a recipe that does not exist breaks the foreign key.
   run.recipe_id = 98765;
-  EXPECT_THROW(db.storeSimulationRun(run), app::DatabaseError);
+  EXPECT_THROW(db.storeSimulationRun(run), sccmix::app::DatabaseError);
   EXPECT_EQ(db.listSimulationRuns().size(), 1u);
 
-  app::CorrelationTableRecord t{0, "tab", "test", R"({"plastic_viscosity_pa_s":[1,2]})", ""};
+  sccmix::app::CorrelationTableRecord t{0, "tab", "test", R"({"plastic_viscosity_pa_s":[1,2]})", ""};
   db.upsertCorrelationTable(t);
   t.source = "test2";
   db.upsertCorrelationTable(t);
@@ -223,7 +223,7 @@ TEST(Database, RecordsRoundTrip) {
   EXPECT_EQ(db.correlationTable(std::string("tab"))->source, "test2");
   db.seedCorrelationTable({0, "tab", "seed", "{}", ""});  // exists: ignored
   EXPECT_EQ(db.correlationTable(std::string("tab"))->source, "test2");
-  EXPECT_THROW(db.setDefaultCorrelationTable("nope"), app::DatabaseError);
+  EXPECT_THROW(db.setDefaultCorrelationTable("nope"), sccmix::app::DatabaseError);
   db.setDefaultCorrelationTable("tab");
   EXPECT_EQ(db.defaultCorrelationTable()->name, "tab");
 
@@ -235,9 +235,9 @@ TEST(Database, RecordsRoundTrip) {
 }
 
 TEST(Database, ProjectDatabaseIsSeededWithThesisMix4Table) {
-  const app::AppContext ctx = projectContext(SCCMIX_DATA_DIR, "project");
+  const sccmix::app::AppContext ctx = projectContext(SCCMIX_DATA_DIR, "project");
   {
-    auto db = app::openProjectDatabase(ctx);
+    auto db = sccmix::app::openProjectDatabase(ctx);
     const auto t = db->defaultCorrelationTable();
     ASSERT_TRUE(t);
     EXPECT_EQ(t->name, "thesis_mix4");
@@ -245,7 +245,7 @@ TEST(Database, ProjectDatabaseIsSeededWithThesisMix4Table) {
     EXPECT_EQ(j["t500_s"].size(), j["plastic_viscosity_pa_s"].size());
     EXPECT_GT(db->listMaterials().size(), 5u);
   }
-  auto db = app::openProjectDatabase(ctx);  // second open: not seeded twice
+  auto db = sccmix::app::openProjectDatabase(ctx);  // second open: not seeded twice
   EXPECT_EQ(db->listCorrelationTables().size(), 1u);
 }
 
@@ -265,7 +265,7 @@ void childWriter(const std::string& path, int notify_fd, bool self_exit, bool co
     Database::Transaction tx(db);
     const std::string pad(2000, 'x');
     for (int i = 0; i < kBatch; ++i) {
-      app::RecipeRecord r = sampleRecipe("batch" + std::to_string(i));
+      sccmix::app::RecipeRecord r = sampleRecipe("batch" + std::to_string(i));
       r.source = pad;
       db.addRecipe(r);
       if (i == kBatch / 2) {
@@ -397,8 +397,8 @@ TEST(Database, SeedsTheBuiltInTableWhenTheDataFileIsMissing) {
   fs::create_directories(dir);
   fs::copy_file(std::string(SCCMIX_DATA_DIR) + "/materials.json", dir + "/materials.json",
                 fs::copy_options::overwrite_existing);
-  const app::AppContext ctx = projectContext(dir, "builtin_table");
-  auto db = app::openProjectDatabase(ctx);
+  const sccmix::app::AppContext ctx = projectContext(dir, "builtin_table");
+  auto db = sccmix::app::openProjectDatabase(ctx);
   const auto t = db->defaultCorrelationTable();
   ASSERT_TRUE(t);
   EXPECT_EQ(t->name, "thesis_mix4");

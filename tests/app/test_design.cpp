@@ -17,7 +17,7 @@
 
 namespace {
 
-core::Recipe mix3() {
+sccmix::core::Recipe mix3() {
   return testmix::makeRecipe({{"cement", 294},
                               {"ggbs", 98},
                               {"limestone_powder", 176},
@@ -27,10 +27,10 @@ core::Recipe mix3() {
                               {"superplasticiser", 0.02 * 196}});
 }
 
-core::DesignRequest grade60() {
+sccmix::core::DesignRequest grade60() {
   static const auto grades = testmix::dataGrades();
-  core::DesignRequest rq;
-  rq.grade = core::findGrade(grades, "60");
+  sccmix::core::DesignRequest rq;
+  rq.grade = sccmix::core::findGrade(grades, "60");
   rq.materials = testmix::thesisLibrary();
   rq.reference_mix = mix3();
   rq.count = 4;
@@ -41,8 +41,8 @@ const std::vector<std::string> kVars = {"cement", "ggbs", "limestone_powder", "s
                                         "coarse_aggregate"};
 
 /// Every constraint, checked independently of the search's own figures.
-void expectValidMix(const core::DesignRequest& rq, const core::DesignedMix& m, double tol_pct) {
-  const core::RecipeSummary s = core::computeRecipeSummary(m.recipe);
+void expectValidMix(const sccmix::core::DesignRequest& rq, const sccmix::core::DesignedMix& m, double tol_pct) {
+  const sccmix::core::RecipeSummary s = sccmix::core::computeRecipeSummary(m.recipe);
   EXPECT_NEAR(s.total_volume_m3, 1.0, 1e-4);
   EXPECT_NEAR(m.volume_m3, s.total_volume_m3, 1e-12);
   EXPECT_NEAR(s.water_to_binder, rq.grade.water_to_binder, 1e-9);
@@ -57,7 +57,7 @@ void expectValidMix(const core::DesignRequest& rq, const core::DesignedMix& m, d
   }
   // The recipe alone (its paste_viscosity_pa_s) gives the same viscosity.
   ASSERT_TRUE(m.recipe.paste_viscosity_pa_s);
-  const auto v = core::estimateViscosity(m.recipe);
+  const auto v = sccmix::core::estimateViscosity(m.recipe);
   EXPECT_NEAR(v.plastic_viscosity_without_fibres_pa_s, m.plastic_viscosity_without_fibres_pa_s,
               1e-9);
   const double target = m.target_viscosity_pa_s;
@@ -69,16 +69,16 @@ void expectValidMix(const core::DesignRequest& rq, const core::DesignedMix& m, d
   EXPECT_TRUE(m.classes.vs);
 }
 
-void expectPairwiseDistinct(const core::DesignResult& r, double d) {
+void expectPairwiseDistinct(const sccmix::core::DesignResult& r, double d) {
   for (size_t a = 0; a < r.mixes.size(); ++a)
     for (size_t b = a + 1; b < r.mixes.size(); ++b)
-      EXPECT_GE(core::mixDistance(r.mixes[a].recipe, r.mixes[b].recipe, kVars), d * (1 - 1e-6))
+      EXPECT_GE(sccmix::core::mixDistance(r.mixes[a].recipe, r.mixes[b].recipe, kVars), d * (1 - 1e-6))
           << a << " vs " << b;
 }
 
 TEST(Design, Grade60GivesFourDistinctMixesOfOneCubicMetre) {
   const auto rq = grade60();
-  const auto r = core::designMixes(rq);
+  const auto r = sccmix::core::designMixes(rq);
   ASSERT_TRUE(r.feasible) << r.info;
   ASSERT_EQ(r.mixes.size(), 4u) << r.info;
   for (const auto& m : r.mixes) {
@@ -96,7 +96,7 @@ TEST(Design, OnePercentToleranceIsReachableAnywhereInTheBand) {
   auto rq = grade60();
   rq.tolerance = 0.01;
   rq.hit_target = false;
-  const auto r = core::designMixes(rq);
+  const auto r = sccmix::core::designMixes(rq);
   ASSERT_TRUE(r.feasible) << r.info;
   ASSERT_EQ(r.mixes.size(), 4u);
   for (const auto& m : r.mixes) expectValidMix(rq, m, 1.0);
@@ -106,7 +106,7 @@ TEST(Design, OnePercentToleranceIsReachableAnywhereInTheBand) {
 TEST(Design, ImpossibleTargetNamesTheBindingConstraint) {
   auto rq = grade60();
   rq.target_viscosity_pa_s = 1000;
-  const auto r = core::designMixes(rq);
+  const auto r = sccmix::core::designMixes(rq);
   EXPECT_FALSE(r.feasible);
   EXPECT_TRUE(r.mixes.empty());
   ASSERT_FALSE(r.binding.empty());
@@ -124,7 +124,7 @@ TEST(Design, ImpossibleTargetNamesTheBindingConstraint) {
 TEST(Design, TooLowTargetIsAlsoAResult) {
   auto rq = grade60();
   rq.target_viscosity_pa_s = 1.0;
-  const auto r = core::designMixes(rq);
+  const auto r = sccmix::core::designMixes(rq);
   EXPECT_FALSE(r.feasible);
   ASSERT_FALSE(r.binding.empty());
   EXPECT_EQ(r.binding.front().name, "plastic_viscosity");
@@ -134,8 +134,8 @@ TEST(Design, TooLowTargetIsAlsoAResult) {
 TEST(Design, BoundsThatCannotFillOneCubicMetreNameTheVolume) {
   auto rq = grade60();
   for (auto& [name, b] : rq.grade.bounds) b.max_kg_m3 = b.min_kg_m3 = 100;
-  rq.objective = core::DesignObjective::MinCement;
-  const auto r = core::designMixes(rq);
+  rq.objective = sccmix::core::DesignObjective::MinCement;
+  const auto r = sccmix::core::designMixes(rq);
   EXPECT_FALSE(r.feasible);
   ASSERT_FALSE(r.binding.empty());
   EXPECT_EQ(r.binding.front().name, "volume");
@@ -145,20 +145,20 @@ TEST(Design, BoundsThatCannotFillOneCubicMetreNameTheVolume) {
 TEST(Design, ObjectivesImproveWhatTheyName) {
   auto rq = grade60();
   rq.count = 1;
-  const auto closest = core::designMixes(rq);
+  const auto closest = sccmix::core::designMixes(rq);
   ASSERT_TRUE(closest.feasible);
   const auto& c = closest.mixes.front();
-  for (auto o : {core::DesignObjective::MinCement, core::DesignObjective::MinCost,
-                 core::DesignObjective::MinCo2}) {
+  for (auto o : {sccmix::core::DesignObjective::MinCement, sccmix::core::DesignObjective::MinCost,
+                 sccmix::core::DesignObjective::MinCo2}) {
     rq.objective = o;
-    const auto r = core::designMixes(rq);
-    ASSERT_TRUE(r.feasible) << core::toString(o) << ": " << r.info;
+    const auto r = sccmix::core::designMixes(rq);
+    ASSERT_TRUE(r.feasible) << sccmix::core::toString(o) << ": " << r.info;
     const auto& m = r.mixes.front();
     expectValidMix(rq, m, 5.0);
-    EXPECT_EQ(m.objective, core::toString(o));
-    if (o == core::DesignObjective::MinCement) {
+    EXPECT_EQ(m.objective, sccmix::core::toString(o));
+    if (o == sccmix::core::DesignObjective::MinCement) {
       EXPECT_LT(m.recipe.massOfMaterial("cement"), c.recipe.massOfMaterial("cement") - 1);
-    } else if (o == core::DesignObjective::MinCost) {
+    } else if (o == sccmix::core::DesignObjective::MinCost) {
       EXPECT_LT(m.cost_eur_m3, c.cost_eur_m3);
     } else {
       EXPECT_LT(m.co2_kg_m3, c.co2_kg_m3);
@@ -170,7 +170,7 @@ TEST(Design, ObjectivesImproveWhatTheyName) {
 }
 
 TEST(Design, LaterMixesAreNoBetterThanTheFirst) {
-  const auto r = core::designMixes(grade60());
+  const auto r = sccmix::core::designMixes(grade60());
   ASSERT_EQ(r.mixes.size(), 4u);
   for (size_t k = 1; k < r.mixes.size(); ++k)
     EXPECT_GE(r.mixes[k].objective_value, r.mixes[0].objective_value - 1e-9);
@@ -178,13 +178,13 @@ TEST(Design, LaterMixesAreNoBetterThanTheFirst) {
 
 TEST(Design, FibresAndAirTakeTheirVolume) {
   static const auto grades = testmix::dataGrades();
-  core::DesignRequest rq;
-  rq.grade = core::findGrade(grades, "100f");
+  sccmix::core::DesignRequest rq;
+  rq.grade = sccmix::core::findGrade(grades, "100f");
   rq.materials = testmix::thesisLibrary();
   rq.reference_mix = testmix::mix6();
   rq.count = 2;
   rq.air_content = 0.02;
-  const auto r = core::designMixes(rq);
+  const auto r = sccmix::core::designMixes(rq);
   ASSERT_TRUE(r.feasible) << r.info;
   for (const auto& m : r.mixes) {
     ASSERT_TRUE(m.recipe.fibres);
@@ -204,7 +204,7 @@ TEST(Design, FixedPasteViscosityIsUsedAndReported) {
   auto rq = grade60();
   rq.count = 1;
   rq.paste_viscosity_pa_s = 0.29;  // back-derived for Mix 3 by [4.1]-[4.4]
-  const auto r = core::designMixes(rq);
+  const auto r = sccmix::core::designMixes(rq);
   ASSERT_TRUE(r.feasible) << r.info;
   EXPECT_EQ(r.mixes[0].paste_viscosity_source, "fixed");
   EXPECT_DOUBLE_EQ(*r.mixes[0].recipe.paste_viscosity_pa_s, 0.29);
@@ -212,8 +212,8 @@ TEST(Design, FixedPasteViscosityIsUsedAndReported) {
 }
 
 TEST(Design, DeterministicForTheSameRequest) {
-  const auto a = core::designMixes(grade60());
-  const auto b = core::designMixes(grade60());
+  const auto a = sccmix::core::designMixes(grade60());
+  const auto b = sccmix::core::designMixes(grade60());
   ASSERT_EQ(a.mixes.size(), b.mixes.size());
   for (size_t k = 0; k < a.mixes.size(); ++k)
     for (size_t i = 0; i < a.mixes[k].kg_per_m3.size(); ++i)
@@ -224,12 +224,12 @@ TEST(Design, EveryGradeOfTheDataDesigns) {
   static const auto grades = testmix::dataGrades();
   for (const auto& g : grades) {
     SCOPED_TRACE(g.id);
-    core::DesignRequest rq;
+    sccmix::core::DesignRequest rq;
     rq.grade = g;
     rq.materials = testmix::thesisLibrary();
-    rq.objective = core::DesignObjective::MinCost;  // needs no reference mix
+    rq.objective = sccmix::core::DesignObjective::MinCost;  // needs no reference mix
     rq.count = 2;
-    const auto r = core::designMixes(rq);
+    const auto r = sccmix::core::designMixes(rq);
     ASSERT_TRUE(r.feasible) << r.info;
     EXPECT_EQ(r.mixes.size(), 2u);
     for (const auto& m : r.mixes) expectValidMix(rq, m, 5.0);
@@ -238,11 +238,11 @@ TEST(Design, EveryGradeOfTheDataDesigns) {
 
 TEST(Design, PasteModelOutOfItsRangeIsNamed) {
   auto rq = grade60();
-  core::PasteModelParameters pm;
+  sccmix::core::PasteModelParameters pm;
   pm.min_cement_fraction = 0.60;  // grade 60 pastes are near 0.33: never in range
-  const core::PasteViscosity_KriegerDoughertySP model(pm);
+  const sccmix::core::PasteViscosity_KriegerDoughertySP model(pm);
   rq.paste_model = &model;
-  const auto r = core::designMixes(rq);
+  const auto r = sccmix::core::designMixes(rq);
   EXPECT_FALSE(r.feasible);
   ASSERT_FALSE(r.binding.empty());
   EXPECT_EQ(r.binding.front().name, "paste_model");
@@ -252,7 +252,7 @@ TEST(Design, FewerDistinctMixesThanAskedIsAResult) {
   auto rq = grade60();
   rq.count = 6;
   rq.min_distance = 0.45;  // the bounds leave room for few mixes this far apart
-  const auto r = core::designMixes(rq);
+  const auto r = sccmix::core::designMixes(rq);
   ASSERT_TRUE(r.feasible) << r.info;
   EXPECT_GE(r.mixes.size(), 1u);
   EXPECT_LT(r.mixes.size(), 6u);
@@ -263,20 +263,20 @@ TEST(Design, FewerDistinctMixesThanAskedIsAResult) {
 TEST(Design, BadRequestsAreInputErrors) {
   auto rq = grade60();
   rq.count = 0;
-  EXPECT_THROW(core::designMixes(rq), core::InputError);
+  EXPECT_THROW(sccmix::core::designMixes(rq), sccmix::core::InputError);
   rq = grade60();
   rq.reference_mix.reset();  // "closest" needs it
-  EXPECT_THROW(core::designMixes(rq), core::InputError);
+  EXPECT_THROW(sccmix::core::designMixes(rq), sccmix::core::InputError);
   rq = grade60();
   rq.tolerance = 0;
-  EXPECT_THROW(core::designMixes(rq), core::InputError);
-  EXPECT_THROW(core::designObjectiveFromString("cheapest"), core::InputError);
-  EXPECT_EQ(core::designObjectiveFromString("min-co2"), core::DesignObjective::MinCo2);
+  EXPECT_THROW(sccmix::core::designMixes(rq), sccmix::core::InputError);
+  EXPECT_THROW(sccmix::core::designObjectiveFromString("cheapest"), sccmix::core::InputError);
+  EXPECT_EQ(sccmix::core::designObjectiveFromString("min-co2"), sccmix::core::DesignObjective::MinCo2);
 }
 
 TEST(DesignProblem, CheckNamesEachBrokenConstraint) {
   const auto rq = grade60();
-  const core::DesignProblem p(rq);
+  const sccmix::core::DesignProblem p(rq);
   std::vector<double> lb, ub;
   for (const auto& v : p.vars()) {
     lb.push_back(v.lb);
@@ -285,40 +285,40 @@ TEST(DesignProblem, CheckNamesEachBrokenConstraint) {
   const std::vector<double> x0 = p.startPoint();
   const auto laws = p.branchesAt(x0.data());
   // The start point fills 1 m3 within the bounds (the band is the solver's job).
-  auto c = p.check(x0, lb, ub, laws, core::kPasteToSolidsRelTol);
+  auto c = p.check(x0, lb, ub, laws, sccmix::core::kPasteToSolidsRelTol);
   EXPECT_TRUE(c.finite && c.bounds && c.volume && c.branches && c.packing);
   // Twice the masses: twice the volume of the variables.
   std::vector<double> x = x0;
   for (double& m : x) m *= 2;
-  c = p.check(x, lb, ub, laws, core::kPasteToSolidsRelTol);
+  c = p.check(x, lb, ub, laws, sccmix::core::kPasteToSolidsRelTol);
   EXPECT_FALSE(c.volume);
   EXPECT_FALSE(c.linearHold());
   // A mass beyond its bound, by more than the slack.
   x = x0;
-  x[0] = ub[0] * (1 + 10 * core::kBoundRelTol);
-  c = p.check(x, lb, ub, laws, core::kPasteToSolidsRelTol);
+  x[0] = ub[0] * (1 + 10 * sccmix::core::kBoundRelTol);
+  c = p.check(x, lb, ub, laws, sccmix::core::kPasteToSolidsRelTol);
   EXPECT_FALSE(c.bounds);
   EXPECT_FALSE(c.allHold());
   // A NaN fails only `finite`'s check among the bounds' and finiteness.
   x = x0;
   x[1] = std::nan("");
-  c = p.check(x, lb, ub, {}, core::kPasteToSolidsRelTol);
+  c = p.check(x, lb, ub, {}, sccmix::core::kPasteToSolidsRelTol);
   EXPECT_FALSE(c.finite);
   EXPECT_FALSE(c.allHold());
 }
 
 TEST(DesignProblem, LnFactorIsTheLogOfEachLaw) {
-  const core::Viscosity_GhanbariKarihaloo2009 m;
+  const sccmix::core::Viscosity_GhanbariKarihaloo2009 m;
   for (double phi : {0.01, 0.05, 0.0999}) {
-    EXPECT_NEAR(m.lnFactor(phi, core::SuspensionLaw::Einstein), std::log(m.factor(phi)), 1e-14);
+    EXPECT_NEAR(m.lnFactor(phi, sccmix::core::SuspensionLaw::Einstein), std::log(m.factor(phi)), 1e-14);
   }
   for (double phi : {0.10, 0.3, 0.6}) {
-    EXPECT_NEAR(m.lnFactor(phi, core::SuspensionLaw::KriegerDougherty), std::log(m.factor(phi)),
+    EXPECT_NEAR(m.lnFactor(phi, sccmix::core::SuspensionLaw::KriegerDougherty), std::log(m.factor(phi)),
                 1e-12);
   }
   // Beyond kLnFactorLinearFrom phi_m: finite, continuous and increasing.
-  const double pc = core::Viscosity_GhanbariKarihaloo2009::kLnFactorLinearFrom * 0.63;
-  const auto kd = core::SuspensionLaw::KriegerDougherty;
+  const double pc = sccmix::core::Viscosity_GhanbariKarihaloo2009::kLnFactorLinearFrom * 0.63;
+  const auto kd = sccmix::core::SuspensionLaw::KriegerDougherty;
   EXPECT_NEAR(m.lnFactor(pc, kd), m.lnFactor(pc * (1 - 1e-12), kd), 1e-8);
   EXPECT_TRUE(std::isfinite(m.lnFactor(0.9, kd)));
   EXPECT_GT(m.lnFactor(0.9, kd), m.lnFactor(pc, kd));
@@ -326,18 +326,18 @@ TEST(DesignProblem, LnFactorIsTheLogOfEachLaw) {
 
 TEST(DesignSolver, ReportsHowTheSolveEnded) {
   const auto rq = grade60();
-  const core::DesignProblem p(rq);
+  const sccmix::core::DesignProblem p(rq);
   std::vector<double> lb, ub;
   for (const auto& v : p.vars()) {
     lb.push_back(v.lb);
     ub.push_back(v.ub);
   }
   const std::vector<double> x0 = p.startPoint();
-  core::DesignSolver_NLopt s(p, core::DesignAim::HitVolume, p.branchesAt(x0.data()), lb, ub);
-  const auto x = s.solve(x0, rq.max_evaluations, core::DesignAlgorithm::SLSQP);
+  sccmix::core::DesignSolver_NLopt s(p, sccmix::core::DesignAim::HitVolume, p.branchesAt(x0.data()), lb, ub);
+  const auto x = s.solve(x0, rq.max_evaluations, sccmix::core::DesignAlgorithm::SLSQP);
   EXPECT_GT(s.iterations(), 0);
   EXPECT_LE(s.iterations(), rq.max_evaluations);
-  EXPECT_NE(s.info(), core::DesignSolverInfo::InvalidInput);
+  EXPECT_NE(s.info(), sccmix::core::DesignSolverInfo::InvalidInput);
   // The volume residual's weighted square, and the volume it leaves.
   EXPECT_LT(s.error(), 1e-8);
   EXPECT_NEAR(p.volume(x.data()), 1.0, rq.volume_tolerance_m3);

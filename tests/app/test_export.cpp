@@ -12,17 +12,17 @@
 
 namespace {
 
-app::AppContext makeContext(const std::string& db) {
-  app::GlobalOptions g;
+sccmix::app::AppContext makeContext(const std::string& db) {
+  sccmix::app::GlobalOptions g;
   g.data_dir = SCCMIX_DATA_DIR;
   g.db_path = db;
-  return app::AppContext(g);
+  return sccmix::app::AppContext(g);
 }
 
-double viscosity(const core::Recipe& r, const app::AppContext& ctx, bool with_fibres) {
-  core::ViscosityOptions vo;
+double viscosity(const sccmix::core::Recipe& r, const sccmix::app::AppContext& ctx, bool with_fibres) {
+  sccmix::core::ViscosityOptions vo;
   vo.paste_model = ctx.pasteModel();
-  const auto v = core::estimateViscosity(r, vo);
+  const auto v = sccmix::core::estimateViscosity(r, vo);
   return with_fibres ? v.plastic_viscosity_pa_s : v.plastic_viscosity_without_fibres_pa_s;
 }
 
@@ -31,16 +31,16 @@ double viscosity(const core::Recipe& r, const app::AppContext& ctx, bool with_fi
 TEST(Export, RoundTripKeepsViscosityForEveryReferenceMix) {
   const std::string db = sccmix_test::tempDir() + "/export_rt.db";
   std::filesystem::remove(db);
-  const app::AppContext ctx = makeContext(db);
-  for (const std::string& id : app::referenceMixIds(ctx)) {
-    const app::SourcedRecipe src = app::loadRecipeOrDbRef(id, ctx);
-    const nlohmann::ordered_json exported = app::exportRecipeJson(src, ctx);
+  const sccmix::app::AppContext ctx = makeContext(db);
+  for (const std::string& id : sccmix::app::referenceMixIds(ctx)) {
+    const sccmix::app::SourcedRecipe src = sccmix::app::loadRecipeOrDbRef(id, ctx);
+    const nlohmann::ordered_json exported = sccmix::app::exportRecipeJson(src, ctx);
     EXPECT_EQ(exported["schema"], "sccmix.recipe/1") << id;
     EXPECT_EQ(exported["provenance"]["method"], "given") << id;
     EXPECT_NE(exported["provenance"]["tool"].get<std::string>().find("sccmix"), std::string::npos);
     // re-import from the exported text
     const nlohmann::json back = nlohmann::json::parse(exported.dump());
-    const app::LoadedRecipe re = app::parseRecipe(back, ctx.materials(), "exported " + id);
+    const sccmix::app::LoadedRecipe re = sccmix::app::parseRecipe(back, ctx.materials(), "exported " + id);
     for (bool fib : {false, true})
       EXPECT_NEAR(viscosity(re.recipe, ctx, fib), viscosity(src.loaded.recipe, ctx, fib),
                   1e-9 * viscosity(src.loaded.recipe, ctx, fib))

@@ -35,7 +35,7 @@ TEST(Grades, DataFileHasTheThesisGradesAndValidates) {
     EXPECT_DOUBLE_EQ(g.target_viscosity_pa_s, o[i].target);
     EXPECT_DOUBLE_EQ(g.paste_to_solids, o[i].ps);
     EXPECT_FALSE(g.target_reason.empty());
-    EXPECT_NO_THROW(core::validateGrade(g, lib));
+    EXPECT_NO_THROW(sccmix::core::validateGrade(g, lib));
   }
   EXPECT_DOUBLE_EQ(grades[5].fibres_volume_fraction, 0.005);
   EXPECT_DOUBLE_EQ(*grades[5].target_viscosity_with_fibres_pa_s, 43.15);
@@ -47,7 +47,7 @@ TEST(Grades, DataFileHasTheThesisGradesAndValidates) {
 TEST(Grades, ReferenceMixLiesWithinItsBounds) {
   // Mix 3 (grade 60) amounts must be inside the grade's bounds.
   const auto grades = testmix::dataGrades();
-  const auto& g = core::findGrade(grades, "60");
+  const auto& g = sccmix::core::findGrade(grades, "60");
   const std::pair<const char*, double> mix3[] = {{"cement", 294},
                                                  {"ggbs", 98},
                                                  {"limestone_powder", 176},
@@ -62,56 +62,56 @@ TEST(Grades, ReferenceMixLiesWithinItsBounds) {
 
 TEST(Grades, FindByIdClassCubeStrengthAndFibres) {
   const auto grades = testmix::dataGrades();
-  EXPECT_EQ(core::findGrade(grades, "60").id, "60");
-  EXPECT_EQ(core::findGrade(grades, "C50/60").id, "60");
-  EXPECT_EQ(core::findGrade(grades, "c28/35").id, "35");
-  EXPECT_EQ(core::findGrade(grades, "C35/45").id, "45");
-  EXPECT_EQ(core::findGrade(grades, " 80 MPa ").id, "80");
-  EXPECT_EQ(core::findGrade(grades, "100").id, "100");
-  EXPECT_EQ(core::findGrade(grades, "100f").id, "100f");
-  EXPECT_EQ(core::findGrade(grades, "100 f").id, "100f");
-  EXPECT_EQ(core::findGrade(grades, "160").id, "160");  // the only 160, with fibres
-  EXPECT_EQ(core::findGrade(grades, "160f").id, "160");
+  EXPECT_EQ(sccmix::core::findGrade(grades, "60").id, "60");
+  EXPECT_EQ(sccmix::core::findGrade(grades, "C50/60").id, "60");
+  EXPECT_EQ(sccmix::core::findGrade(grades, "c28/35").id, "35");
+  EXPECT_EQ(sccmix::core::findGrade(grades, "C35/45").id, "45");
+  EXPECT_EQ(sccmix::core::findGrade(grades, " 80 MPa ").id, "80");
+  EXPECT_EQ(sccmix::core::findGrade(grades, "100").id, "100");
+  EXPECT_EQ(sccmix::core::findGrade(grades, "100f").id, "100f");
+  EXPECT_EQ(sccmix::core::findGrade(grades, "100 f").id, "100f");
+  EXPECT_EQ(sccmix::core::findGrade(grades, "160").id, "160");  // the only 160, with fibres
+  EXPECT_EQ(sccmix::core::findGrade(grades, "160f").id, "160");
 }
 
 TEST(Grades, UnknownGradeListsTheKnownOnes) {
   const auto grades = testmix::dataGrades();
   try {
-    core::findGrade(grades, "C60/75");  // cube 75: no such grade
+    sccmix::core::findGrade(grades, "C60/75");  // cube 75: no such grade
     FAIL();
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "grade");
     EXPECT_NE(e.limit().find("60 (C50/60)"), std::string::npos) << e.what();
     EXPECT_NE(e.limit().find("75"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(core::findGrade(grades, "60f"), core::InputError);
-  EXPECT_THROW(core::findGrade(grades, "abc"), core::InputError);
+  EXPECT_THROW(sccmix::core::findGrade(grades, "60f"), sccmix::core::InputError);
+  EXPECT_THROW(sccmix::core::findGrade(grades, "abc"), sccmix::core::InputError);
 }
 
 TEST(Grades, ClassNames) {
-  EXPECT_EQ(core::cubeStrengthOfClass("C50/60"), 60);
-  EXPECT_EQ(core::cubeStrengthOfClass("C 28/35"), 35);
-  EXPECT_FALSE(core::cubeStrengthOfClass("60"));
-  EXPECT_FALSE(core::cubeStrengthOfClass("C60/50"));
-  EXPECT_FALSE(core::cubeStrengthOfClass("C50/6x"));
+  EXPECT_EQ(sccmix::core::cubeStrengthOfClass("C50/60"), 60);
+  EXPECT_EQ(sccmix::core::cubeStrengthOfClass("C 28/35"), 35);
+  EXPECT_FALSE(sccmix::core::cubeStrengthOfClass("60"));
+  EXPECT_FALSE(sccmix::core::cubeStrengthOfClass("C60/50"));
+  EXPECT_FALSE(sccmix::core::cubeStrengthOfClass("C50/6x"));
 }
 
 TEST(Grades, ValidationNamesTheField) {
-  auto g = core::findGrade(testmix::dataGrades(), "60");
+  auto g = sccmix::core::findGrade(testmix::dataGrades(), "60");
   const auto lib = testmix::thesisLibrary();
   g.bounds.erase("sand");
   try {
-    core::validateGrade(g, lib);
+    sccmix::core::validateGrade(g, lib);
     FAIL();
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "grades[60].bounds_kg_m3.sand");
   }
-  g = core::findGrade(testmix::dataGrades(), "60");
+  g = sccmix::core::findGrade(testmix::dataGrades(), "60");
   g.bounds["cement"] = {400, 300};
-  EXPECT_THROW(core::validateGrade(g, lib), core::InputError);
-  g = core::findGrade(testmix::dataGrades(), "60");
+  EXPECT_THROW(sccmix::core::validateGrade(g, lib), sccmix::core::InputError);
+  g = sccmix::core::findGrade(testmix::dataGrades(), "60");
   g.binder = {"ggbs"};
-  EXPECT_THROW(core::validateGrade(g, lib), core::InputError);
+  EXPECT_THROW(sccmix::core::validateGrade(g, lib), sccmix::core::InputError);
 }
 
 }  // namespace

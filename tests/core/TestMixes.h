@@ -9,9 +9,9 @@
 
 namespace testmix {
 
-inline core::MaterialLibrary thesisLibrary() {
-  using core::MaterialKind;
-  core::MaterialLibrary lib;
+inline sccmix::core::MaterialLibrary thesisLibrary() {
+  using sccmix::core::MaterialKind;
+  sccmix::core::MaterialLibrary lib;
   lib.add({"cement", MaterialKind::Binder, "", 0, 2950, 0.12, 0.83, false});
   lib.add({"micro_silica", MaterialKind::Crm, "micro_silica", 1, 2200, 0.6, 0.014, false});
   lib.add({"fly_ash", MaterialKind::Crm, "fly_ash", 2, 2300, 0.04, 0.008, false});
@@ -26,19 +26,19 @@ inline core::MaterialLibrary thesisLibrary() {
   return lib;
 }
 
-inline core::Recipe makeRecipe(const std::vector<std::pair<std::string, double>>& kg,
-                               const core::MaterialLibrary& lib = thesisLibrary()) {
-  core::Recipe r;
+inline sccmix::core::Recipe makeRecipe(const std::vector<std::pair<std::string, double>>& kg,
+                               const sccmix::core::MaterialLibrary& lib = thesisLibrary()) {
+  sccmix::core::Recipe r;
   for (const auto& [name, mass] : kg) {
-    const core::Material& m = lib.get(name, "kg_per_m3." + name);
+    const sccmix::core::Material& m = lib.get(name, "kg_per_m3." + name);
     r.constituents.push_back({name, m.name, m.kind, m.phase, m.phase_order, mass, m.density_kg_m3});
   }
   return r;
 }
 
 /// Mix 4 (= Mix 6 without fibres), SP = 0.14 x water.
-inline core::Recipe mix4() {
-  core::Recipe r = makeRecipe({{"cement", 500}, {"micro_silica", 75}, {"limestone_powder", 200},
+inline sccmix::core::Recipe mix4() {
+  sccmix::core::Recipe r = makeRecipe({{"cement", 500}, {"micro_silica", 75}, {"limestone_powder", 200},
                                {"sand", 700}, {"coarse_aggregate", 833}, {"water", 138},
                                {"superplasticiser", 0.14 * 138}});
   r.id = "mix4";
@@ -46,20 +46,20 @@ inline core::Recipe mix4() {
   return r;
 }
 
-inline core::Recipe mix6() {
-  core::Recipe r = mix4();
+inline sccmix::core::Recipe mix6() {
+  sccmix::core::Recipe r = mix4();
   r.id = "mix6";
-  r.fibres = core::Fibres{0.005, 0.030, 0.00055, 7800};
+  r.fibres = sccmix::core::Fibres{0.005, 0.030, 0.00055, 7800};
   return r;
 }
 
 /// Mix 8: UHPC with two quartz-sand fractions and 2.5 % fibres.
-inline core::Recipe mix8() {
-  core::Recipe r = makeRecipe({{"cement", 543.5}, {"micro_silica", 214}, {"ggbs", 311.5},
+inline sccmix::core::Recipe mix8() {
+  sccmix::core::Recipe r = makeRecipe({{"cement", 543.5}, {"micro_silica", 214}, {"ggbs", 311.5},
                                {"quartz_sand_9_300um", 470}, {"quartz_sand_250_600um", 470},
                                {"water", 188}, {"superplasticiser", 0.28 * 188}});
   r.id = "mix8";
-  r.fibres = core::Fibres{0.025, 0.030, 0.00055, 7800};
+  r.fibres = sccmix::core::Fibres{0.025, 0.030, 0.00055, 7800};
   return r;
 }
 

@@ -10,10 +10,10 @@
 
 namespace {
 
-using core::classify;
+using sccmix::core::classify;
 
 TEST(ClassesEN206, SlumpFlowBoundaries) {
-  const auto r = core::en206Classes();
+  const auto r = sccmix::core::en206Classes();
   EXPECT_FALSE(classify(r, "SF", 540));
   EXPECT_EQ(classify(r, "SF", 550), "SF1");
   EXPECT_EQ(classify(r, "SF", 650), "SF1");
@@ -29,7 +29,7 @@ TEST(ClassesEN206, SlumpFlowBoundaries) {
 }
 
 TEST(ClassesEN206, ViscosityClassBoundaryAtTwoSeconds) {
-  const auto r = core::en206Classes();
+  const auto r = sccmix::core::en206Classes();
   EXPECT_EQ(classify(r, "VS", 1.99), "VS1");
   EXPECT_EQ(classify(r, "VS", 2.0), "VS2");  // EN: VS2 is >= 2.0 s
   EXPECT_EQ(classify(r, "VS", 2.2), "VS2");
@@ -40,7 +40,7 @@ TEST(ClassesEN206, ViscosityClassBoundaryAtTwoSeconds) {
 }
 
 TEST(ClassesEN206, PassingAbilityNeedsTheNumberOfBars) {
-  const auto r = core::en206Classes();
+  const auto r = sccmix::core::en206Classes();
   EXPECT_EQ(classify(r, "PL", 0.85, 2), "PL1");
   EXPECT_EQ(classify(r, "PL", 0.85, 3), "PL2");
   EXPECT_EQ(classify(r, "PL", 0.80, 3), "PL2");
@@ -53,7 +53,7 @@ TEST(ClassesEN206, PassingAbilityNeedsTheNumberOfBars) {
 }
 
 TEST(ClassesEN206, SegregationStricterClassWins) {
-  const auto r = core::en206Classes();
+  const auto r = sccmix::core::en206Classes();
   EXPECT_EQ(classify(r, "SR", 12), "SR2");
   EXPECT_EQ(classify(r, "SR", 15), "SR2");
   EXPECT_EQ(classify(r, "SR", 18), "SR1");
@@ -61,11 +61,11 @@ TEST(ClassesEN206, SegregationStricterClassWins) {
 }
 
 TEST(ClassesEN206, OnlyKnownQuantitiesAreClassified) {
-  const auto r = core::en206Classes();
-  core::FreshProperties p;
+  const auto r = sccmix::core::en206Classes();
+  sccmix::core::FreshProperties p;
   p.t500_s = 2.2;
   p.lbox_passing_ratio = 0.9;  // bars unknown
-  const auto c = core::classifyFresh(r, p);
+  const auto c = sccmix::core::classifyFresh(r, p);
   EXPECT_EQ(c.vs, "VS2");
   EXPECT_FALSE(c.sf);
   EXPECT_FALSE(c.pl);
@@ -74,17 +74,17 @@ TEST(ClassesEN206, OnlyKnownQuantitiesAreClassified) {
 }
 
 TEST(ClassesEN206, BadRulesAreInputErrors) {
-  auto r = core::en206Classes();
+  auto r = sccmix::core::en206Classes();
   r.classes[0].min = 700;  // above its max 650
-  EXPECT_THROW(core::validateClassRules(r), core::InputError);
-  EXPECT_NO_THROW(core::validateClassRules(core::en206Classes()));
+  EXPECT_THROW(sccmix::core::validateClassRules(r), sccmix::core::InputError);
+  EXPECT_NO_THROW(sccmix::core::validateClassRules(sccmix::core::en206Classes()));
 }
 
 TEST(ClassesEN206, DataFileMatchesTheBuiltInRules) {
   std::ifstream in(std::string(SCCMIX_DATA_DIR) + "/classes.json");
   ASSERT_TRUE(in) << "data/classes.json";
   const auto j = nlohmann::json::parse(in);
-  const auto r = core::en206Classes();
+  const auto r = sccmix::core::en206Classes();
   ASSERT_EQ(j.at("classes").size(), r.classes.size());
   for (size_t i = 0; i < r.classes.size(); ++i) {
     const auto& jc = j["classes"][i];
@@ -113,8 +113,8 @@ TEST(ClassesEN206, DataFileMatchesTheBuiltInRules) {
 }  // namespace
 
 TEST(Classes, JRingBlockingRatingFollowsAstmC1621) {
-  EXPECT_EQ(core::jringBlockingRating(10), "no visible blocking");
-  EXPECT_EQ(core::jringBlockingRating(25), "minimal to noticeable blocking");
-  EXPECT_EQ(core::jringBlockingRating(50), "minimal to noticeable blocking");
-  EXPECT_EQ(core::jringBlockingRating(51), "noticeable to extreme blocking");
+  EXPECT_EQ(sccmix::core::jringBlockingRating(10), "no visible blocking");
+  EXPECT_EQ(sccmix::core::jringBlockingRating(25), "minimal to noticeable blocking");
+  EXPECT_EQ(sccmix::core::jringBlockingRating(50), "minimal to noticeable blocking");
+  EXPECT_EQ(sccmix::core::jringBlockingRating(51), "noticeable to extreme blocking");
 }

@@ -8,8 +8,8 @@
 
 namespace {
 
-core::PasteComposition paste(double cement, double water, double spw) {
-  core::PasteComposition p;
+sccmix::core::PasteComposition paste(double cement, double water, double spw) {
+  sccmix::core::PasteComposition p;
   p.cement_kg_m3 = cement;
   p.water_kg_m3 = water;
   p.superplasticiser_kg_m3 = spw * water;
@@ -17,14 +17,14 @@ core::PasteComposition paste(double cement, double water, double spw) {
 }
 
 TEST(PasteModel, AnchoredOnMix4) {
-  core::PasteViscosity_KriegerDoughertySP m;
+  sccmix::core::PasteViscosity_KriegerDoughertySP m;
   const auto e = m.estimate(paste(500, 138, 0.14));
   ASSERT_TRUE(e.applies);
   EXPECT_NEAR(e.viscosity_pa_s, 0.40, 0.001);
 }
 
 TEST(PasteModel, ThesisExampleLowerWaterCementGivesPointFourOne) {
-  core::PasteViscosity_KriegerDoughertySP m;
+  sccmix::core::PasteViscosity_KriegerDoughertySP m;
   const auto e = m.estimate(paste(500, 131.57, 0.14));
   ASSERT_TRUE(e.applies);
   EXPECT_NEAR(std::round(e.viscosity_pa_s * 100) / 100, 0.41, 1e-9) << e.viscosity_pa_s;
@@ -37,7 +37,7 @@ TEST(PasteModel, FitsTheBackDerivedPastesWithinTenPercentRms) {
   const Point pts[] = {{210, 203.3, 0.009, 0.26}, {230, 210.3, 0.013, 0.32},
                        {294, 196, 0.025, 0.29},   {500, 138, 0.14, 0.40},
                        {500, 133.5, 0.12, 0.45},  {543.5, 188, 0.28, 0.28}};
-  core::PasteViscosity_KriegerDoughertySP m;
+  sccmix::core::PasteViscosity_KriegerDoughertySP m;
   double sum = 0;
   for (const auto& p : pts) {
     const auto e = m.estimate(paste(p.cement, p.water, p.spw));
@@ -49,14 +49,14 @@ TEST(PasteModel, FitsTheBackDerivedPastesWithinTenPercentRms) {
 }
 
 TEST(PasteModel, MoreWaterOrMoreSPLowersViscosity) {
-  core::PasteViscosity_KriegerDoughertySP m;
+  sccmix::core::PasteViscosity_KriegerDoughertySP m;
   const double base = m.estimate(paste(500, 138, 0.14)).viscosity_pa_s;
   EXPECT_LT(m.estimate(paste(500, 150, 0.14)).viscosity_pa_s, base);
   EXPECT_LT(m.estimate(paste(500, 138, 0.20)).viscosity_pa_s, base);
 }
 
 TEST(PasteModel, OutsideItsRangeItSaysWhy) {
-  core::PasteViscosity_KriegerDoughertySP m;
+  sccmix::core::PasteViscosity_KriegerDoughertySP m;
   const auto e = m.estimate(paste(100, 300, 0.0));
   EXPECT_FALSE(e.applies);
   EXPECT_NE(e.reason.find("outside the model's fitted range"), std::string::npos);

@@ -15,8 +15,8 @@ constexpr double kRel = 0.005;  // 0.5 %, the thesis rounds phi to 4 digits
 #define EXPECT_REL(actual, expected) \
   EXPECT_NEAR((actual), (expected), kRel* std::abs(expected)) << #actual
 
-core::ProportioningInput workedExample() {
-  core::ProportioningInput in;
+sccmix::core::ProportioningInput workedExample() {
+  sccmix::core::ProportioningInput in;
   in.target_viscosity_pa_s = 10;
   in.paste_viscosity_pa_s = 0.40;
   in.cement_kg_m3 = 500;
@@ -32,14 +32,14 @@ core::ProportioningInput workedExample() {
   return in;
 }
 
-double kg(const core::ProportioningTrial& t, const std::string& name) {
+double kg(const sccmix::core::ProportioningTrial& t, const std::string& name) {
   for (const auto& [n, m] : t.kg_per_m3)
     if (n == name) return m;
   ADD_FAILURE() << "no " << name;
   return 0;
 }
 
-double phiOf(const core::ProportioningResult& r, const std::string& name) {
+double phiOf(const sccmix::core::ProportioningResult& r, const std::string& name) {
   for (const auto& p : r.phi)
     if (p.phase == name) return p.phi;
   ADD_FAILURE() << "no " << name;
@@ -48,7 +48,7 @@ double phiOf(const core::ProportioningResult& r, const std::string& name) {
 
 TEST(Proportioning, WorkedExampleUXAndPhi) {
   const auto lib = testmix::thesisLibrary();
-  const core::Proportioning_DeebKarihaloo2013 p(workedExample(), lib);
+  const sccmix::core::Proportioning_DeebKarihaloo2013 p(workedExample(), lib);
   const auto r = p.run();
   EXPECT_REL(r.u, 0.02041);
   EXPECT_REL(r.x, 0.37795);
@@ -64,7 +64,7 @@ TEST(Proportioning, WorkedExampleUXAndPhi) {
 
 TEST(Proportioning, WorkedExampleFirstTrialAmounts) {
   const auto lib = testmix::thesisLibrary();
-  const core::Proportioning_DeebKarihaloo2013 p(workedExample(), lib);
+  const sccmix::core::Proportioning_DeebKarihaloo2013 p(workedExample(), lib);
   const auto t = p.trial(500, 1);
   EXPECT_REL(kg(t, "micro_silica"), 48.20);
   EXPECT_REL(kg(t, "limestone_powder"), 506.83);
@@ -85,7 +85,7 @@ TEST(Proportioning, WorkedExampleFirstTrialAmounts) {
 
 TEST(Proportioning, WorkedExampleSecondTrialAtCement495) {
   const auto lib = testmix::thesisLibrary();
-  const core::Proportioning_DeebKarihaloo2013 p(workedExample(), lib);
+  const sccmix::core::Proportioning_DeebKarihaloo2013 p(workedExample(), lib);
   const auto t = p.trial(495, 2);
   EXPECT_REL(kg(t, "micro_silica"), 47.96);
   EXPECT_REL(kg(t, "water"), 130.31);
@@ -97,7 +97,7 @@ TEST(Proportioning, FibresTenPointFourFourToFortyFive) {
   auto in = workedExample();
   in.fibres_volume_fraction = 0.005;  // 30/0.55 mm by default
   const auto lib = testmix::thesisLibrary();
-  const auto t = core::Proportioning_DeebKarihaloo2013(in, lib).trial(495, 2);
+  const auto t = sccmix::core::Proportioning_DeebKarihaloo2013(in, lib).trial(495, 2);
   EXPECT_REL(10.44 * t.fibre_factor, 45.04);
   EXPECT_NEAR(t.plastic_viscosity_pa_s, t.plastic_viscosity_without_fibres_pa_s * t.fibre_factor,
               1e-9);
@@ -111,7 +111,7 @@ TEST(Proportioning, SecondTrialViscosityTenPointFourFour) {
   auto in = workedExample();
   in.fibres_volume_fraction = 0.005;  // 30/0.55 mm by default
   const auto lib = testmix::thesisLibrary();
-  const auto t = core::Proportioning_DeebKarihaloo2013(in, lib).trial(495, 2);
+  const auto t = sccmix::core::Proportioning_DeebKarihaloo2013(in, lib).trial(495, 2);
   EXPECT_REL(t.plastic_viscosity_without_fibres_pa_s, 10.44);
   EXPECT_REL(t.plastic_viscosity_pa_s, 45.04);
 }
@@ -120,14 +120,14 @@ TEST(Proportioning, PrintedEtaNFIsNotReproducibleButClose) {
   // Documented defect: the thesis prints 11.16 (cement 500); the stepwise
   // model gives about 10.3-10.7 Pa s. We only bracket it.
   const auto lib = testmix::thesisLibrary();
-  const auto t = core::Proportioning_DeebKarihaloo2013(workedExample(), lib).trial(500, 1);
+  const auto t = sccmix::core::Proportioning_DeebKarihaloo2013(workedExample(), lib).trial(500, 1);
   EXPECT_GT(t.plastic_viscosity_without_fibres_pa_s, 10.0);
   EXPECT_LT(t.plastic_viscosity_without_fibres_pa_s, 11.0);
 }
 
 TEST(Proportioning, AtFivePercentTheFirstTrialIsAccepted) {
   const auto lib = testmix::thesisLibrary();
-  const auto r = core::proportionToViscosity(workedExample(), lib);
+  const auto r = sccmix::core::proportionToViscosity(workedExample(), lib);
   ASSERT_FALSE(r.trials.empty());
   EXPECT_EQ(r.converged, r.trials.back().within_tolerance);
   EXPECT_TRUE(r.converged) << r.info;
@@ -142,11 +142,11 @@ TEST(Proportioning, AtFivePercentTheFirstTrialIsAccepted) {
 
 TEST(Proportioning, StepNineConvergesAtTightToleranceWithPasteModel) {
   auto in = workedExample();
-  const core::PasteViscosity_KriegerDoughertySP model;
+  const sccmix::core::PasteViscosity_KriegerDoughertySP model;
   in.paste_model = &model;
   in.tolerance = 0.005;
   const auto lib = testmix::thesisLibrary();
-  const auto r = core::proportionToViscosity(in, lib);
+  const auto r = sccmix::core::proportionToViscosity(in, lib);
   ASSERT_TRUE(r.converged) << r.info;
   EXPECT_GE(r.trials.size(), 2u);
   // Trial 2 moves cement by the documented first step, against the error.
@@ -163,7 +163,7 @@ TEST(Proportioning, NonConvergenceIsAResult) {
   in.tolerance = 1e-9;
   in.max_trials = 3;
   const auto lib = testmix::thesisLibrary();
-  const auto r = core::proportionToViscosity(in, lib);
+  const auto r = sccmix::core::proportionToViscosity(in, lib);
   EXPECT_FALSE(r.converged);
   EXPECT_LE(r.iterations, 3);
   EXPECT_FALSE(r.info.empty());
@@ -174,7 +174,7 @@ TEST(Proportioning, DefaultOrderIsTheOrderOfT) {
   auto in = workedExample();
   in.order.clear();  // MS, LS, FA, CA: sand before coarse aggregate
   const auto lib = testmix::thesisLibrary();
-  const auto t = core::Proportioning_DeebKarihaloo2013(in, lib).trial(500, 1);
+  const auto t = sccmix::core::Proportioning_DeebKarihaloo2013(in, lib).trial(500, 1);
   // A different order gives different amounts (the printed example's defect).
   EXPECT_GT(std::abs(kg(t, "sand") - 793.12), 5.0);
 }
@@ -184,20 +184,20 @@ TEST(Proportioning, BadInputNamesTheField) {
   auto in = workedExample();
   in.t[0].t = 2.0;  // product no longer 1
   try {
-    core::Proportioning_DeebKarihaloo2013 p(in, lib);
+    sccmix::core::Proportioning_DeebKarihaloo2013 p(in, lib);
     FAIL() << "expected InputError";
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "t");
   }
   in = workedExample();
   in.t = {{"micro_silica", 4.0}, {"limestone_powder", 0.25}, {"sand", 1}, {"coarse_aggregate", 1}};
-  EXPECT_THROW(core::Proportioning_DeebKarihaloo2013(in, lib), core::InputError);  // phi < 0
+  EXPECT_THROW(sccmix::core::Proportioning_DeebKarihaloo2013(in, lib), sccmix::core::InputError);  // phi < 0
   in = workedExample();
   in.order = {"micro_silica", "sand"};
-  EXPECT_THROW(core::Proportioning_DeebKarihaloo2013(in, lib), core::InputError);
+  EXPECT_THROW(sccmix::core::Proportioning_DeebKarihaloo2013(in, lib), sccmix::core::InputError);
   in = workedExample();
   in.t[0].phase = "water";
-  EXPECT_THROW(core::Proportioning_DeebKarihaloo2013(in, lib), core::InputError);
+  EXPECT_THROW(sccmix::core::Proportioning_DeebKarihaloo2013(in, lib), sccmix::core::InputError);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 namespace {
 
 TEST(RecipeSummary, Mix4Figures) {
-  const core::RecipeSummary s = core::computeRecipeSummary(testmix::mix4());
+  const sccmix::core::RecipeSummary s = sccmix::core::computeRecipeSummary(testmix::mix4());
   EXPECT_NEAR(s.binder_kg_m3, 575, 1e-9);
   EXPECT_NEAR(s.water_to_binder, 0.24, 0.001);
   EXPECT_NEAR(s.water_to_cement, 0.276, 0.001);
@@ -26,7 +26,7 @@ TEST(RecipeSummary, Mix4Figures) {
 }
 
 TEST(RecipeSummary, VolumesAddUp) {
-  const auto s = core::computeRecipeSummary(testmix::mix6());
+  const auto s = sccmix::core::computeRecipeSummary(testmix::mix6());
   double v = 0;
   for (const auto& c : s.volumes) v += c.volume_m3;
   EXPECT_NEAR(v, s.total_volume_m3, 1e-12);
@@ -35,48 +35,48 @@ TEST(RecipeSummary, VolumesAddUp) {
 }
 
 TEST(RecipeValidation, VolumeFarFromOneCubicMetreWarnsThenFails) {
-  core::Recipe r = testmix::mix4();
+  sccmix::core::Recipe r = testmix::mix4();
   r.constituents[r.indexOf("sand")].mass_kg_m3 = 700 + 2650 * 0.02;  // +2 %
-  auto w = core::validateRecipe(r);
+  auto w = sccmix::core::validateRecipe(r);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].find("1.02"), std::string::npos) << w[0];
   r.constituents[r.indexOf("sand")].mass_kg_m3 = 700 + 2650 * 0.10;  // +10 %
   try {
-    core::validateRecipe(r);
+    sccmix::core::validateRecipe(r);
     FAIL();
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "total volume");
     EXPECT_NE(std::string(e.what()).find("5 %"), std::string::npos) << e.what();
   }
 }
 
 TEST(RecipeValidation, NegativeAmountNamesTheField) {
-  core::Recipe r = testmix::mix4();
+  sccmix::core::Recipe r = testmix::mix4();
   r.constituents[r.indexOf("sand")].mass_kg_m3 = -5;
   try {
-    core::validateRecipe(r);
+    sccmix::core::validateRecipe(r);
     FAIL();
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "kg_per_m3.sand");
     EXPECT_EQ(e.value(), "-5");
   }
 }
 
 TEST(RecipeValidation, FibresWithZeroLengthOrDiameter) {
-  core::Recipe r = testmix::mix6();
+  sccmix::core::Recipe r = testmix::mix6();
   r.fibres->length_m = 0;
   try {
-    core::validateRecipe(r);
+    sccmix::core::validateRecipe(r);
     FAIL();
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "fibres.length_mm");
   }
   r = testmix::mix6();
   r.fibres->diameter_m = 0;
   try {
-    core::validateRecipe(r);
+    sccmix::core::validateRecipe(r);
     FAIL();
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "fibres.diameter_mm");
   }
 }
@@ -90,7 +90,7 @@ TEST(MaterialLibrary, SizeFractionsResolveAndUnknownNamesFail) {
   try {
     lib.get("gravel", "kg_per_m3.gravel");
     FAIL();
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "kg_per_m3.gravel");
     EXPECT_NE(std::string(e.what()).find("unknown constituent"), std::string::npos);
   }

@@ -20,7 +20,7 @@ void expectRel(double actual, double expected, double rel) {
 }
 
 TEST(ViscosityMix6, FullPrecisionWorkedExample) {
-  const core::ViscosityResult r = core::estimateViscosity(testmix::mix6());
+  const sccmix::core::ViscosityResult r = sccmix::core::estimateViscosity(testmix::mix6());
   expectRel(r.paste_volume_m3, 0.3255, 1e-3);
   EXPECT_EQ(r.paste_viscosity_source, "recipe");
   ASSERT_EQ(r.steps.size(), 5u);
@@ -60,23 +60,23 @@ TEST(ViscosityMix6, FullPrecisionWorkedExample) {
 }
 
 TEST(ViscosityMix8, FibreStep) {
-  const double factor = core::Viscosity_GhanbariKarihaloo2009::fibreFactor(0.025, 30.0 / 0.55);
+  const double factor = sccmix::core::Viscosity_GhanbariKarihaloo2009::fibreFactor(0.025, 30.0 / 0.55);
   expectRel(factor, 17.575, 1e-3);
   expectRel(3.1 * factor, 54.48, 1e-3);
   expectRel(3.1 * factor, 54.3, 0.004);  // 0.3 % from the print
 }
 
 TEST(ViscosityMix8, QuartzSandFractionsAreOnePhase) {
-  core::Recipe r = testmix::mix8();
+  sccmix::core::Recipe r = testmix::mix8();
   r.paste_viscosity_pa_s = 0.28;
-  const auto res = core::estimateViscosity(r);
+  const auto res = sccmix::core::estimateViscosity(r);
   ASSERT_EQ(res.steps.size(), 4u);  // micro_silica, ggbs, quartz_sand, fibres
   EXPECT_EQ(res.steps[2].phase, "quartz_sand");
   expectRel(res.steps[2].volume_m3, 940.0 / 2650, 1e-12);
 }
 
 TEST(SuspensionLaw, EinsteinKriegerDoughertySwitchAtTenPercent) {
-  const core::Viscosity_GhanbariKarihaloo2009 m;
+  const sccmix::core::Viscosity_GhanbariKarihaloo2009 m;
   EXPECT_STREQ(m.modelName(0.0999), "einstein");
   EXPECT_STREQ(m.modelName(0.10), "krieger_dougherty");
   EXPECT_DOUBLE_EQ(m.factor(0.0999), 1 + 2.5 * 0.0999);
@@ -89,15 +89,15 @@ TEST(SuspensionLaw, EinsteinKriegerDoughertySwitchAtTenPercent) {
 }
 
 TEST(SuspensionLaw, KriegerDoughertyTendsToEinsteinAtLowPhi) {
-  core::SuspensionParameters p;
+  sccmix::core::SuspensionParameters p;
   p.einstein_limit = 0.0;  // force KD everywhere
-  const core::Viscosity_GhanbariKarihaloo2009 m(p);
+  const sccmix::core::Viscosity_GhanbariKarihaloo2009 m(p);
   for (double phi : {1e-4, 1e-3})
     EXPECT_NEAR((m.factor(phi) - 1) / phi, p.intrinsic_viscosity, 0.01 * p.intrinsic_viscosity);
 }
 
 TEST(SuspensionLaw, MonotoneAndDivergesAtMaxPacking) {
-  const core::Viscosity_GhanbariKarihaloo2009 m;
+  const sccmix::core::Viscosity_GhanbariKarihaloo2009 m;
   double last = 1.0;
   for (double phi = 0.0; phi < 0.629; phi += 0.01) {
     const double f = m.factor(phi);
@@ -105,85 +105,85 @@ TEST(SuspensionLaw, MonotoneAndDivergesAtMaxPacking) {
     last = f;
   }
   EXPECT_GT(m.factor(0.6299), 1e3);
-  EXPECT_THROW(m.factor(0.63), core::InputError);
-  EXPECT_THROW(m.factor(-0.01), core::InputError);
+  EXPECT_THROW(m.factor(0.63), sccmix::core::InputError);
+  EXPECT_THROW(m.factor(-0.01), sccmix::core::InputError);
 }
 
 TEST(SuspensionLaw, PhiAtMaxPackingIsAnInputErrorNamingThePhase) {
-  core::Recipe r = testmix::makeRecipe({{"cement", 100}, {"water", 50}, {"sand", 2000}});
+  sccmix::core::Recipe r = testmix::makeRecipe({{"cement", 100}, {"water", 50}, {"sand", 2000}});
   r.paste_viscosity_pa_s = 0.4;
   try {
-    core::estimateViscosity(r);
+    sccmix::core::estimateViscosity(r);
     FAIL() << "expected InputError";
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "phi of sand");
     EXPECT_NE(std::string(e.what()).find("phi_max = 0.63"), std::string::npos) << e.what();
   }
 }
 
 TEST(SuspensionLaw, PhiMaxIsAParameter) {
-  core::ViscosityOptions o;
+  sccmix::core::ViscosityOptions o;
   o.suspension.max_packing = 0.74;
-  const auto r74 = core::estimateViscosity(testmix::mix4(), o);
-  const auto r63 = core::estimateViscosity(testmix::mix4());
+  const auto r74 = sccmix::core::estimateViscosity(testmix::mix4(), o);
+  const auto r63 = sccmix::core::estimateViscosity(testmix::mix4());
   EXPECT_LT(r74.plastic_viscosity_pa_s, r63.plastic_viscosity_pa_s);
 }
 
 TEST(Stepwise, OrderMattersAndIsAParameter) {
-  core::ViscosityOptions o;
+  sccmix::core::ViscosityOptions o;
   o.order = {"micro_silica", "limestone_powder", "coarse_aggregate", "sand"};
-  const auto r = core::estimateViscosity(testmix::mix4(), o);
+  const auto r = sccmix::core::estimateViscosity(testmix::mix4(), o);
   EXPECT_EQ(r.steps[2].phase, "coarse_aggregate");
-  const auto d = core::estimateViscosity(testmix::mix4());
+  const auto d = sccmix::core::estimateViscosity(testmix::mix4());
   EXPECT_NE(r.plastic_viscosity_pa_s, d.plastic_viscosity_pa_s);
 }
 
 TEST(Stepwise, OrderMustListEveryPhaseOnce) {
-  core::ViscosityOptions o;
+  sccmix::core::ViscosityOptions o;
   o.order = {"micro_silica", "sand"};
-  EXPECT_THROW(core::estimateViscosity(testmix::mix4(), o), core::InputError);
+  EXPECT_THROW(sccmix::core::estimateViscosity(testmix::mix4(), o), sccmix::core::InputError);
   o.order = {"micro_silica", "limestone_powder", "sand", "sand", "coarse_aggregate"};
-  EXPECT_THROW(core::estimateViscosity(testmix::mix4(), o), core::InputError);
+  EXPECT_THROW(sccmix::core::estimateViscosity(testmix::mix4(), o), sccmix::core::InputError);
   o.order = {"micro_silica", "limestone_powder", "gravel", "sand", "coarse_aggregate"};
-  EXPECT_THROW(core::estimateViscosity(testmix::mix4(), o), core::InputError);
+  EXPECT_THROW(sccmix::core::estimateViscosity(testmix::mix4(), o), sccmix::core::InputError);
 }
 
 TEST(Stepwise, LinearInPasteViscosity) {
-  core::ViscosityOptions o;
+  sccmix::core::ViscosityOptions o;
   o.paste_viscosity_pa_s = 0.8;
-  const auto r = core::estimateViscosity(testmix::mix4(), o);
+  const auto r = sccmix::core::estimateViscosity(testmix::mix4(), o);
   EXPECT_EQ(r.paste_viscosity_source, "option");
-  expectRel(r.plastic_viscosity_pa_s, 2 * core::estimateViscosity(testmix::mix4()).plastic_viscosity_pa_s,
+  expectRel(r.plastic_viscosity_pa_s, 2 * sccmix::core::estimateViscosity(testmix::mix4()).plastic_viscosity_pa_s,
             1e-12);
 }
 
 TEST(Stepwise, SplittingAPhaseIntoTwoEqualHalvesIncreasesViscosityOnlyModestly) {
   // Property: adding a phase in two steps is a different suspension, but the
   // result must stay finite and above the paste.
-  core::Recipe r = testmix::mix4();
-  const auto res = core::estimateViscosity(r);
+  sccmix::core::Recipe r = testmix::mix4();
+  const auto res = sccmix::core::estimateViscosity(r);
   for (const auto& s : res.steps) EXPECT_GT(s.factor, 1.0);
 }
 
 TEST(PasteViscosity, MissingWithoutModelIsAnErrorThatSaysWhatToDo) {
-  core::Recipe r = testmix::mix4();
+  sccmix::core::Recipe r = testmix::mix4();
   r.paste_viscosity_pa_s.reset();
   try {
-    core::estimateViscosity(r);
+    sccmix::core::estimateViscosity(r);
     FAIL();
-  } catch (const core::InputError& e) {
+  } catch (const sccmix::core::InputError& e) {
     EXPECT_EQ(e.field(), "paste_viscosity_pa_s");
     EXPECT_NE(std::string(e.what()).find("--paste-viscosity"), std::string::npos);
   }
 }
 
 TEST(PasteViscosity, ModelFillsInAndSaysSo) {
-  core::Recipe r = testmix::mix4();
+  sccmix::core::Recipe r = testmix::mix4();
   r.paste_viscosity_pa_s.reset();
-  core::PasteViscosity_KriegerDoughertySP model;
-  core::ViscosityOptions o;
+  sccmix::core::PasteViscosity_KriegerDoughertySP model;
+  sccmix::core::ViscosityOptions o;
   o.paste_model = &model;
-  const auto res = core::estimateViscosity(r, o);
+  const auto res = sccmix::core::estimateViscosity(r, o);
   EXPECT_EQ(res.paste_viscosity_source, "model:krieger_dougherty_sp");
   EXPECT_NEAR(res.paste_viscosity_pa_s, 0.40, 0.005);  // anchored on Mix 4's paste
 }

@@ -1,22 +1,22 @@
 # Verification tests of the SPH engine (coarse resolution, each well under a minute).
 add_executable(sccmix_sim_tests
-  KernelTest.cpp
-  NeighbourTest.cpp
-  HydrostaticTest.cpp
-  DamBreakTest.cpp
-  PoiseuilleTest.cpp
-  SpreadTest.cpp
-  TaylorGreenTest.cpp
-  FluidVolumeTest.cpp
-  ConnectivityTest.cpp
-  EllipticalDropTest.cpp
-  JRingTest.cpp
-  LBoxTest.cpp
-  CoarseCorrectionTest.cpp
-  ViscousWarmStartTest.cpp
-  DensityRelaxationTest.cpp
-  TimeStepTest.cpp
-  FallingFilmTest.cpp
+  test_coarse_correction.cpp
+  test_connectivity.cpp
+  test_dam_break.cpp
+  test_density_relaxation.cpp
+  test_elliptical_drop.cpp
+  test_falling_film.cpp
+  test_fluid_volume.cpp
+  test_hydrostatic.cpp
+  test_jring.cpp
+  test_kernel.cpp
+  test_lbox.cpp
+  test_neighbour.cpp
+  test_poiseuille.cpp
+  test_spread.cpp
+  test_taylor_green.cpp
+  test_time_step.cpp
+  test_viscous_warm_start.cpp
 )
 target_link_libraries(sccmix_sim_tests PRIVATE sccmix::sim GTest::gtest_main sccmix::warnings sccmix::optimise)
 include(GoogleTest)
