@@ -23,12 +23,12 @@ const std::string& AppContext::dataDir() const {
   if (dir.empty())
     if (const char* env = std::getenv("SCCMIX_DATA_DIR")) dir = env;
   if (dir.empty()) {
-    dir = fs::exists(fs::path(SCCMIX_INSTALL_DATA_DIR) / "materials.json")
-              ? SCCMIX_INSTALL_DATA_DIR
-              : SCCMIX_SOURCE_DATA_DIR;
+    dir = fs::exists(fs::path(SCCMIX_INSTALL_DATA_DIR) / "materials.json") ? SCCMIX_INSTALL_DATA_DIR
+                                                                           : SCCMIX_SOURCE_DATA_DIR;
   }
   if (!fs::exists(fs::path(dir) / "materials.json"))
-    throw core::FileError("cannot find data directory " + dir + " (no materials.json there); give --data-dir");
+    throw core::FileError("cannot find data directory " + dir +
+                          " (no materials.json there); give --data-dir");
   dataDir_ = dir;
   return dataDir_;
 }
@@ -70,11 +70,14 @@ const core::MaterialLibrary& AppContext::materials() const {
     if (!k) throw core::InputError(field + ".kind", "\"" + kind + "\"", "unknown material kind");
     mat.kind = *k;
     mat.phase = m.value("phase", core::isSolidPhaseKind(mat.kind) ? name : "");
-    mat.phase_order = static_cast<int>(numberField(m, "phase_order", field + ".phase_order", 0, false));
+    mat.phase_order =
+        static_cast<int>(numberField(m, "phase_order", field + ".phase_order", 0, false));
     mat.density_kg_m3 = numberField(m, "density_kg_m3", field + ".density_kg_m3", 0, true);
     if (!(mat.density_kg_m3 > 0))
-      throw core::InputError(field + ".density_kg_m3", core::formatNumber(mat.density_kg_m3), "must be > 0");
-    mat.price_eur_per_kg = numberField(m, "price_eur_per_kg", field + ".price_eur_per_kg", 0, false);
+      throw core::InputError(field + ".density_kg_m3", core::formatNumber(mat.density_kg_m3),
+                             "must be > 0");
+    mat.price_eur_per_kg =
+        numberField(m, "price_eur_per_kg", field + ".price_eur_per_kg", 0, false);
     mat.co2_kg_per_kg = numberField(m, "co2_kg_per_kg", field + ".co2_kg_per_kg", 0, false);
     mat.fractions = m.value("fractions", false);
     lib->add(mat);
@@ -92,15 +95,25 @@ const core::PasteViscosityModel* AppContext::pasteModel() const {
     const nlohmann::json j = readJsonFile(path.string(), "paste model");
     name = j.value("model", name);
     const std::string f = path.string() + ": ";
-    p.reference_viscosity_pa_s = numberField(j, "reference_viscosity_pa_s", f + "reference_viscosity_pa_s", p.reference_viscosity_pa_s, false);
-    p.reference_cement_fraction = numberField(j, "reference_cement_fraction", f + "reference_cement_fraction", p.reference_cement_fraction, false);
-    p.reference_sp_to_water = numberField(j, "reference_sp_to_water", f + "reference_sp_to_water", p.reference_sp_to_water, false);
-    p.intrinsic_viscosity = numberField(j, "intrinsic_viscosity", f + "intrinsic_viscosity", p.intrinsic_viscosity, false);
+    p.reference_viscosity_pa_s =
+        numberField(j, "reference_viscosity_pa_s", f + "reference_viscosity_pa_s",
+                    p.reference_viscosity_pa_s, false);
+    p.reference_cement_fraction =
+        numberField(j, "reference_cement_fraction", f + "reference_cement_fraction",
+                    p.reference_cement_fraction, false);
+    p.reference_sp_to_water = numberField(j, "reference_sp_to_water", f + "reference_sp_to_water",
+                                          p.reference_sp_to_water, false);
+    p.intrinsic_viscosity = numberField(j, "intrinsic_viscosity", f + "intrinsic_viscosity",
+                                        p.intrinsic_viscosity, false);
     p.max_packing = numberField(j, "max_packing", f + "max_packing", p.max_packing, false);
-    p.sp_coefficient = numberField(j, "sp_coefficient", f + "sp_coefficient", p.sp_coefficient, false);
-    p.min_cement_fraction = numberField(j, "min_cement_fraction", f + "min_cement_fraction", p.min_cement_fraction, false);
-    p.max_cement_fraction = numberField(j, "max_cement_fraction", f + "max_cement_fraction", p.max_cement_fraction, false);
-    p.max_sp_to_water = numberField(j, "max_sp_to_water", f + "max_sp_to_water", p.max_sp_to_water, false);
+    p.sp_coefficient =
+        numberField(j, "sp_coefficient", f + "sp_coefficient", p.sp_coefficient, false);
+    p.min_cement_fraction = numberField(j, "min_cement_fraction", f + "min_cement_fraction",
+                                        p.min_cement_fraction, false);
+    p.max_cement_fraction = numberField(j, "max_cement_fraction", f + "max_cement_fraction",
+                                        p.max_cement_fraction, false);
+    p.max_sp_to_water =
+        numberField(j, "max_sp_to_water", f + "max_sp_to_water", p.max_sp_to_water, false);
   }
   pasteModel_ = core::makePasteViscosityModel(name, p);
   pasteModelLoaded_ = true;

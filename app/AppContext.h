@@ -4,8 +4,8 @@
 // main() owns the one AppContext and hands it to every subcommand; what it
 // reads is loaded lazily, once.
 #include <memory>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "core/Errors.h"
 #include "core/Materials.h"

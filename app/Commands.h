@@ -8,13 +8,13 @@
 
 namespace sccmix::app {
 
-void setupRecipeCommand(CLI::App& parent, AppContext& ctx);     // recipe show
-void setupViscosityCommand(CLI::App& parent, AppContext& ctx);  // viscosity
-void setupDbCommand(CLI::App& parent, AppContext& ctx);         // db list|show|export|import
-void setupExportCommand(CLI::App& parent, AppContext& ctx);     // export
-void setupProportionCommand(CLI::App& parent, AppContext& ctx); // proportion
-void setupDesignCommand(CLI::App& parent, AppContext& ctx);     // design
-void setupMixTableCommand(CLI::App& parent, AppContext& ctx);   // mix-table
-void setupSimulateCommand(CLI::App& parent, AppContext& ctx);   // simulate slump
+void setupRecipeCommand(CLI::App& parent, AppContext& ctx);      // recipe show
+void setupViscosityCommand(CLI::App& parent, AppContext& ctx);   // viscosity
+void setupDbCommand(CLI::App& parent, AppContext& ctx);          // db list|show|export|import
+void setupExportCommand(CLI::App& parent, AppContext& ctx);      // export
+void setupProportionCommand(CLI::App& parent, AppContext& ctx);  // proportion
+void setupDesignCommand(CLI::App& parent, AppContext& ctx);      // design
+void setupMixTableCommand(CLI::App& parent, AppContext& ctx);    // mix-table
+void setupSimulateCommand(CLI::App& parent, AppContext& ctx);    // simulate slump
 
 }  // namespace sccmix::app

@@ -216,14 +216,14 @@ core::CorrelationTable correlationTableFromDb(const Database& db, const std::str
   const auto rec = name.empty() ? db.defaultCorrelationTable() : db.correlationTable(name);
   if (!rec)
     throw core::FileError("database " + db.path() + ": no correlation table " +
-                    (name.empty() ? std::string("(default)") : name) +
-                    "; import one with `sccmix db import FILE --kind table`");
+                          (name.empty() ? std::string("(default)") : name) +
+                          "; import one with `sccmix db import FILE --kind table`");
   json j;
   try {
     j = json::parse(rec->json);
   } catch (const json::exception& e) {
     throw core::FileError("database " + db.path() + ": correlation table " + rec->name +
-                    " is not valid JSON");
+                          " is not valid JSON");
   }
   core::CorrelationTable t = correlationTableFromJson(j, db.path() + ": table:" + rec->name);
   if (t.name.empty()) t.name = rec->name;

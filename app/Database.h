@@ -17,7 +17,6 @@
 //
 // Errors are app::DatabaseError (a core::FileError: exit code 3) with context:
 // "cannot open database x.db: unable to open database file".
-#include "core/Errors.h"
 #include <sqlite3.h>
 
 #include <cstdint>
@@ -28,6 +27,7 @@
 #include <vector>
 
 #include "AppContext.h"
+#include "core/Errors.h"
 
 namespace sccmix::app {
 

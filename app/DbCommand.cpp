@@ -69,7 +69,7 @@ std::optional<DbRef> parseDbRef(const std::string& text, const std::string& defa
   if (std::regex_match(text, plain)) {
     if (!isKind(default_kind))
       throw core::UsageError("--kind " + default_kind +
-                       ": not one of recipe, design, run, table, material");
+                             ": not one of recipe, design, run, table, material");
     return DbRef{default_kind, std::stoll(text), "", std::nullopt};
   }
   if (std::regex_match(text, m, full)) {

@@ -13,13 +13,12 @@
 // third mix of design 2 (a recipe). A plain integer `3` is a recipe, or of
 // the kind given by `--kind`.
 #include <CLI/CLI.hpp>
-
-#include "AppContext.h"
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
+#include "AppContext.h"
 #include "Database.h"
 
 namespace sccmix::app {

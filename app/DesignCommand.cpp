@@ -6,7 +6,6 @@
 #include <memory>
 
 #include "DataFiles.h"
-#include "core/Errors.h"
 #include "JsonFile.h"
 #include "MixOutput.h"
 #include "RecipeFile.h"
@@ -254,7 +253,7 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
   for (auto& [k, v] : j.items()) out[k] = v;
   if (static_cast<int>(r.mixes.size()) < r.requested)
     printWarning(ctx, "found " + std::to_string(r.mixes.size()) + " distinct mixes of the " +
-                 std::to_string(r.requested) + " asked for: " + r.info);
+                          std::to_string(r.requested) + " asked for: " + r.info);
 
   if (!o.out.empty()) {
     std::error_code ec;

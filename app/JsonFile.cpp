@@ -16,7 +16,8 @@ std::string readTextFile(const std::string& path, const std::string& what) {
   if (std::filesystem::is_directory(path, ec))
     throw core::FileError("cannot open " + what + " " + path + ": is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::FileError("cannot open " + what + " " + path + ": permission denied or unreadable");
+  if (!in)
+    throw core::FileError("cannot open " + what + " " + path + ": permission denied or unreadable");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -38,9 +39,10 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
       }
     }
     std::string detail = e.what();
-    if (auto pos = detail.find("syntax error"); pos != std::string::npos) detail = detail.substr(pos);
-    throw core::UsageError("cannot parse " + source + ": line " + std::to_string(line) + ", column " +
-                     std::to_string(column) + ": " + detail);
+    if (auto pos = detail.find("syntax error"); pos != std::string::npos)
+      detail = detail.substr(pos);
+    throw core::UsageError("cannot parse " + source + ": line " + std::to_string(line) +
+                           ", column " + std::to_string(column) + ": " + detail);
   }
 }
 

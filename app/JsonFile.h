@@ -1,9 +1,10 @@
 #pragma once
 // Reading and writing JSON files at the application edge, with messages that
 // carry context ("cannot parse recipe mix9.json: line 3, column 14: ...").
-#include "core/Errors.h"
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "core/Errors.h"
 
 namespace sccmix::app {
 

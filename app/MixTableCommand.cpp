@@ -9,9 +9,9 @@
 #include "DataFiles.h"
 #include "Database.h"
 #include "DesignCommand.h"
-#include "core/Errors.h"
 #include "MixOutput.h"
 #include "TextTable.h"
+#include "core/Errors.h"
 
 namespace sccmix::app {
 

@@ -11,10 +11,10 @@
 // json: {"correlation_table", "grades": [design of each grade (as `design --json`)]}.
 // A grade that is infeasible is reported and the command exits 4 at the end.
 #include <CLI/CLI.hpp>
-
-#include "AppContext.h"
 #include <string>
 #include <vector>
+
+#include "AppContext.h"
 
 namespace sccmix::app {
 

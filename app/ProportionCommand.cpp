@@ -8,7 +8,6 @@
 #include "AppContext.h"
 #include "DataFiles.h"
 #include "Database.h"
-#include "core/Errors.h"
 #include "MixOutput.h"
 #include "TextTable.h"
 #include "Warnings.h"
@@ -58,22 +57,25 @@ std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t,
     const auto eq = entry.find('=');
     if (eq != std::string::npos) {
       const std::string phase = entry.substr(0, eq);
-      if (phase.empty()) throw core::UsageError("--t " + entry + ": phase name missing (phase=value)");
+      if (phase.empty())
+        throw core::UsageError("--t " + entry + ": phase name missing (phase=value)");
       for (const auto& s : out)
         if (s.phase == phase) throw core::UsageError("--t: phase " + phase + " given twice");
       out.push_back({phase, parseValue(entry.substr(eq + 1), entry)});
     } else {
       if (plain >= order.size())
-        throw core::UsageError("--t " + entry +
-                         ": a plain value needs a phase: give --order with one phase per value, "
-                         "or write phase=value");
+        throw core::UsageError(
+            "--t " + entry +
+            ": a plain value needs a phase: give --order with one phase per value, "
+            "or write phase=value");
       out.push_back({order[plain++], parseValue(entry, entry)});
     }
   }
   return out;
 }
 
-core::ProportioningInput proportioningInput(const ProportionCommandOptions& o, const AppContext& ctx) {
+core::ProportioningInput proportioningInput(const ProportionCommandOptions& o,
+                                            const AppContext& ctx) {
   core::ProportioningInput in;
   in.target_viscosity_pa_s = o.target_viscosity_pa_s;
   in.paste_viscosity_pa_s = o.paste_viscosity_pa_s;
@@ -262,13 +264,14 @@ void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
     std::cout << "EN 206 classes: " << (cls.empty() ? "-" : cls) << "\n";
   }
   if (pred.extrapolated)
-    printWarning(ctx, "the viscosity " + fixed(final_eta, 2) + " Pa s lies outside table " + pred.table +
-                 " (" + fixed(pred.table_min_viscosity_pa_s, 1) + "-" +
-                 fixed(pred.table_max_viscosity_pa_s, 1) + " Pa s): flow times extrapolated");
+    printWarning(ctx, "the viscosity " + fixed(final_eta, 2) + " Pa s lies outside table " +
+                          pred.table + " (" + fixed(pred.table_min_viscosity_pa_s, 1) + "-" +
+                          fixed(pred.table_max_viscosity_pa_s, 1) +
+                          " Pa s): flow times extrapolated");
   if (!r.converged)
     throw core::CommandFailed("proportioning did not reach " + fixed(o.target_viscosity_pa_s, 2) +
-                            " Pa s within " + fixed(o.tolerance_pct, 2) + " %: " + r.info,
-                        core::ExitCode::Infeasible);
+                                  " Pa s within " + fixed(o.tolerance_pct, 2) + " %: " + r.info,
+                              core::ExitCode::Infeasible);
 }
 
 }  // namespace sccmix::app

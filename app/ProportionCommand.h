@@ -22,12 +22,11 @@
 // predicted (step 10, from the database's correlation table), classes,
 // recipe (recipe v1 + provenance). Not converged: the output, then exit 4.
 #include <CLI/CLI.hpp>
-
-#include "AppContext.h"
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "AppContext.h"
 #include "core/Proportioning_DeebKarihaloo2013.h"
 
 namespace sccmix::app {
@@ -54,7 +53,8 @@ std::vector<core::PhaseShare> parseTList(const std::vector<std::string>& t,
                                          const std::vector<std::string>& order);
 
 /// The core input the options describe.
-core::ProportioningInput proportioningInput(const ProportionCommandOptions& options, const AppContext& ctx);
+core::ProportioningInput proportioningInput(const ProportionCommandOptions& options,
+                                            const AppContext& ctx);
 
 void setupProportionCommand(CLI::App& parent, AppContext& ctx);
 void runProportion(const ProportionCommandOptions& options, const AppContext& ctx);

@@ -15,8 +15,10 @@ void setupRecipeCommand(CLI::App& parent, AppContext& ctx) {
   auto* recipe = parent.add_subcommand("recipe", "Inspect recipes (kg per m3 of concrete)");
   recipe->require_subcommand(1);
   auto opt = std::make_shared<RecipeShowOptions>();
-  auto* show = recipe->add_subcommand("show", "Volumes, binder, ratios, paste/solids and fresh density");
-  show->add_option("RECIPE", opt->recipe, "Reference mix id (mix1 ... mix8) or recipe file")->required();
+  auto* show =
+      recipe->add_subcommand("show", "Volumes, binder, ratios, paste/solids and fresh density");
+  show->add_option("RECIPE", opt->recipe, "Reference mix id (mix1 ... mix8) or recipe file")
+      ->required();
   show->add_flag("--json", opt->json, "JSON output");
   show->callback([opt, &ctx] { runRecipeShow(*opt, ctx); });
 }
@@ -32,7 +34,8 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
     j["source"] = loaded.source;
     nlohmann::ordered_json vols = nlohmann::ordered_json::array();
     for (const auto& v : s.volumes)
-      vols.push_back({{"constituent", v.name}, {"kg_per_m3", v.mass_kg_m3}, {"volume_m3", v.volume_m3}});
+      vols.push_back(
+          {{"constituent", v.name}, {"kg_per_m3", v.mass_kg_m3}, {"volume_m3", v.volume_m3}});
     j["constituents"] = vols;
     j["total_volume_m3"] = s.total_volume_m3;
     j["total_mass_kg_per_m3"] = s.total_mass_kg;

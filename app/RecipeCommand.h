@@ -1,8 +1,8 @@
 #pragma once
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "AppContext.h"
-#include <string>
 
 namespace sccmix::app {
 

@@ -23,7 +23,8 @@ double number(const json& v, const std::string& field, const std::string& unit) 
   return d;
 }
 
-std::optional<double> optionalNumber(const json& j, const std::string& key, const std::string& unit) {
+std::optional<double> optionalNumber(const json& j, const std::string& key,
+                                     const std::string& unit) {
   if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
   return number(j.at(key), key, unit);
 }
@@ -48,19 +49,24 @@ LoadedRecipe parseRecipe(const json& j, const core::MaterialLibrary& materials,
                      "an object of constituent masses in kg/m3");
 
   json densities = j.value("densities_kg_m3", json::object());
-  if (!densities.is_object()) throw InputError("densities_kg_m3", densities.dump(), "must be an object");
+  if (!densities.is_object())
+    throw InputError("densities_kg_m3", densities.dump(), "must be an object");
 
   for (const auto& [name, value] : j.at("kg_per_m3").items()) {
     const std::string field = "kg_per_m3." + name;
     const core::Material& m = materials.get(name, field);
     if (m.kind == core::MaterialKind::Fibre)
-      throw InputError(field, value.dump(), "give fibres under \"fibres\" {volume_fraction, length_mm, diameter_mm}");
+      throw InputError(field, value.dump(),
+                       "give fibres under \"fibres\" {volume_fraction, length_mm, diameter_mm}");
     const double mass = number(value, field, "kg/m3");
     if (mass < 0) throw InputError(field, value.dump(), "must be >= 0 kg/m3");
     double density = m.density_kg_m3;
-    if (densities.contains(name)) density = number(densities.at(name), "densities_kg_m3." + name, "kg/m3");
-    else if (densities.contains(m.name)) density = number(densities.at(m.name), "densities_kg_m3." + m.name, "kg/m3");
-    if (!(density > 0)) throw InputError("densities_kg_m3." + name, core::formatNumber(density), "must be > 0 kg/m3");
+    if (densities.contains(name))
+      density = number(densities.at(name), "densities_kg_m3." + name, "kg/m3");
+    else if (densities.contains(m.name))
+      density = number(densities.at(m.name), "densities_kg_m3." + m.name, "kg/m3");
+    if (!(density > 0))
+      throw InputError("densities_kg_m3." + name, core::formatNumber(density), "must be > 0 kg/m3");
     r.constituents.push_back({name, m.name, m.kind, m.phase, m.phase_order, mass, density});
   }
   for (const auto& [name, value] : densities.items())
@@ -69,7 +75,8 @@ LoadedRecipe parseRecipe(const json& j, const core::MaterialLibrary& materials,
   // SP given as a ratio to water (the thesis's tables) becomes a mass.
   if (j.contains("superplasticiser_to_water") && !j.at("superplasticiser_to_water").is_null()) {
     const double s = number(j.at("superplasticiser_to_water"), "superplasticiser_to_water", "");
-    if (s < 0 || s > 1) throw InputError("superplasticiser_to_water", core::formatNumber(s), "must be in [0, 1]");
+    if (s < 0 || s > 1)
+      throw InputError("superplasticiser_to_water", core::formatNumber(s), "must be in [0, 1]");
     const double water = r.massOfKind(core::MaterialKind::Water);
     const double sp = s * water;
     const int idx = r.indexOf("superplasticiser");
@@ -82,32 +89,41 @@ LoadedRecipe parseRecipe(const json& j, const core::MaterialLibrary& materials,
     } else if (sp > 0) {
       const core::Material& m = materials.get("superplasticiser", "superplasticiser_to_water");
       double density = densities.contains("superplasticiser")
-                           ? number(densities.at("superplasticiser"), "densities_kg_m3.superplasticiser", "kg/m3")
+                           ? number(densities.at("superplasticiser"),
+                                    "densities_kg_m3.superplasticiser", "kg/m3")
                            : m.density_kg_m3;
-      r.constituents.push_back({"superplasticiser", m.name, m.kind, m.phase, m.phase_order, sp, density});
+      r.constituents.push_back(
+          {"superplasticiser", m.name, m.kind, m.phase, m.phase_order, sp, density});
     }
   }
 
   if (j.contains("fibres") && !j.at("fibres").is_null()) {
     const json& f = j.at("fibres");
-    if (!f.is_object()) throw InputError("fibres", f.dump(), "must be an object {volume_fraction, length_mm, diameter_mm}");
+    if (!f.is_object())
+      throw InputError("fibres", f.dump(),
+                       "must be an object {volume_fraction, length_mm, diameter_mm}");
     core::Fibres fib;
     for (const char* key : {"volume_fraction", "length_mm", "diameter_mm"})
-      if (!f.contains(key)) throw InputError(std::string("fibres.") + key, "missing", "required number");
+      if (!f.contains(key))
+        throw InputError(std::string("fibres.") + key, "missing", "required number");
     fib.volume_fraction = number(f.at("volume_fraction"), "fibres.volume_fraction", "");
     fib.length_m = number(f.at("length_mm"), "fibres.length_mm", "mm") * 1e-3;
     fib.diameter_m = number(f.at("diameter_mm"), "fibres.diameter_mm", "mm") * 1e-3;
     const core::Material* steel = materials.find("steel_fibre");
-    fib.density_kg_m3 = f.contains("density_kg_m3") ? number(f.at("density_kg_m3"), "fibres.density_kg_m3", "kg/m3")
-                        : steel ? steel->density_kg_m3 : 7800.0;
+    fib.density_kg_m3 = f.contains("density_kg_m3")
+                            ? number(f.at("density_kg_m3"), "fibres.density_kg_m3", "kg/m3")
+                        : steel ? steel->density_kg_m3
+                                : 7800.0;
     r.fibres = fib;
   }
 
   if (j.contains("viscosity_order") && !j.at("viscosity_order").is_null()) {
     const json& o = j.at("viscosity_order");
-    if (!o.is_array()) throw InputError("viscosity_order", o.dump(), "must be a list of solid phases, finest first");
+    if (!o.is_array())
+      throw InputError("viscosity_order", o.dump(), "must be a list of solid phases, finest first");
     for (const auto& p : o) {
-      if (!p.is_string()) throw InputError("viscosity_order", p.dump(), "must be a list of phase names");
+      if (!p.is_string())
+        throw InputError("viscosity_order", p.dump(), "must be a list of phase names");
       r.viscosity_order.push_back(p.get<std::string>());
     }
   }
@@ -134,7 +150,8 @@ std::string resolveRecipePath(const std::string& idOrPath, const AppContext& ctx
     if (fs::is_regular_file(p, ec)) return p.string();
     std::string ids;
     for (const auto& id : referenceMixIds(ctx)) ids += (ids.empty() ? "" : ", ") + id;
-    throw core::FileError("cannot open recipe " + idOrPath + ": no such file, and not a reference mix id (" + ids + ")");
+    throw core::FileError("cannot open recipe " + idOrPath +
+                          ": no such file, and not a reference mix id (" + ids + ")");
   }
   throw core::FileError("cannot open recipe " + idOrPath + ": no such file");
 }

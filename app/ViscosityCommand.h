@@ -1,10 +1,10 @@
 #pragma once
 #include <CLI/CLI.hpp>
-
-#include "AppContext.h"
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "AppContext.h"
 
 namespace sccmix::app {
 
@@ -17,8 +17,8 @@ struct ViscosityCommandOptions {
   bool json = false;
 };
 
-/// `sccmix viscosity RECIPE`: the stepwise micromechanical model of the thesis's Ch. 4 ([4.1]-[4.5])
-/// (core::estimateViscosity), a row per step.
+/// `sccmix viscosity RECIPE`: the stepwise micromechanical model of the thesis's Ch. 4
+/// ([4.1]-[4.5]) (core::estimateViscosity), a row per step.
 void setupViscosityCommand(CLI::App& parent, AppContext& ctx);
 void runViscosity(const ViscosityCommandOptions& options, const AppContext& ctx);
 

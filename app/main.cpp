@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   cli.add_option("--data-dir", global.data_dir,
                  "Directory with materials.json, mixes/, grades.json ... (default: "
                  "$SCCMIX_DATA_DIR, else the installed data)");
-  cli.add_option("--db", global.db_path, "Project database (default: $SCCMIX_DB, else ./sccmix.db)");
+  cli.add_option("--db", global.db_path,
+                 "Project database (default: $SCCMIX_DB, else ./sccmix.db)");
   cli.add_flag("-q,--quiet", global.quiet, "No warnings or progress on stderr");
   // Subcommands run from CLI11 callbacks after parsing, when `global` is filled;
   // each gets the one context explicitly.

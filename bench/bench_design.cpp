@@ -17,7 +17,8 @@ sccmix::core::Recipe referenceMix(const std::string& id) {
   return sccmix::app::loadRecipe(id, ctx);
 }
 
-sccmix::core::DesignRequest request(const std::vector<sccmix::core::Grade>& grades, const std::string& id) {
+sccmix::core::DesignRequest request(const std::vector<sccmix::core::Grade>& grades,
+                                    const std::string& id) {
   sccmix::core::DesignRequest rq;
   rq.grade = sccmix::core::findGrade(grades, id);
   rq.materials = testmix::thesisLibrary();

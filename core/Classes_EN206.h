@@ -83,6 +83,7 @@ FreshClasses classifyFresh(const ClassRules& rules, const FreshProperties& prope
 /// J-ring blocking rating from the difference of slump-flow and J-ring spreads, SF - SF_J
 /// (ASTM C1621): below `minimal_mm` (25) "no visible blocking", up to
 /// `noticeable_mm` (50) "minimal to noticeable blocking", above "noticeable to extreme blocking".
-std::string jringBlockingRating(double sf_minus_sfj_mm, double minimal_mm = 25.0, double noticeable_mm = 50.0);
+std::string jringBlockingRating(double sf_minus_sfj_mm, double minimal_mm = 25.0,
+                                double noticeable_mm = 50.0);
 
 }  // namespace sccmix::core

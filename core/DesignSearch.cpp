@@ -250,8 +250,7 @@ DesignSolver_NLopt Designer::makeSolver(const std::vector<SuspensionLaw>& br,
                                         const std::vector<double>& lb,
                                         const std::vector<double>& ub, DesignAim aim,
                                         bool narrow) const {
-  return DesignSolver_NLopt(p_, aim, br, lb, ub, narrow ? aimLo_ : lnLo_,
-                            narrow ? aimHi_ : lnHi_);
+  return DesignSolver_NLopt(p_, aim, br, lb, ub, narrow ? aimLo_ : lnLo_, narrow ? aimHi_ : lnHi_);
 }
 
 std::vector<double> Designer::runSolver(DesignSolver_NLopt& s, const std::vector<double>& x0,

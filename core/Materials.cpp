@@ -60,8 +60,8 @@ const Material& MaterialLibrary::get(const std::string& name, const std::string&
   if (const Material* m = find(name)) return *m;
   std::string known;
   for (const auto& [key, m] : materials_) known += (known.empty() ? "" : ", ") + key;
-  throw InputError(field, "\"" + name + "\"", "unknown constituent; known: " + known +
-                                                  " (size fractions as NAME_SUFFIX)");
+  throw InputError(field, "\"" + name + "\"",
+                   "unknown constituent; known: " + known + " (size fractions as NAME_SUFFIX)");
 }
 
 std::vector<std::string> MaterialLibrary::names() const {

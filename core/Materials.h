@@ -19,7 +19,7 @@ enum class MaterialKind {
   FineAggregate,    ///< sand, quartz sand (< 2 mm here)
   CoarseAggregate,  ///< coarse aggregate (4-10 mm here)
   Water,
-  Admixture,        ///< superplasticiser, VMA: liquids, part of the paste
+  Admixture,  ///< superplasticiser, VMA: liquids, part of the paste
   Fibre,
 };
 
@@ -32,12 +32,12 @@ bool isSolidPhaseKind(MaterialKind kind);
 struct Material {
   std::string name;
   MaterialKind kind = MaterialKind::Filler;
-  std::string phase;          ///< solid phase it belongs to (empty for liquids/cement)
-  int phase_order = 0;        ///< default position of the phase, finest first
+  std::string phase;    ///< solid phase it belongs to (empty for liquids/cement)
+  int phase_order = 0;  ///< default position of the phase, finest first
   double density_kg_m3 = 0;
   double price_eur_per_kg = 0;
   double co2_kg_per_kg = 0;
-  bool fractions = false;     ///< NAME_SUFFIX entries are size fractions of this material
+  bool fractions = false;  ///< NAME_SUFFIX entries are size fractions of this material
 };
 
 class MaterialLibrary {

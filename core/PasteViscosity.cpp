@@ -44,14 +44,15 @@ PasteEstimate PasteViscosity_KriegerDoughertySP::estimate(const PasteComposition
 
 std::unique_ptr<PasteViscosityModel> makePasteViscosityModel(const std::string& name,
                                                              const PasteModelParameters& p) {
-  if (name == "krieger_dougherty_sp")
-    return std::make_unique<PasteViscosity_KriegerDoughertySP>(p);
+  if (name == "krieger_dougherty_sp") return std::make_unique<PasteViscosity_KriegerDoughertySP>(p);
   if (name == "none") return nullptr;
   std::string known;
   for (const auto& n : pasteViscosityModelNames()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("paste_model", "\"" + name + "\"", "unknown paste model; known: " + known);
 }
 
-std::vector<std::string> pasteViscosityModelNames() { return {"krieger_dougherty_sp", "none"}; }
+std::vector<std::string> pasteViscosityModelNames() {
+  return {"krieger_dougherty_sp", "none"};
+}
 
 }  // namespace sccmix::core

@@ -44,8 +44,7 @@ std::vector<std::string> validateRecipe(const Recipe& r, const VolumeTolerance& 
     if (!std::isfinite(c.mass_kg_m3) || c.mass_kg_m3 < 0)
       throw InputError(field, formatNumber(c.mass_kg_m3), "must be a number >= 0 kg/m3");
     if (!(c.density_kg_m3 > 0))
-      throw InputError("density of " + c.name, formatNumber(c.density_kg_m3),
-                       "must be > 0 kg/m3");
+      throw InputError("density of " + c.name, formatNumber(c.density_kg_m3), "must be > 0 kg/m3");
   }
   if (r.massOfKind(MaterialKind::Water) <= 0)
     throw InputError("kg_per_m3.water", formatNumber(r.massOfKind(MaterialKind::Water)),

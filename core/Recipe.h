@@ -14,7 +14,7 @@ struct Constituent {
   std::string name;      ///< as written in the recipe, e.g. "quartz_sand_9_300um"
   std::string material;  ///< library material it resolves to, e.g. "quartz_sand"
   MaterialKind kind = MaterialKind::Filler;
-  std::string phase;     ///< solid phase in the viscosity model (empty for liquids)
+  std::string phase;  ///< solid phase in the viscosity model (empty for liquids)
   int phase_order = 0;
   double mass_kg_m3 = 0;
   double density_kg_m3 = 0;
@@ -69,18 +69,18 @@ struct ConstituentVolume {
 /// The basic figures of a recipe: volumes, masses and ratios.
 struct RecipeSummary {
   std::vector<ConstituentVolume> volumes;  ///< every constituent, then fibres, then air
-  double total_volume_m3 = 0;   ///< constituents + fibres + air
-  double total_mass_kg = 0;     ///< per nominal m3
-  double binder_kg_m3 = 0;      ///< cement + CRMs
+  double total_volume_m3 = 0;              ///< constituents + fibres + air
+  double total_mass_kg = 0;                ///< per nominal m3
+  double binder_kg_m3 = 0;                 ///< cement + CRMs
   double cement_kg_m3 = 0;
   double water_kg_m3 = 0;
   double superplasticiser_kg_m3 = 0;
   double water_to_binder = 0;
   double water_to_cement = 0;
   double superplasticiser_to_water = 0;
-  double paste_volume_m3 = 0;   ///< cement, CRMs, filler, water, admixtures
-  double solids_volume_m3 = 0;  ///< fine and coarse aggregate
-  double paste_to_solids = 0;   ///< by volume (Table 4.4)
+  double paste_volume_m3 = 0;      ///< cement, CRMs, filler, water, admixtures
+  double solids_volume_m3 = 0;     ///< fine and coarse aggregate
+  double paste_to_solids = 0;      ///< by volume (Table 4.4)
   double fresh_density_kg_m3 = 0;  ///< total mass / total volume
   std::vector<std::string> warnings;
 };

@@ -106,9 +106,9 @@ ViscosityResult estimateViscosity(const Recipe& recipe, const ViscosityOptions& 
   }
 
   const Viscosity_GhanbariKarihaloo2009 model(options.suspension);
-  r.steps = model.stepwise(r.paste_volume_m3, r.paste_viscosity_pa_s,
-                           solidPhases(recipe, options.order.empty() ? recipe.viscosity_order
-                                                                     : options.order));
+  r.steps = model.stepwise(
+      r.paste_volume_m3, r.paste_viscosity_pa_s,
+      solidPhases(recipe, options.order.empty() ? recipe.viscosity_order : options.order));
   r.plastic_viscosity_without_fibres_pa_s =
       r.steps.empty() ? r.paste_viscosity_pa_s : r.steps.back().viscosity_pa_s;
   r.plastic_viscosity_pa_s = r.plastic_viscosity_without_fibres_pa_s;

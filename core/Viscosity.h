@@ -18,7 +18,7 @@ struct ViscosityOptions {
   /// viscosity_order, else the materials' phase_order. Must name every solid
   /// phase of the recipe once.
   std::vector<std::string> order;
-  std::optional<double> paste_viscosity_pa_s;  ///< overrides the recipe's
+  std::optional<double> paste_viscosity_pa_s;        ///< overrides the recipe's
   const PasteViscosityModel* paste_model = nullptr;  ///< used when no value is given
 };
 

@@ -13,7 +13,8 @@ namespace testmix {
 
 inline std::vector<sccmix::core::Grade> dataGrades() {
   const std::string path = std::string(SCCMIX_DATA_DIR) + "/grades.json";
-  return sccmix::app::gradesFromJson(sccmix::app::readJsonFile(path, "grades"), path, thesisLibrary());
+  return sccmix::app::gradesFromJson(sccmix::app::readJsonFile(path, "grades"), path,
+                                     thesisLibrary());
 }
 
 }  // namespace testmix

@@ -13,7 +13,8 @@ sccmix::core::Recipe twoThingRecipe(double cement_kg, double water_kg) {
   r.id = "t";
   r.constituents.push_back(
       {"cement", "cement", sccmix::core::MaterialKind::Binder, "", 0, cement_kg, 3000});
-  r.constituents.push_back({"water", "water", sccmix::core::MaterialKind::Water, "", 0, water_kg, 1000});
+  r.constituents.push_back(
+      {"water", "water", sccmix::core::MaterialKind::Water, "", 0, water_kg, 1000});
   return r;
 }
 
@@ -88,9 +89,10 @@ TEST(BatchTicket, LinesAreInBatchingOrder) {
   r.constituents.push_back({"water", "water", sccmix::core::MaterialKind::Water, "", 0, 150, 1000});
   r.constituents.push_back(
       {"sand", "sand", sccmix::core::MaterialKind::FineAggregate, "sand", 3, 800, 2650});
+  r.constituents.push_back({"superplasticiser", "superplasticiser",
+                            sccmix::core::MaterialKind::Admixture, "", 0, 3, 1070});
   r.constituents.push_back(
-      {"superplasticiser", "superplasticiser", sccmix::core::MaterialKind::Admixture, "", 0, 3, 1070});
-  r.constituents.push_back({"cement", "cement", sccmix::core::MaterialKind::Binder, "", 0, 400, 3150});
+      {"cement", "cement", sccmix::core::MaterialKind::Binder, "", 0, 400, 3150});
   sccmix::core::BatchOptions o;
   const auto t = sccmix::core::makeBatchTicket(r, o);
   ASSERT_EQ(t.lines.size(), 4u);

@@ -93,7 +93,8 @@ TEST(CliRecipeShow, RecipeByPath) {
 // ---- bad input: a clear message naming field, value and limit; non-zero exit.
 
 TEST(CliBadInput, MalformedJsonGivesLineAndColumn) {
-  const std::string p = writeTemp("malformed.json", "{\n  \"kg_per_m3\": {\n    \"cement\": 500,,\n  }\n}\n");
+  const std::string p =
+      writeTemp("malformed.json", "{\n  \"kg_per_m3\": {\n    \"cement\": 500,,\n  }\n}\n");
   const CliResult r = runSccmix({"viscosity", p});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("cannot parse recipe"), std::string::npos) << r.err;
@@ -110,26 +111,32 @@ TEST(CliBadInput, MissingFile) {
 }
 
 TEST(CliBadInput, UnknownConstituent) {
-  const std::string p = writeTemp("unknown.json", R"({"kg_per_m3": {"cement": 500, "water": 150, "gravel": 900}})");
+  const std::string p =
+      writeTemp("unknown.json", R"({"kg_per_m3": {"cement": 500, "water": 150, "gravel": 900}})");
   const CliResult r = runSccmix({"viscosity", p});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("kg_per_m3.gravel = \"gravel\": unknown constituent"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("kg_per_m3.gravel = \"gravel\": unknown constituent"), std::string::npos)
+      << r.err;
 }
 
 TEST(CliBadInput, NegativeAndNonNumericAmounts) {
   std::string body = kMix4Body;
-  const std::string neg = writeTemp("negative.json", "{" + std::string(body).replace(body.find("700"), 3, "-700") + "}");
+  const std::string neg = writeTemp(
+      "negative.json", "{" + std::string(body).replace(body.find("700"), 3, "-700") + "}");
   CliResult r = runSccmix({"recipe", "show", neg});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("kg_per_m3.sand = -700: must be >= 0 kg/m3"), std::string::npos) << r.err;
-  const std::string nan = writeTemp("nonnumeric.json", "{" + std::string(body).replace(body.find("700"), 3, "\"lots\"") + "}");
+  const std::string nan = writeTemp(
+      "nonnumeric.json", "{" + std::string(body).replace(body.find("700"), 3, "\"lots\"") + "}");
   r = runSccmix({"recipe", "show", nan});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("kg_per_m3.sand = \"lots\": must be a number (kg/m3)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("kg_per_m3.sand = \"lots\": must be a number (kg/m3)"), std::string::npos)
+      << r.err;
 }
 
 TEST(CliBadInput, SolidFractionAtPhiMax) {
-  const std::string p = writeTemp("dense.json", R"({"kg_per_m3": {"cement": 560, "water": 180, "sand": 1700},
+  const std::string p =
+      writeTemp("dense.json", R"({"kg_per_m3": {"cement": 560, "water": 180, "sand": 1700},
     "paste_viscosity_pa_s": 0.4})");
   const CliResult r = runSccmix({"viscosity", p});
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -140,12 +147,14 @@ TEST(CliBadInput, SolidFractionAtPhiMax) {
 TEST(CliBadInput, FibresWithZeroLengthOrDiameter) {
   for (const std::string& f : {std::string(R"("length_mm": 0, "diameter_mm": 0.55)"),
                                std::string(R"("length_mm": 30, "diameter_mm": 0)")}) {
-    const std::string p = writeTemp("fibres.json", "{" + std::string(kMix4Body) +
-                                                       R"(, "fibres": {"volume_fraction": 0.005, )" + f + "}}");
+    const std::string p =
+        writeTemp("fibres.json", "{" + std::string(kMix4Body) +
+                                     R"(, "fibres": {"volume_fraction": 0.005, )" + f + "}}");
     const CliResult r = runSccmix({"viscosity", p});
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find(f.find("length_mm\": 0") != std::string::npos ? "fibres.length_mm = 0: must be > 0 mm"
-                                                                          : "fibres.diameter_mm = 0: must be > 0 mm"),
+    EXPECT_NE(r.err.find(f.find("length_mm\": 0") != std::string::npos
+                             ? "fibres.length_mm = 0: must be > 0 mm"
+                             : "fibres.diameter_mm = 0: must be > 0 mm"),
               std::string::npos)
         << r.err;
   }
@@ -153,14 +162,16 @@ TEST(CliBadInput, FibresWithZeroLengthOrDiameter) {
 
 TEST(CliBadInput, VolumeFarFromOneCubicMetre) {
   // +3 % of sand volume: a warning with the figure, still runs.
-  const std::string warn = writeTemp("warn.json", R"({"kg_per_m3": {"cement": 500, "micro_silica": 75,
+  const std::string warn =
+      writeTemp("warn.json", R"({"kg_per_m3": {"cement": 500, "micro_silica": 75,
     "limestone_powder": 200, "sand": 780, "coarse_aggregate": 833, "water": 138},
     "superplasticiser_to_water": 0.14, "paste_viscosity_pa_s": 0.4})");
   CliResult r = runSccmix({"viscosity", warn, "--json"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("warning: total volume is 1.03"), std::string::npos) << r.err;
   // Far beyond the 5 % tolerance: an error.
-  const std::string bad = writeTemp("toolarge.json", R"({"kg_per_m3": {"cement": 500, "micro_silica": 75,
+  const std::string bad =
+      writeTemp("toolarge.json", R"({"kg_per_m3": {"cement": 500, "micro_silica": 75,
     "limestone_powder": 200, "sand": 1000, "coarse_aggregate": 833, "water": 138},
     "superplasticiser_to_water": 0.14, "paste_viscosity_pa_s": 0.4})");
   r = runSccmix({"viscosity", bad});
@@ -211,7 +222,8 @@ TEST(RecipeReader, RoundTripKeepsViscosity) {
   g.data_dir = SCCMIX_DATA_DIR;
   const sccmix::app::AppContext ctx(g);
   const sccmix::core::Recipe r = sccmix::app::loadRecipe("mix6", ctx);
-  const sccmix::core::Recipe back = sccmix::app::parseRecipe(sccmix::app::recipeToJson(r), ctx.materials(), "round trip").recipe;
+  const sccmix::core::Recipe back =
+      sccmix::app::parseRecipe(sccmix::app::recipeToJson(r), ctx.materials(), "round trip").recipe;
   EXPECT_DOUBLE_EQ(sccmix::core::estimateViscosity(back).plastic_viscosity_pa_s,
                    sccmix::core::estimateViscosity(r).plastic_viscosity_pa_s);
 }
@@ -220,7 +232,8 @@ TEST(RecipeReader, PerRecipeDensityOverride) {
   sccmix::app::GlobalOptions g;
   g.data_dir = SCCMIX_DATA_DIR;
   const sccmix::app::AppContext ctx(g);
-  json j = json::parse(std::string("{") + kMix4Body + R"(, "densities_kg_m3": {"coarse_aggregate": 2700}})");
+  json j = json::parse(std::string("{") + kMix4Body +
+                       R"(, "densities_kg_m3": {"coarse_aggregate": 2700}})");
   const sccmix::core::Recipe r = sccmix::app::parseRecipe(j, ctx.materials(), "override").recipe;
   EXPECT_DOUBLE_EQ(r.constituents[r.indexOf("coarse_aggregate")].density_kg_m3, 2700);
   j["densities_kg_m3"] = {{"unobtainium", 1}};

@@ -215,7 +215,8 @@ TEST(Database, RecordsRoundTrip) {
   EXPECT_THROW(db.storeSimulationRun(run), sccmix::app::DatabaseError);
   EXPECT_EQ(db.listSimulationRuns().size(), 1u);
 
-  sccmix::app::CorrelationTableRecord t{0, "tab", "test", R"({"plastic_viscosity_pa_s":[1,2]})", ""};
+  sccmix::app::CorrelationTableRecord t{0, "tab", "test", R"({"plastic_viscosity_pa_s":[1,2]})",
+                                        ""};
   db.upsertCorrelationTable(t);
   t.source = "test2";
   db.upsertCorrelationTable(t);

@@ -41,7 +41,8 @@ const std::vector<std::string> kVars = {"cement", "ggbs", "limestone_powder", "s
                                         "coarse_aggregate"};
 
 /// Every constraint, checked independently of the search's own figures.
-void expectValidMix(const sccmix::core::DesignRequest& rq, const sccmix::core::DesignedMix& m, double tol_pct) {
+void expectValidMix(const sccmix::core::DesignRequest& rq, const sccmix::core::DesignedMix& m,
+                    double tol_pct) {
   const sccmix::core::RecipeSummary s = sccmix::core::computeRecipeSummary(m.recipe);
   EXPECT_NEAR(s.total_volume_m3, 1.0, 1e-4);
   EXPECT_NEAR(m.volume_m3, s.total_volume_m3, 1e-12);
@@ -72,7 +73,8 @@ void expectValidMix(const sccmix::core::DesignRequest& rq, const sccmix::core::D
 void expectPairwiseDistinct(const sccmix::core::DesignResult& r, double d) {
   for (size_t a = 0; a < r.mixes.size(); ++a)
     for (size_t b = a + 1; b < r.mixes.size(); ++b)
-      EXPECT_GE(sccmix::core::mixDistance(r.mixes[a].recipe, r.mixes[b].recipe, kVars), d * (1 - 1e-6))
+      EXPECT_GE(sccmix::core::mixDistance(r.mixes[a].recipe, r.mixes[b].recipe, kVars),
+                d * (1 - 1e-6))
           << a << " vs " << b;
 }
 
@@ -271,7 +273,8 @@ TEST(Design, BadRequestsAreInputErrors) {
   rq.tolerance = 0;
   EXPECT_THROW(sccmix::core::designMixes(rq), sccmix::core::InputError);
   EXPECT_THROW(sccmix::core::designObjectiveFromString("cheapest"), sccmix::core::InputError);
-  EXPECT_EQ(sccmix::core::designObjectiveFromString("min-co2"), sccmix::core::DesignObjective::MinCo2);
+  EXPECT_EQ(sccmix::core::designObjectiveFromString("min-co2"),
+            sccmix::core::DesignObjective::MinCo2);
 }
 
 TEST(DesignProblem, CheckNamesEachBrokenConstraint) {
@@ -310,11 +313,12 @@ TEST(DesignProblem, CheckNamesEachBrokenConstraint) {
 TEST(DesignProblem, LnFactorIsTheLogOfEachLaw) {
   const sccmix::core::Viscosity_GhanbariKarihaloo2009 m;
   for (double phi : {0.01, 0.05, 0.0999}) {
-    EXPECT_NEAR(m.lnFactor(phi, sccmix::core::SuspensionLaw::Einstein), std::log(m.factor(phi)), 1e-14);
+    EXPECT_NEAR(m.lnFactor(phi, sccmix::core::SuspensionLaw::Einstein), std::log(m.factor(phi)),
+                1e-14);
   }
   for (double phi : {0.10, 0.3, 0.6}) {
-    EXPECT_NEAR(m.lnFactor(phi, sccmix::core::SuspensionLaw::KriegerDougherty), std::log(m.factor(phi)),
-                1e-12);
+    EXPECT_NEAR(m.lnFactor(phi, sccmix::core::SuspensionLaw::KriegerDougherty),
+                std::log(m.factor(phi)), 1e-12);
   }
   // Beyond kLnFactorLinearFrom phi_m: finite, continuous and increasing.
   const double pc = sccmix::core::Viscosity_GhanbariKarihaloo2009::kLnFactorLinearFrom * 0.63;
@@ -333,7 +337,8 @@ TEST(DesignSolver, ReportsHowTheSolveEnded) {
     ub.push_back(v.ub);
   }
   const std::vector<double> x0 = p.startPoint();
-  sccmix::core::DesignSolver_NLopt s(p, sccmix::core::DesignAim::HitVolume, p.branchesAt(x0.data()), lb, ub);
+  sccmix::core::DesignSolver_NLopt s(p, sccmix::core::DesignAim::HitVolume, p.branchesAt(x0.data()),
+                                     lb, ub);
   const auto x = s.solve(x0, rq.max_evaluations, sccmix::core::DesignAlgorithm::SLSQP);
   EXPECT_GT(s.iterations(), 0);
   EXPECT_LE(s.iterations(), rq.max_evaluations);

@@ -19,7 +19,8 @@ sccmix::app::AppContext makeContext(const std::string& db) {
   return sccmix::app::AppContext(g);
 }
 
-double viscosity(const sccmix::core::Recipe& r, const sccmix::app::AppContext& ctx, bool with_fibres) {
+double viscosity(const sccmix::core::Recipe& r, const sccmix::app::AppContext& ctx,
+                 bool with_fibres) {
   sccmix::core::ViscosityOptions vo;
   vo.paste_model = ctx.pasteModel();
   const auto v = sccmix::core::estimateViscosity(r, vo);
@@ -40,7 +41,8 @@ TEST(Export, RoundTripKeepsViscosityForEveryReferenceMix) {
     EXPECT_NE(exported["provenance"]["tool"].get<std::string>().find("sccmix"), std::string::npos);
     // re-import from the exported text
     const nlohmann::json back = nlohmann::json::parse(exported.dump());
-    const sccmix::app::LoadedRecipe re = sccmix::app::parseRecipe(back, ctx.materials(), "exported " + id);
+    const sccmix::app::LoadedRecipe re =
+        sccmix::app::parseRecipe(back, ctx.materials(), "exported " + id);
     for (bool fib : {false, true})
       EXPECT_NEAR(viscosity(re.recipe, ctx, fib), viscosity(src.loaded.recipe, ctx, fib),
                   1e-9 * viscosity(src.loaded.recipe, ctx, fib))

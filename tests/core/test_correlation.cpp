@@ -47,8 +47,10 @@ TEST(Correlation, MonotoneBetweenRowsAndWithinBrackets) {
 
 TEST(Correlation, PchipKeepsFlatDataFlat) {
   const std::vector<double> x = {1, 2, 3, 4}, y = {1, 1, 2, 2};
-  for (double q = 1; q <= 2; q += 0.1) EXPECT_NEAR(sccmix::core::interpolateMonotone(x, y, q), 1.0, 1e-12);
-  for (double q = 3; q <= 4; q += 0.1) EXPECT_NEAR(sccmix::core::interpolateMonotone(x, y, q), 2.0, 1e-12);
+  for (double q = 1; q <= 2; q += 0.1)
+    EXPECT_NEAR(sccmix::core::interpolateMonotone(x, y, q), 1.0, 1e-12);
+  for (double q = 3; q <= 4; q += 0.1)
+    EXPECT_NEAR(sccmix::core::interpolateMonotone(x, y, q), 2.0, 1e-12);
 }
 
 TEST(Correlation, LinearBetweenRows) {
@@ -64,8 +66,8 @@ TEST(Correlation, OutsideTheTableIsFlaggedAndDocumented) {
   EXPECT_TRUE(hi.extrapolated);
   EXPECT_NEAR(*hi.t500_s, 2.9 + 0.2 * 2, 1e-12);  // linear from the end interval
   EXPECT_DOUBLE_EQ(hi.table_max_viscosity_pa_s, 14);
-  const auto lo =
-      sccmix::core::predictFlowTimes(t, 4, sccmix::core::Interpolation::Pchip, sccmix::core::Extrapolation::Clamp);
+  const auto lo = sccmix::core::predictFlowTimes(t, 4, sccmix::core::Interpolation::Pchip,
+                                                 sccmix::core::Extrapolation::Clamp);
   EXPECT_TRUE(lo.extrapolated);
   EXPECT_DOUBLE_EQ(*lo.t500_s, 1.7);
   // Never a negative time.
@@ -90,7 +92,8 @@ TEST(Correlation, BadTablesAreInputErrors) {
   t = sccmix::core::thesisMix4Table();
   t.t500_s.pop_back();
   EXPECT_THROW(sccmix::core::validateCorrelationTable(t), sccmix::core::InputError);
-  EXPECT_THROW(sccmix::core::predictFlowTimes(sccmix::core::thesisMix4Table(), -1), sccmix::core::InputError);
+  EXPECT_THROW(sccmix::core::predictFlowTimes(sccmix::core::thesisMix4Table(), -1),
+               sccmix::core::InputError);
 }
 
 TEST(Correlation, DataFileMatchesTheBuiltInTable) {

@@ -191,7 +191,8 @@ TEST(Proportioning, BadInputNamesTheField) {
   }
   in = workedExample();
   in.t = {{"micro_silica", 4.0}, {"limestone_powder", 0.25}, {"sand", 1}, {"coarse_aggregate", 1}};
-  EXPECT_THROW(sccmix::core::Proportioning_DeebKarihaloo2013(in, lib), sccmix::core::InputError);  // phi < 0
+  EXPECT_THROW(sccmix::core::Proportioning_DeebKarihaloo2013(in, lib),
+               sccmix::core::InputError);  // phi < 0
   in = workedExample();
   in.order = {"micro_silica", "sand"};
   EXPECT_THROW(sccmix::core::Proportioning_DeebKarihaloo2013(in, lib), sccmix::core::InputError);

@@ -48,8 +48,7 @@ TEST(ViscosityMix6, FullPrecisionWorkedExample) {
   const int factorDigits = 2;
   EXPECT_DOUBLE_EQ(roundTo(r.steps[0].factor, factorDigits), printedFactor[0]);
   EXPECT_DOUBLE_EQ(roundTo(r.steps[3].factor, factorDigits), printedFactor[3]);
-  for (int i = 0; i < 4; ++i)
-    EXPECT_NEAR(r.steps[i].factor, printedFactor[i], 0.011) << phases[i];
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.steps[i].factor, printedFactor[i], 0.011) << phases[i];
   EXPECT_EQ(r.steps[0].model, "einstein");
   EXPECT_EQ(r.steps[1].model, "krieger_dougherty");
   expectRel(r.plastic_viscosity_without_fibres_pa_s, 9.69, 1e-3);
@@ -60,7 +59,8 @@ TEST(ViscosityMix6, FullPrecisionWorkedExample) {
 }
 
 TEST(ViscosityMix8, FibreStep) {
-  const double factor = sccmix::core::Viscosity_GhanbariKarihaloo2009::fibreFactor(0.025, 30.0 / 0.55);
+  const double factor =
+      sccmix::core::Viscosity_GhanbariKarihaloo2009::fibreFactor(0.025, 30.0 / 0.55);
   expectRel(factor, 17.575, 1e-3);
   expectRel(3.1 * factor, 54.48, 1e-3);
   expectRel(3.1 * factor, 54.3, 0.004);  // 0.3 % from the print
@@ -153,8 +153,8 @@ TEST(Stepwise, LinearInPasteViscosity) {
   o.paste_viscosity_pa_s = 0.8;
   const auto r = sccmix::core::estimateViscosity(testmix::mix4(), o);
   EXPECT_EQ(r.paste_viscosity_source, "option");
-  expectRel(r.plastic_viscosity_pa_s, 2 * sccmix::core::estimateViscosity(testmix::mix4()).plastic_viscosity_pa_s,
-            1e-12);
+  expectRel(r.plastic_viscosity_pa_s,
+            2 * sccmix::core::estimateViscosity(testmix::mix4()).plastic_viscosity_pa_s, 1e-12);
 }
 
 TEST(Stepwise, SplittingAPhaseIntoTwoEqualHalvesIncreasesViscosityOnlyModestly) {
