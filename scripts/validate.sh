@@ -3,9 +3,9 @@
 # place, between the markers <!-- validate:NAME --> and <!-- /validate -->, so that the
 # figures there are the code's.
 #
-#   scripts/validate.sh --quick           the coarse CI table (deterministic; under a minute)
+#   scripts/validate.sh --quick           the coarse CI table (deterministic; about 15 s)
 #   scripts/validate.sh --full            every table (analytic checks, calibration,
-#                                         resolution, L-box and J-ring, speed): about an hour
+#                                         resolution, L-box and J-ring, speed): 15-20 min
 #   scripts/validate.sh --quick --check   regenerate into a temporary copy and fail (exit 1,
 #                                         with the diff) if the committed file differs
 #
