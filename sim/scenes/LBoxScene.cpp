@@ -195,10 +195,7 @@ void LBoxScene::finish(const Solver& solver) {
 LBoxResult runLBox(const LBoxParams& params, const ProgressCallback& progress,
                    const SnapshotCallback& snapshot) {
   LBoxScene scene(params);
-  const RunResult run = runScene(scene, progress, snapshot);
-  LBoxResult r = scene.result();
-  static_cast<RunResult&>(r) = run;
-  return r;
+  return runSceneResult(scene, progress, snapshot);
 }
 
 }  // namespace sccmix::sim

@@ -12,4 +12,15 @@ namespace sccmix::sim {
 RunResult runScene(Scene& scene, const ProgressCallback& progress = {},
                    const SnapshotCallback& snapshot = {});
 
+/// Runs a scene whose results (`result()`) derive from RunResult, and returns them with the
+/// common part filled in by the run loop.
+template <class SceneT>
+auto runSceneResult(SceneT& scene, const ProgressCallback& progress,
+                    const SnapshotCallback& snapshot) {
+  const RunResult run = runScene(scene, progress, snapshot);
+  auto r = scene.result();
+  static_cast<RunResult&>(r) = run;
+  return r;
+}
+
 }  // namespace sccmix::sim

@@ -192,10 +192,7 @@ JRingMeasure SlumpFlowScene::ringHeights(const Particles& P) const {
 SlumpFlowResult runSlumpFlow(const SlumpFlowParams& params, const ProgressCallback& progress,
                              const SnapshotCallback& snapshot) {
   SlumpFlowScene scene(params);
-  const RunResult run = runScene(scene, progress, snapshot);
-  SlumpFlowResult r = scene.result();
-  static_cast<RunResult&>(r) = run;
-  return r;
+  return runSceneResult(scene, progress, snapshot);
 }
 
 }  // namespace sccmix::sim
