@@ -52,6 +52,14 @@ double numberField(const nlohmann::json& obj, const std::string& key, const std:
   return v.get<double>();
 }
 
+std::string stringField(const nlohmann::json& obj, const std::string& key, const std::string& field,
+                        const std::string& fallback) {
+  if (!obj.contains(key)) return fallback;
+  const auto& v = obj.at(key);
+  if (!v.is_string()) throw core::InputError(field, v.dump(), "must be a string");
+  return v.get<std::string>();
+}
+
 }  // namespace
 
 const core::MaterialLibrary& AppContext::materials() const {
@@ -63,13 +71,15 @@ const core::MaterialLibrary& AppContext::materials() const {
   auto lib = std::make_unique<core::MaterialLibrary>();
   for (const auto& [name, m] : j.at("materials").items()) {
     const std::string field = path + ": materials." + name;
+    if (!m.is_object()) throw core::InputError(field, m.dump(), "must be an object");
     core::Material mat;
     mat.name = name;
-    const std::string kind = m.value("kind", "");
+    const std::string kind = stringField(m, "kind", field + ".kind", "");
     const auto k = core::materialKindFromString(kind);
     if (!k) throw core::InputError(field + ".kind", "\"" + kind + "\"", "unknown material kind");
     mat.kind = *k;
-    mat.phase = m.value("phase", core::isSolidPhaseKind(mat.kind) ? name : "");
+    mat.phase =
+        stringField(m, "phase", field + ".phase", core::isSolidPhaseKind(mat.kind) ? name : "");
     mat.phase_order =
         static_cast<int>(numberField(m, "phase_order", field + ".phase_order", 0, false));
     mat.density_kg_m3 = numberField(m, "density_kg_m3", field + ".density_kg_m3", 0, true);
@@ -79,7 +89,10 @@ const core::MaterialLibrary& AppContext::materials() const {
     mat.price_eur_per_kg =
         numberField(m, "price_eur_per_kg", field + ".price_eur_per_kg", 0, false);
     mat.co2_kg_per_kg = numberField(m, "co2_kg_per_kg", field + ".co2_kg_per_kg", 0, false);
-    mat.fractions = m.value("fractions", false);
+    if (m.contains("fractions") && !m.at("fractions").is_boolean())
+      throw core::InputError(field + ".fractions", m.at("fractions").dump(),
+                             "must be true or false");
+    mat.fractions = m.contains("fractions") && m.at("fractions").get<bool>();
     lib->add(mat);
   }
   materials_ = std::move(lib);
@@ -93,8 +106,10 @@ const core::PasteViscosityModel* AppContext::pasteModel() const {
   const fs::path path = fs::path(dataDir()) / "paste_model.json";
   if (fs::exists(path)) {
     const nlohmann::json j = readJsonFile(path.string(), "paste model");
-    name = j.value("model", name);
     const std::string f = path.string() + ": ";
+    if (!j.is_object())
+      throw core::InputError(path.string(), j.type_name(), "must be a JSON object");
+    name = stringField(j, "model", f + "model", name);
     p.reference_viscosity_pa_s =
         numberField(j, "reference_viscosity_pa_s", f + "reference_viscosity_pa_s",
                     p.reference_viscosity_pa_s, false);

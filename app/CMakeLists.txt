@@ -3,6 +3,7 @@
 add_library(sccmix_app_lib STATIC
   AppContext.cpp
   JsonFile.cpp
+  OptionChecks.cpp
   RecipeFile.cpp
   TextTable.cpp
   Warnings.cpp

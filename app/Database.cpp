@@ -1,5 +1,7 @@
 #include "Database.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -178,8 +180,10 @@ bool Statement::columnIsNull(int col) const {
 
 // ----------------------------------------------------------------- Database
 
-Database::Database(const std::string& path) : path_(path) {
-  const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX;
+Database::Database(const std::string& path, Access access) : path_(path) {
+  const int flags = (access == Access::ReadOnly ? SQLITE_OPEN_READONLY
+                                                : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+                    SQLITE_OPEN_FULLMUTEX;
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
   if (rc != SQLITE_OK) {
     const std::string msg = errorText(db_, rc);
@@ -188,13 +192,36 @@ Database::Database(const std::string& path) : path_(path) {
     throw DatabaseError("cannot open database " + path + ": " + msg);
   }
   try {
-    configure();
-    migrate();
+    checkSchemaVersion(access);
+    if (access == Access::ReadWrite) {
+      configure();
+      migrate();
+    } else {
+      sqlite3_extended_result_codes(db_, 1);
+      sqlite3_busy_timeout(db_, 5000);
+    }
   } catch (const DatabaseError& e) {
     sqlite3_close_v2(db_);
     db_ = nullptr;
     throw DatabaseError(std::string("cannot open database ") + path + ": " + e.what());
   }
+}
+
+void Database::checkSchemaVersion(Access access) const {
+  // Read before anything is written (even the journal mode), so that a file
+  // sccmix cannot use is left exactly as it was.
+  const int v = schemaVersion();
+  const int latest = latestSchemaVersion();
+  if (v < 0)
+    throw DatabaseError("schema version " + std::to_string(v) + " is not one sccmix writes (0.." +
+                        std::to_string(latest) + "): not a sccmix database, or a damaged one");
+  if (v > latest)
+    throw DatabaseError("schema version " + std::to_string(v) + " is newer than this sccmix's (" +
+                        std::to_string(latest) + "); use a newer sccmix");
+  if (access == Access::ReadOnly && v != latest)
+    throw DatabaseError("schema version " + std::to_string(v) + " needs migrating to " +
+                        std::to_string(latest) +
+                        ", which needs write access; open it once where it can be written");
 }
 
 Database::~Database() {
@@ -247,9 +274,9 @@ void Database::migrate() {
   for (;;) {
     Transaction tx(*this);
     const int v = schemaVersion();
-    if (v > latest)
-      throw DatabaseError("schema version " + std::to_string(v) + " is newer than this sccmix's (" +
-                          std::to_string(latest) + "); use a newer sccmix");
+    if (v < 0 || v > latest)  // changed by another process since checkSchemaVersion
+      throw DatabaseError("schema version " + std::to_string(v) + " is outside 0.." +
+                          std::to_string(latest));
     if (v == latest) {
       tx.commit();
       return;
@@ -601,9 +628,27 @@ DatabaseCounts Database::counts() const {
 
 // ---------------------------------------------------------- project helper
 
-std::unique_ptr<Database> openProjectDatabase(const AppContext& ctx) {
+namespace {
+
+/// An existing database file that this process may not write, or whose directory it may not
+/// write (SQLite keeps its journal beside the file).
+bool notWritable(const std::string& path) {
   namespace fs = std::filesystem;
-  auto db = std::make_unique<Database>(ctx.dbPath());
+  std::error_code ec;
+  if (path == ":memory:" || !fs::exists(path, ec)) return false;
+  const fs::path dir =
+      fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  return ::access(path.c_str(), W_OK) != 0 || ::access(dir.c_str(), W_OK | X_OK) != 0;
+}
+
+}  // namespace
+
+std::unique_ptr<Database> openProjectDatabase(const AppContext& ctx, DbUse use) {
+  namespace fs = std::filesystem;
+  const std::string path = ctx.dbPath();
+  if (use == DbUse::Read && notWritable(path))
+    return std::make_unique<Database>(path, Database::Access::ReadOnly);
+  auto db = std::make_unique<Database>(path);
   // Seed once: the default correlation table and the material library.
   if (!db->setting("seeded")) {
     Database::Transaction tx(*db);

@@ -127,9 +127,14 @@ struct DatabaseCounts {
 
 class Database {
  public:
+  enum class Access {
+    ReadWrite,  ///< created if needed, migrated to the latest schema
+    ReadOnly,   ///< never written; must already have the latest schema
+  };
   /// Opens (creating if needed) and migrates the database at `path`.
-  /// ":memory:" gives a private in-memory database.
-  explicit Database(const std::string& path);
+  /// ":memory:" gives a private in-memory database. A schema version outside
+  /// 0..latestSchemaVersion() is refused before anything is written.
+  explicit Database(const std::string& path, Access access = Access::ReadWrite);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
@@ -207,15 +212,23 @@ class Database {
 
  private:
   void configure();
+  void checkSchemaVersion(Access access) const;
   void migrate();
   std::string path_;
   sqlite3* db_ = nullptr;
   int txDepth_ = 0;
 };
 
+/// What a command does with the project database.
+enum class DbUse {
+  Write,  ///< stores something
+  Read,   ///< only reads: an existing database that sccmix may not write
+          ///< (a read-only file or directory) is opened read-only
+};
+
 /// Opens the project database of the context (AppContext::dbPath), and seeds
 /// it on first use with the default correlation table
 /// (data/tables/thesis_mix4.json) and the material library.
-std::unique_ptr<Database> openProjectDatabase(const AppContext& ctx);
+std::unique_ptr<Database> openProjectDatabase(const AppContext& ctx, DbUse use = DbUse::Write);
 
 }  // namespace sccmix::app

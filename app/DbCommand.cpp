@@ -1,7 +1,10 @@
 #include "DbCommand.h"
 
+#include <cerrno>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <regex>
 
@@ -61,7 +64,24 @@ bool looksLikeDbRef(const std::string& text) {
   return colon != std::string::npos && isKind(text.substr(0, colon));
 }
 
+namespace {
+
+/// A database id or mix number of `text`: digits only (the patterns below), at most `max`.
+std::int64_t idNumber(const std::string& digits, const std::string& text, std::int64_t max) {
+  errno = 0;
+  const unsigned long long v = std::strtoull(digits.c_str(), nullptr, 10);
+  if (errno == ERANGE || v > static_cast<unsigned long long>(max))
+    throw core::UsageError(text + ": " + digits +
+                           " is not an id of the database (ids run from 1 to " +
+                           std::to_string(max) + ")");
+  return static_cast<std::int64_t>(v);
+}
+
+}  // namespace
+
 std::optional<DbRef> parseDbRef(const std::string& text, const std::string& default_kind) {
+  constexpr std::int64_t kMaxId = std::numeric_limits<std::int64_t>::max();  // SQLite's rowid
+  constexpr std::int64_t kMaxMix = std::numeric_limits<int>::max();
   static const std::regex plain("^[0-9]+$");
   static const std::regex full("^([a-z]+):([0-9]+)(?::([0-9]+))?$");
   static const std::regex named("^table:([A-Za-z0-9_.-]+)$");
@@ -70,15 +90,15 @@ std::optional<DbRef> parseDbRef(const std::string& text, const std::string& defa
     if (!isKind(default_kind))
       throw core::UsageError("--kind " + default_kind +
                              ": not one of recipe, design, run, table, material");
-    return DbRef{default_kind, std::stoll(text), "", std::nullopt};
+    return DbRef{default_kind, idNumber(text, text, kMaxId), "", std::nullopt};
   }
   if (std::regex_match(text, m, full)) {
-    DbRef r{m[1].str(), std::stoll(m[2].str()), "", std::nullopt};
+    DbRef r{m[1].str(), idNumber(m[2].str(), text, kMaxId), "", std::nullopt};
     if (!isKind(r.kind)) return std::nullopt;
     if (m[3].matched) {
       if (r.kind != "design")
         throw core::UsageError(text + ": only a design takes a mix number (design:N:K)");
-      r.mix = std::stoi(m[3].str());
+      r.mix = static_cast<int>(idNumber(m[3].str(), text, kMaxMix));
       if (*r.mix < 1) throw core::UsageError(text + ": mix numbers start at 1");
     }
     return r;
@@ -211,12 +231,15 @@ void setupDbCommand(CLI::App& parent, AppContext& ctx) {
                   "Name to store (default: the recipe's name / the table's name)");
   imp->add_flag("--default", io->make_default,
                 "With --kind table: predictions use this table from now on");
+  imp->add_flag("--replace", io->replace,
+                "With --kind table: replace a stored table of the same name (the shipped "
+                "default among them); without it such an import is refused");
   imp->add_flag("--json", io->json, "JSON output");
   imp->callback([io, &ctx] { runDbImport(*io, ctx); });
 }
 
 void runDbList(const DbCommandOptions& o, const AppContext& ctx) {
-  auto db = openProjectDatabase(ctx);
+  auto db = openProjectDatabase(ctx, DbUse::Read);
   const std::string kind = o.what.empty() ? "" : singular(o.what);
   ordered_json j;
   j["database"] = db->path();
@@ -320,13 +343,13 @@ DbRef requireRef(const DbCommandOptions& o) {
 
 void runDbShow(const DbCommandOptions& o, const AppContext& ctx) {
   const DbRef ref = requireRef(o);
-  auto db = openProjectDatabase(ctx);
+  auto db = openProjectDatabase(ctx, DbUse::Read);
   std::cout << recordJson(*db, ref).dump(2) << "\n";
 }
 
 void runDbExport(const DbCommandOptions& o, const AppContext& ctx) {
   const DbRef ref = requireRef(o);
-  auto db = openProjectDatabase(ctx);
+  auto db = openProjectDatabase(ctx, DbUse::Read);
   const std::string text = recordJson(*db, ref).dump(2) + "\n";
   if (o.out.empty())
     std::cout << text;
@@ -348,6 +371,11 @@ void runDbImport(const DbCommandOptions& o, const AppContext& ctx) {
     stored["name"] = rec.name;
     rec.json = stored.dump();
     auto db = openProjectDatabase(ctx);
+    if (const auto old = db->correlationTable(rec.name); old && !o.replace)
+      throw core::InputError("table name", "\"" + rec.name + "\"",
+                             "already stored as table:" + std::to_string(old->id) +
+                                 " (source: " + old->source +
+                                 "); give --replace to replace it, or --name for a new name");
     std::int64_t id = 0;
     db->transaction([&] {
       id = db->upsertCorrelationTable(rec);

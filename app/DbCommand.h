@@ -57,6 +57,7 @@ struct DbCommandOptions {
   std::string name;  ///< --name
   bool json = false;
   bool make_default = false;  ///< import --kind table --default
+  bool replace = false;       ///< import --kind table --replace: a table of that name is replaced
 };
 
 void setupDbCommand(CLI::App& parent, AppContext& ctx);

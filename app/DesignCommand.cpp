@@ -8,6 +8,7 @@
 #include "DataFiles.h"
 #include "JsonFile.h"
 #include "MixOutput.h"
+#include "OptionChecks.h"
 #include "RecipeFile.h"
 #include "Warnings.h"
 #include "core/Errors.h"
@@ -215,22 +216,22 @@ void setupDesignCommand(CLI::App& parent, AppContext& ctx) {
       ->required();
   cmd->add_option("--target-viscosity", o->target_viscosity_pa_s,
                   "Target plastic viscosity without fibres, Pa s (default: the grade's)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("Pa s"));
   cmd->add_option("--count", o->count, "Number of distinct mixes")
       ->capture_default_str()
-      ->check(CLI::Range(1, 50));
+      ->check(checks::integerRange(1, 50));
   cmd->add_option("--fibres", o->fibres_volume_fraction,
                   "Steel fibres, volume fraction (default: the grade's)")
-      ->check(CLI::Range(0.0, 0.1));
+      ->check(checks::range(0.0, 0.1));
   cmd->add_option("--objective", o->objective, "What to optimise with the remaining freedom")
       ->capture_default_str()
       ->check(CLI::IsMember({"closest", "min-cement", "min-cost", "min-co2"}));
   cmd->add_option("--air", o->air_pct, "Entrapped air, % of the volume")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(checks::range(0.0, 10.0, "%"));
   cmd->add_option("--tolerance", o->tolerance_pct, "Tolerance on the viscosity, % of the target")
       ->capture_default_str()
-      ->check(CLI::Range(0.1, 50.0));
+      ->check(checks::range(0.1, 50.0, "%"));
   cmd->add_flag("--json", o->json, "JSON output");
   cmd->add_option("--out", o->out,
                   "Also write each mix as DIR/<grade>_mix<K>.json and DIR/design.json");
@@ -238,6 +239,7 @@ void setupDesignCommand(CLI::App& parent, AppContext& ctx) {
 }
 
 void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
+  if (!o.out.empty()) checkOutputDirectory(o.out, "--out");
   auto db = openProjectDatabase(ctx);
   const core::DesignRequest rq = makeDesignRequest(o, ctx, *db);
   const ordered_json inputs = designInputsJson(o, rq);
@@ -247,25 +249,31 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
     if (o.json) std::cout << j.dump(2) << "\n";
     throw core::CommandFailed(infeasibleMessage(r, rq), core::ExitCode::Infeasible);
   }
+  // The design and its files are stored all or nothing: the files are staged and renamed
+  // into place inside the database transaction, which commits last.
+  Database::Transaction tx(*db);
   const std::int64_t id = storeDesign(*db, rq, inputs, j);
   ordered_json out;
   out["design_id"] = "design:" + std::to_string(id);
   for (auto& [k, v] : j.items()) out[k] = v;
+  if (!o.out.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    if (ec) throw core::FileError("--out " + o.out + ": cannot create it: " + ec.message());
+    AtomicFileSet files;
+    int k = 1;
+    for (const auto& m : out["mixes"])
+      files.stage(
+          (fs::path(o.out) / (rq.grade.id + "_mix" + std::to_string(k++) + ".json")).string(),
+          m.dump(2) + "\n");
+    files.stage((fs::path(o.out) / "design.json").string(), out.dump(2) + "\n");
+    files.commit();
+  }
+  tx.commit();
   if (static_cast<int>(r.mixes.size()) < r.requested)
     printWarning(ctx, "found " + std::to_string(r.mixes.size()) + " distinct mixes of the " +
                           std::to_string(r.requested) + " asked for: " + r.info);
 
-  if (!o.out.empty()) {
-    std::error_code ec;
-    fs::create_directories(o.out, ec);
-    if (ec) throw core::FileError("cannot create directory " + o.out + ": " + ec.message());
-    int k = 1;
-    for (const auto& m : out["mixes"])
-      writeFileAtomically(
-          (fs::path(o.out) / (rq.grade.id + "_mix" + std::to_string(k++) + ".json")).string(),
-          m.dump(2) + "\n");
-    writeFileAtomically((fs::path(o.out) / "design.json").string(), out.dump(2) + "\n");
-  }
   if (o.json) {
     std::cout << out.dump(2) << "\n";
     return;

@@ -42,7 +42,7 @@ SourcedRecipe loadRecipeOrDbRef(const std::string& idOrPath, const AppContext& c
   if (looksLikeDbRef(idOrPath) || isPlainInteger(idOrPath)) {
     const auto ref = parseDbRef(idOrPath);
     if (!ref) throw core::UsageError(idOrPath + ": not a database id or recipe");
-    auto db = openProjectDatabase(ctx);
+    auto db = openProjectDatabase(ctx, DbUse::Read);
     out.original = recipeJsonFromDb(*db, *ref, &out.source);
     try {
       out.loaded = parseRecipe(out.original, ctx.materials(), out.source);
@@ -138,7 +138,8 @@ void setupExportCommand(CLI::App& parent, AppContext& ctx) {
       ->check(CLI::IsMember({"json", "csv"}));
   cmd->add_option(
       "--batch-volume", opt->batch_volume_m3,
-      "Batch volume in m3 (e.g. 0.014 for an L-box trial, 6 for a truck; csv default 1)");
+      "Batch volume in m3, 0.001 (a 1 l trial batch) to 100 (e.g. 0.014 for an L-box trial, "
+      "6 for a truck; csv default 1)");
   cmd->add_flag(
       "--nominal", opt->nominal,
       "Batch = kg/m3 x volume (default: yield-corrected, so the batch makes exactly that volume)");

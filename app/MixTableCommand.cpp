@@ -1,5 +1,6 @@
 #include "MixTableCommand.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -10,7 +11,9 @@
 #include "Database.h"
 #include "DesignCommand.h"
 #include "MixOutput.h"
+#include "OptionChecks.h"
 #include "TextTable.h"
+#include "Warnings.h"
 #include "core/Errors.h"
 
 namespace sccmix::app {
@@ -91,7 +94,7 @@ void setupMixTableCommand(CLI::App& parent, AppContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--count", o->count, "Mixes per grade")
       ->capture_default_str()
-      ->check(CLI::Range(1, 20));
+      ->check(checks::integerRange(1, 20));
   cmd->add_option("--format", o->format, "text, csv, json or markdown")
       ->capture_default_str()
       ->check(CLI::IsMember({"text", "csv", "json", "markdown"}));
@@ -111,7 +114,16 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
     d.grade = g;
     d.count = o.count;
     d.objective = o.objective;
-    runs.push_back({makeDesignRequest(d, ctx, *db), {}});
+    core::DesignRequest rq = makeDesignRequest(d, ctx, *db);
+    const bool seen = std::any_of(runs.begin(), runs.end(), [&](const GradeRun& r) {
+      return r.request.grade.id == rq.grade.id;
+    });
+    if (seen) {
+      printWarning(ctx, "--grades: grade " + rq.grade.id + " (" + g +
+                            ") is given more than once; it is listed once");
+      continue;
+    }
+    runs.push_back({std::move(rq), {}});
   }
   for (auto& run : runs) {
     run.result = core::designMixes(run.request);

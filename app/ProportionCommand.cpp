@@ -9,6 +9,7 @@
 #include "DataFiles.h"
 #include "Database.h"
 #include "MixOutput.h"
+#include "OptionChecks.h"
 #include "TextTable.h"
 #include "Warnings.h"
 #include "core/Errors.h"
@@ -112,20 +113,20 @@ void setupProportionCommand(CLI::App& parent, AppContext& ctx) {
   cmd->add_option("--target-viscosity", o->target_viscosity_pa_s,
                   "Target plastic viscosity without fibres, Pa s")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("Pa s"));
   cmd->add_option("--paste-viscosity", o->paste_viscosity_pa_s,
                   "Paste viscosity for step 2, Pa s (default: the paste model's estimate)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("Pa s", core::PhysicalLimits::max_paste_viscosity_pa_s));
   cmd->add_option("--cement", o->cement_kg_m3, "Step 1: assumed cement content, kg/m3")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("kg/m3"));
   cmd->add_option("--water", o->water_kg_m3, "Step 1: water of the reference mix, kg/m3")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("kg/m3"));
   cmd->add_option("--superplasticiser", o->superplasticiser_kg_m3,
                   "Step 1: SP of the reference mix, kg/m3")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(checks::nonNegative("kg/m3"));
   cmd->add_option(
          "--t", o->t,
          "Step 2: t_i per phase, product 1: phase=value,... or values in the order of --order "
@@ -136,24 +137,24 @@ void setupProportionCommand(CLI::App& parent, AppContext& ctx) {
       ->delimiter(',');
   cmd->add_option("--water-binder", o->water_to_binder, "Step 5: water/binder by mass")
       ->capture_default_str()
-      ->check(CLI::Range(0.05, 2.0));
+      ->check(checks::range(0.05, 2.0));
   cmd->add_option("--sp-water", o->superplasticiser_to_water, "Step 6: SP/water by mass")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(checks::range(0.0, 1.0));
   cmd->add_option("--fibres", o->fibres_volume_fraction,
                   "Steel fibres, volume fraction (e.g. 0.005)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.1));
+      ->check(checks::range(0.0, 0.1));
   cmd->add_option("--fibre-length-mm", o->fibre_length_mm, "Fibre length, mm")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("mm"));
   cmd->add_option("--fibre-diameter-mm", o->fibre_diameter_mm, "Fibre diameter, mm")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("mm"));
   cmd->add_option("--tolerance", o->tolerance_pct,
                   "Step 9: tolerance on the viscosity, % of the target")
       ->capture_default_str()
-      ->check(CLI::Range(0.01, 50.0));
+      ->check(checks::range(0.01, 50.0, "%"));
   cmd->add_flag("--json", o->json, "JSON output");
   cmd->callback([o, &ctx] { runProportion(*o, ctx); });
 }
@@ -164,7 +165,7 @@ void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
   auto db = openProjectDatabase(ctx);
   in.correlation = correlationTableFromDb(*db);
   const core::ProportioningResult r = core::proportionToViscosity(in, ctx.materials());
-  const double final_eta = r.trials.empty() ? 0 : r.trials.back().plastic_viscosity_pa_s;
+  const double final_eta = r.recipe_viscosity_pa_s;
   const core::FlowTimePrediction& pred = r.predicted;
   const core::FreshClasses classes = classesFromPrediction(loadClassRules(ctx), pred);
 
@@ -224,6 +225,11 @@ void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
     j["converged"] = r.converged;
     j["iterations"] = r.iterations;
     j["info"] = r.info;
+    // the last trial scaled to 1 m3 (the method does not hold the volume), and its viscosity
+    j["unscaled_volume_m3"] = r.unscaled_volume_m3;
+    j["scale_factor"] = 1.0 / r.unscaled_volume_m3;
+    j["recipe_plastic_viscosity_without_fibres_pa_s"] = r.recipe_viscosity_without_fibres_pa_s;
+    j["recipe_plastic_viscosity_pa_s"] = r.recipe_viscosity_pa_s;
     j["predicted"] = predictionJson(pred);
     j["classes"] = classesJson(classes);
     j["recipe"] = recipeJsonWithProvenance(final_recipe, "deeb-karihaloo-2013", target, inputs);
@@ -253,6 +259,11 @@ void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
     }
     std::cout << tt.str() << "\n";
     std::cout << (r.converged ? "" : "NOT converged: ") << r.info << "\n";
+    std::cout << "recipe: trial " << r.iterations << " scaled from "
+              << fixed(r.unscaled_volume_m3, 4) << " m3 to 1 m3 (x "
+              << fixed(1.0 / r.unscaled_volume_m3, 4) << "): eta_NF "
+              << fixed(r.recipe_viscosity_without_fibres_pa_s, 2) << " Pa s, eta "
+              << fixed(r.recipe_viscosity_pa_s, 2) << " Pa s\n";
     auto show = [](const std::optional<double>& v) {
       return v ? fixed(*v, 2) + " s" : std::string("-");
     };

@@ -23,6 +23,12 @@ double number(const json& v, const std::string& field, const std::string& unit) 
   return d;
 }
 
+std::string optionalString(const json& j, const std::string& key, const std::string& fallback) {
+  if (!j.contains(key) || j.at(key).is_null()) return fallback;
+  if (!j.at(key).is_string()) throw InputError(key, j.at(key).dump(), "must be a string");
+  return j.at(key).get<std::string>();
+}
+
 std::optional<double> optionalNumber(const json& j, const std::string& key,
                                      const std::string& unit) {
   if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
@@ -37,18 +43,16 @@ LoadedRecipe parseRecipe(const json& j, const core::MaterialLibrary& materials,
   out.source = source;
   core::Recipe& r = out.recipe;
   if (!j.is_object()) throw InputError("recipe", j.type_name(), "must be a JSON object");
-  if (j.contains("schema") && j.at("schema").is_string()) {
-    const std::string schema = j.at("schema").get<std::string>();
-    if (schema.rfind("sccmix.recipe/1", 0) != 0)
-      throw InputError("schema", "\"" + schema + "\"", "this sccmix reads sccmix.recipe/1");
-  }
-  r.id = j.value("id", fs::path(source).stem().string());
-  r.name = j.value("name", r.id);
+  if (j.contains("schema") && j.at("schema") != kRecipeSchema)
+    throw InputError("schema", j.at("schema").dump(),
+                     std::string("this sccmix reads \"") + kRecipeSchema + "\"");
+  r.id = optionalString(j, "id", source == "-" ? "stdin" : fs::path(source).stem().string());
+  r.name = optionalString(j, "name", r.id);
   if (!j.contains("kg_per_m3") || !j.at("kg_per_m3").is_object())
     throw InputError("kg_per_m3", j.contains("kg_per_m3") ? j.at("kg_per_m3").dump() : "missing",
                      "an object of constituent masses in kg/m3");
 
-  json densities = j.value("densities_kg_m3", json::object());
+  json densities = j.contains("densities_kg_m3") ? j.at("densities_kg_m3") : json::object();
   if (!densities.is_object())
     throw InputError("densities_kg_m3", densities.dump(), "must be an object");
 
@@ -143,7 +147,11 @@ LoadedRecipe parseRecipe(const json& j, const core::MaterialLibrary& materials,
 
 std::string resolveRecipePath(const std::string& idOrPath, const AppContext& ctx) {
   std::error_code ec;
-  if (fs::is_regular_file(idOrPath, ec)) return idOrPath;
+  // a file, standard input ("-"), or what a shell's <(...) gives (a pipe, /dev/fd/N)
+  if (idOrPath == "-" || (fs::exists(idOrPath, ec) && !fs::is_directory(idOrPath, ec)))
+    return idOrPath;
+  if (fs::is_directory(idOrPath, ec))
+    throw core::FileError("cannot open recipe " + idOrPath + ": is a directory");
   static const std::regex id_pattern("^[A-Za-z0-9_-]+$");
   if (std::regex_match(idOrPath, id_pattern)) {
     const fs::path p = fs::path(ctx.dataDir()) / "mixes" / (idOrPath + ".json");
@@ -172,7 +180,7 @@ core::Recipe loadRecipe(const std::string& idOrPath, const AppContext& ctx) {
 
 json recipeToJson(const core::Recipe& r) {
   json j;
-  j["schema"] = "sccmix.recipe/1";
+  j["schema"] = kRecipeSchema;
   j["id"] = r.id;
   j["name"] = r.name;
   json kg = json::object();

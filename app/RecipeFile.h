@@ -9,6 +9,9 @@
 
 namespace sccmix::app {
 
+/// The schema string of a recipe file; a recipe that gives another one is refused.
+inline constexpr const char* kRecipeSchema = "sccmix.recipe/1";
+
 struct LoadedRecipe {
   core::Recipe recipe;
   std::string source;                 ///< file path it came from

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "Database.h"
+#include "JsonFile.h"
+#include "OptionChecks.h"
 #include "Warnings.h"
 #include "core/Errors.h"
 #include "core/Recipe.h"
@@ -27,13 +29,24 @@ namespace sim = sccmix::sim;
 
 namespace {
 
-std::atomic<bool> gInterrupted{false};
-extern "C" void onSigint(int) {
-  gInterrupted = true;
+/// The signal that ends the run (SIGINT or SIGTERM), 0 while none has come.
+std::atomic<int> gSignal{0};
+extern "C" void onStopSignal(int sig) {
+  gSignal = sig;
 }
 
-/// Progress on stderr: a bar on a terminal, plain lines otherwise; Ctrl-C (gInterrupted)
-/// makes it return false, which ends the run cleanly. `what` names the measured length.
+/// The ETA of a run `frac` done after wall_s seconds: "—" until 1 % is done.
+std::string etaText(double frac, double wall_s) {
+  constexpr double kMinFractionForEta = 0.01;
+  if (!(frac >= kMinFractionForEta)) return "—";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f s", wall_s * (1 - frac) / frac);
+  return buf;
+}
+
+/// Progress on stderr: a bar on a terminal, plain lines otherwise; SIGINT or SIGTERM
+/// (gSignal) makes it return false, which ends the run cleanly. `what` names the measured
+/// length.
 sim::ProgressCallback makeProgress(bool quiet, const char* what) {
   const bool tty = isatty(STDERR_FILENO) != 0;
   auto lastLine = std::make_shared<double>(-1.0);
@@ -41,47 +54,65 @@ sim::ProgressCallback makeProgress(bool quiet, const char* what) {
     if (!quiet) {
       const double frac = g.end_time_s > 0 ? std::min(1.0, g.time_s / g.end_time_s) : 0.0;
       const double sps = g.wall_time_s > 0 ? static_cast<double>(g.steps) / g.wall_time_s : 0.0;
-      const double eta = frac > 0 ? g.wall_time_s * (1 - frac) / frac : 0.0;
+      const std::string eta = etaText(frac, g.wall_time_s);
       if (tty) {
         const int w = 30, fill = static_cast<int>(frac * w);
-        std::fprintf(stderr, "\r[%.*s%*s] t %6.3f s  %s %5.0f mm  %5.1f steps/s  ETA %4.0f s ",
-                     fill, "##############################", w - fill, "", g.time_s, what,
-                     1e3 * g.length_m, sps, eta);
+        std::fprintf(stderr, "\r[%.*s%*s] t %6.3f s  %s %5.0f mm  %5.1f steps/s  ETA %6s ", fill,
+                     "##############################", w - fill, "", g.time_s, what,
+                     1e3 * g.length_m, sps, eta.c_str());
       } else if (g.time_s - *lastLine >= 0.1) {
         *lastLine = g.time_s;
-        std::fprintf(stderr, "t %.3f s, steps %ld, %s %.0f mm, %.1f steps/s, ETA %.0f s\n",
-                     g.time_s, g.steps, what, 1e3 * g.length_m, sps, eta);
+        std::fprintf(stderr, "t %.3f s, steps %ld, %s %.0f mm, %.1f steps/s, ETA %s\n", g.time_s,
+                     g.steps, what, 1e3 * g.length_m, sps, eta.c_str());
       }
     }
-    return !gInterrupted.load();
+    return gSignal.load() == 0;
   };
 }
 
-using Frames = std::vector<std::pair<double, std::string>>;
-
-/// VTK snapshots every o.every steps into o.vtk_dir (none without --vtk); frames collects
-/// (time, file) for the .pvd written at the end.
+/// VTK snapshots every o.every steps into out.vtk_dir (none without --vtk). A snapshot that
+/// cannot be written is noted in out.vtk_error and ends the snapshots, not the run.
 sim::SnapshotCallback makeVtkSnapshots(const SceneOptions& o, const std::string& scene,
-                                       Frames& frames) {
+                                       RunOutputs& out) {
   if (o.vtk_dir.empty()) return {};
-  std::filesystem::create_directories(o.vtk_dir);
-  return [&o, scene, &frames](const sim::Solver& s, long step) {
-    if (step % o.every != 0) return;
+  std::error_code ec;
+  std::filesystem::create_directories(o.vtk_dir, ec);
+  if (ec) throw core::FileError("--vtk " + o.vtk_dir + ": cannot create it: " + ec.message());
+  return [&o, scene, &out](const sim::Solver& s, long step) {
+    if (step % o.every != 0 || !out.vtk_error.empty()) return;
     char name[64];
     std::snprintf(name, sizeof name, "%s_%06ld.vtp", scene.c_str(), step);
-    std::ofstream f(std::filesystem::path(o.vtk_dir) / name);
-    if (!f)
-      throw core::FileError("cannot write " + (std::filesystem::path(o.vtk_dir) / name).string());
-    sim::writeVtp(f, s.particles());
-    frames.emplace_back(s.time_s(), name);
+    const std::string path = (std::filesystem::path(o.vtk_dir) / name).string();
+    std::ofstream f(path);
+    if (f) sim::writeVtp(f, s.particles());
+    f.flush();
+    if (!f) {
+      out.vtk_error = "cannot write " + path + " (later snapshots were not written)";
+      return;
+    }
+    out.frames.emplace_back(s.time_s(), name);
   };
 }
 
-void writePvdIfAny(const SceneOptions& o, const std::string& scene, const Frames& frames) {
-  if (o.vtk_dir.empty()) return;
-  std::ofstream f(std::filesystem::path(o.vtk_dir) / (scene + ".pvd"));
-  sim::writePvd(f, frames);
-}
+/// Restores the previous SIGINT and SIGTERM handlers when it goes out of scope.
+class StopSignals {
+ public:
+  StopSignals() {
+    gSignal = 0;
+    int_ = std::signal(SIGINT, onStopSignal);
+    term_ = std::signal(SIGTERM, onStopSignal);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, int_);
+    std::signal(SIGTERM, term_);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  void (*int_)(int) = SIG_DFL;
+  void (*term_)(int) = SIG_DFL;
+};
 
 /// The yield stress and where it came from (see applySceneOptions).
 double resolveYieldStress(const SceneOptions& o, const SceneInputs& in, double coneVolume_m3,
@@ -116,35 +147,35 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, const SceneHelp& help) {
   cmd.add_option("RECIPE", o.recipe, "Reference mix id (mix1 ... mix8) or recipe file")->required();
   auto* np = cmd.add_option("--particles", o.particles,
                             "Number of particles (" + num(d ? d->particles : 0) + ")")
-                 ->check(CLI::Range(200, 5000000));
+                 ->check(checks::integerRange(200, 5000000));
   cmd.add_option("--spacing-mm", o.spacing_mm, "Particle spacing in mm (instead of --particles)")
-      ->check(CLI::PositiveNumber)
+      ->check(checks::positive("mm"))
       ->excludes(np);
   cmd.add_option("--until", o.until_s,
                  "Simulated time in s (default: until " + help.end + ", at most " +
                      (d ? core::formatNumber(d->run.max_time_s) + " s)"
                         : "the max_time_s of data/sim/defaults.json)"))
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("s"));
   auto* ty = cmd.add_option("--tau-y", o.tau_y_pa,
                             "Yield stress in Pa (" + num(d ? d->solver.yield_stress_pa : 0) +
                                 "; see also --spread-mm, --recipe-tau-y)")
-                 ->check(CLI::NonNegativeNumber);
+                 ->check(checks::nonNegative("Pa"));
   cmd.add_option("--spread-mm", o.spread_mm,
                  "Measured spread in mm: the yield stress from Roussel & Coussot's relation")
-      ->check(CLI::Range(250.0, 1500.0))
+      ->check(checks::range(250.0, 1500.0, "mm"))
       ->excludes(ty);
   cmd.add_flag("--recipe-tau-y", o.recipe_tau_y,
                "Use the recipe's yield stress (the thesis's 200 Pa for the reference mixes)");
   cmd.add_option("--friction", o.friction_n_s_m,
                  "Wall friction coefficient in N s/m (" + num(d ? d->wall_friction_n_s_m : 0) + ")")
-      ->check(CLI::NonNegativeNumber);
+      ->check(checks::nonNegative("N s/m"));
   const std::string layer = d && d->wall_friction_layer_m <= 0
                                 ? "default none"
                                 : num(d ? 1e3 * d->wall_friction_layer_m : 0);
   cmd.add_option("--friction-layer-mm", o.friction_layer_mm,
                  "Thickness of the wall-friction layer " + help.layerWhere + " in mm (" + layer +
                      (d && d->wall_friction_layer_m > 0 ? help.layerNote : "") + ")")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("mm"));
   cmd.add_option(
       "--seed", o.seed,
       "Seed of the random particle generation (default " + std::to_string(fixed.seed) + ")");
@@ -157,7 +188,7 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, const SceneHelp& help) {
   auto* vtk =
       cmd.add_option("--vtk", o.vtk_dir, "Write VTK snapshots (.vtp + .pvd) to this directory");
   cmd.add_option("--every", o.every, "Steps between VTK snapshots")
-      ->check(CLI::PositiveNumber)
+      ->check(checks::positive("steps"))
       ->needs(vtk)
       ->capture_default_str();
 }
@@ -189,23 +220,46 @@ std::string applySceneOptions(const SceneOptions& o, const SceneInputs& in, doub
   return source;
 }
 
-void runWithDisplay(const AppContext& ctx, const SceneOptions& o, const std::string& scene,
-                    const char* what, const SceneRun& run) {
-  gInterrupted = false;
-  auto previous = std::signal(SIGINT, onSigint);
+RunOutputs runWithDisplay(const AppContext& ctx, const SceneOptions& o, const std::string& scene,
+                          const char* what, const SceneRun& run) {
+  if (!o.csv.empty()) checkOutputFile(o.csv, "--csv");
+  RunOutputs out;
+  if (!o.vtk_dir.empty()) {
+    checkOutputDirectory(o.vtk_dir, "--vtk");
+    out.vtk_dir = o.vtk_dir;
+    out.pvd_name = scene + ".pvd";
+    checkOutputFile((std::filesystem::path(o.vtk_dir) / out.pvd_name).string(), "--vtk");
+  }
   const bool quiet = ctx.options().quiet;
   const auto progress = makeProgress(quiet, what);
-  Frames frames;
-  const auto snapshot = makeVtkSnapshots(o, scene, frames);
-  try {
-    run(progress, snapshot);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
+  const auto snapshot = makeVtkSnapshots(o, scene, out);
+  {
+    StopSignals signals;
+    try {
+      run(progress, snapshot);
+    } catch (const std::invalid_argument& e) {
+      throw core::Error(std::string("the ") + scene + " scene refuses its parameters: " + e.what(),
+                        core::ExitCode::Input);
+    }
   }
-  std::signal(SIGINT, previous);
   if (isatty(STDERR_FILENO) != 0 && !quiet) std::fprintf(stderr, "\n");
-  writePvdIfAny(o, scene, frames);
+  return out;
+}
+
+void RunOutputs::write(const std::string& runId, const std::string& csvPath,
+                       const std::string& csvText) const {
+  const std::string stored = "; the run is stored as " + runId;
+  try {
+    if (!vtk_dir.empty()) {
+      std::ostringstream pvd;
+      sim::writePvd(pvd, frames);
+      writeFileAtomically((std::filesystem::path(vtk_dir) / pvd_name).string(), pvd.str());
+    }
+    if (!csvPath.empty()) writeFileAtomically(csvPath, csvText);
+  } catch (const core::FileError& e) {
+    throw core::FileError(e.what() + stored);
+  }
+  if (!vtk_error.empty()) throw core::FileError(vtk_error + stored);
 }
 
 nlohmann::json optionalJson(const std::optional<double>& v, double scale) {
@@ -216,11 +270,11 @@ nlohmann::json optionalJson(const std::optional<std::string>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-std::string optionalText(const std::optional<double>& v, double scale) {
-  if (!v) return "null";
+std::string optionalText(const std::optional<double>& v, double scale, const std::string& unit) {
+  if (!v) return "—";
   std::ostringstream s;
   s << *v * scale;
-  return s.str();
+  return unit.empty() ? s.str() : s.str() + " " + unit;
 }
 
 void putRunFigures(nlohmann::ordered_json& j, const sim::RunResult& r) {
@@ -271,10 +325,13 @@ std::string storeRun(const AppContext& ctx, const std::string& scene, const Load
   return "run:" + std::to_string(openProjectDatabase(ctx)->storeSimulationRun(rec));
 }
 
-void throwIfInterrupted(const sim::RunResult& r) {
-  if (r.interrupted)
-    throw core::CommandFailed("interrupted; results so far were written",
-                              core::ExitCode::Interrupted);
+void throwIfInterrupted(const sim::RunResult& r, const std::string& runId) {
+  if (!r.interrupted) return;
+  if (gSignal.load() == SIGTERM)
+    throw core::CommandFailed("terminated (SIGTERM); the run so far is stored as " + runId,
+                              core::ExitCode::Terminated);
+  throw core::CommandFailed("interrupted; the run so far is stored as " + runId,
+                            core::ExitCode::Interrupted);
 }
 
 }  // namespace sccmix::app

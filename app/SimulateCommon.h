@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "AppContext.h"
 #include "RecipeFile.h"
@@ -73,16 +75,34 @@ std::string applySceneOptions(const SceneOptions& o, const SceneInputs& in, doub
 using SceneRun =
     std::function<void(const sccmix::sim::ProgressCallback&, const sccmix::sim::SnapshotCallback&)>;
 
-/// Runs with the progress display on stderr (`what` names the measured length), Ctrl-C ending
-/// the run cleanly with what it has, and the VTK snapshots of o (files named after `scene`).
-void runWithDisplay(const AppContext& ctx, const SceneOptions& o, const std::string& scene,
-                    const char* what, const SceneRun& run);
+/// What a run writes besides standard output: the VTK series (--vtk) and the CSV history
+/// (--csv). Their paths are checked before the run starts; the .pvd and the CSV are written
+/// after the run is stored, so that a failed write never loses a run.
+struct RunOutputs {
+  std::string vtk_dir;
+  std::string pvd_name;                                ///< "<scene>.pvd"
+  std::vector<std::pair<double, std::string>> frames;  ///< (time, .vtp file) written
+  std::string vtk_error;  ///< the first snapshot that could not be written; later ones skipped
+
+  /// Writes the .pvd (with --vtk) and the CSV text to csvPath (if not empty). Throws
+  /// core::FileError naming the stored run (runId) if a file, or a snapshot, failed.
+  void write(const std::string& runId, const std::string& csvPath,
+             const std::string& csvText) const;
+};
+
+/// Runs with the progress display on stderr (`what` names the measured length), Ctrl-C
+/// (SIGINT) or SIGTERM ending the run cleanly with what it has, and the VTK snapshots of o
+/// (files named after `scene`). The output paths of o are checked first (core::FileError);
+/// a scene that refuses its parameters (std::invalid_argument) is an input error (exit 1).
+RunOutputs runWithDisplay(const AppContext& ctx, const SceneOptions& o, const std::string& scene,
+                          const char* what, const SceneRun& run);
 
 /// null, or scale * v.
 nlohmann::json optionalJson(const std::optional<double>& v, double scale = 1.0);
 nlohmann::json optionalJson(const std::optional<std::string>& v);
-/// "null", or v * scale as a stream writes it (for the text output).
-std::string optionalText(const std::optional<double>& v, double scale = 1.0);
+/// For the text output: "—" (not measured), or v * scale as a stream writes it, then unit.
+std::string optionalText(const std::optional<double>& v, double scale = 1.0,
+                         const std::string& unit = "");
 
 /// The run's common figures: simulated_time_s, wall_time_s, particles, spacing_mm, steps.
 void putRunFigures(nlohmann::ordered_json& j, const sccmix::sim::RunResult& r);
@@ -98,7 +118,8 @@ std::string storeRun(const AppContext& ctx, const std::string& scene, const Load
                      const nlohmann::ordered_json& j,
                      std::initializer_list<const char*> parameterKeys, double wall_s);
 
-/// Throws core::CommandFailed (exit 130) if the run was interrupted (after its output).
-void throwIfInterrupted(const sccmix::sim::RunResult& r);
+/// Throws core::CommandFailed (exit 130 after SIGINT, 143 after SIGTERM) if the run was
+/// interrupted (after its output); runId names where it is stored.
+void throwIfInterrupted(const sccmix::sim::RunResult& r, const std::string& runId);
 
 }  // namespace sccmix::app

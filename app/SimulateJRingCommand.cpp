@@ -7,6 +7,7 @@
 
 #include "DataFiles.h"
 #include "Database.h"
+#include "OptionChecks.h"
 #include "SimulateSlumpCommand.h"
 #include "core/Classes_EN206.h"
 #include "core/Errors.h"
@@ -25,15 +26,15 @@ void setupSimulateJRingCommand(CLI::App& simulate, AppContext& ctx, const SimDef
                   "Bar diameter in mm (EN 12350-12: 18; the thesis: 16; " +
                       helpDefault(d != nullptr, d ? core::formatNumber(d->bar_diameter_mm) : "") +
                       ")")
-      ->check(CLI::Range(4.0, 40.0));
+      ->check(checks::range(4.0, 40.0, "mm"));
   cmd->add_option("--bars", opt->bars,
                   "Number of bars (EN: 16 narrow ring, 12 wide; " +
                       helpDefault(d != nullptr, d ? std::to_string(d->ring.bars) : "") + ")")
-      ->check(CLI::Range(4, 32));
+      ->check(checks::integerRange(4, 32));
   cmd->add_option("--slump-spread-mm", opt->slump_spread_mm,
                   "Slump-flow spread SF of the same recipe for the SF - SF_J rating (default: the "
                   "project database's last slump run of the recipe)")
-      ->check(CLI::Range(200.0, 1500.0));
+      ->check(checks::range(200.0, 1500.0, "mm"));
   cmd->callback([opt, &ctx] { runSimulateJRing(*opt, ctx); });
 }
 

@@ -8,6 +8,7 @@
 
 #include "DataFiles.h"
 #include "JsonFile.h"
+#include "OptionChecks.h"
 #include "core/Classes_EN206.h"
 #include "core/Errors.h"
 #include "sim/scenes/LBoxScene.h"
@@ -30,19 +31,19 @@ void setupSimulateLBoxCommand(CLI::App& simulate, AppContext& ctx, const SimDefa
                   "Gate lifting speed in m/s (0: at once; " +
                       helpDefault(d != nullptr, d ? core::formatNumber(d->gate_speed_m_s) : "") +
                       ")")
-      ->check(CLI::NonNegativeNumber);
+      ->check(checks::nonNegative("m/s"));
   cmd->callback([opt, &ctx] { runSimulateLBox(*opt, ctx); });
 }
 
 namespace {
 
-void writeLBoxCsv(const std::string& path, const sim::LBoxResult& r) {
+std::string lboxCsv(const sim::LBoxResult& r) {
   std::ostringstream f;
   f << "time_s,front_mm,h1_mm,h2_mm,max_speed_m_s\n";
   for (const auto& h : r.history)
     f << h.time_s << ',' << 1e3 * h.front_m << ',' << 1e3 * h.h1_m << ',' << 1e3 * h.h2_m << ','
       << h.max_speed_m_s << '\n';
-  writeFileAtomically(path, f.str());
+  return f.str();
 }
 
 nlohmann::ordered_json lboxJson(const LoadedRecipe& loaded, const sim::LBoxParams& p,
@@ -88,10 +89,9 @@ void runSimulateLBox(const SimulateLBoxOptions& o, const AppContext& ctx) {
   if (o.gate_speed_m_s) p.gate_speed_m_s = *o.gate_speed_m_s;
 
   sim::LBoxResult r;
-  runWithDisplay(ctx, o.scene, "lbox", "front", [&](const auto& progress, const auto& snapshot) {
-    r = sim::runLBox(p, progress, snapshot);
-  });
-  if (!o.scene.csv.empty()) writeLBoxCsv(o.scene.csv, r);
+  const RunOutputs outputs = runWithDisplay(
+      ctx, o.scene, "lbox", "front",
+      [&](const auto& progress, const auto& snapshot) { r = sim::runLBox(p, progress, snapshot); });
   const auto pl = core::classify(loadClassRules(ctx), "PL", r.passing_ratio, p.bars);
   nlohmann::ordered_json j = lboxJson(in.loaded, p, r, yieldStressSource, pl);
   j["run_id"] =
@@ -100,18 +100,21 @@ void runSimulateLBox(const SimulateLBoxOptions& o, const AppContext& ctx) {
                 "wall_friction_n_s_m", "wall_friction_layer_mm", "bars", "bar_diameter_mm",
                 "gate_speed_m_s", "fill_volume_l", "seed", "generation", "particles", "spacing_mm"},
                r.wall_time_s);
+  const std::string runId = j["run_id"].get<std::string>();
+  outputs.write(runId, o.scene.csv, o.scene.csv.empty() ? "" : lboxCsv(r));
   if (o.scene.json) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "L-box flow of " << in.loaded.recipe.name << " (" << r.particles << " particles, "
               << p.bars << " bars, " << r.steps << " steps, " << r.wall_time_s << " s wall time)\n";
-    std::cout << "  t200 " << optionalText(r.t200_s) << " s, t400 " << optionalText(r.t400_s)
-              << " s, level-off " << optionalText(r.level_off_s) << " s\n";
+    std::cout << "  t200 " << optionalText(r.t200_s, 1, "s") << ", t400 "
+              << optionalText(r.t400_s, 1, "s") << ", level-off "
+              << optionalText(r.level_off_s, 1, "s") << "\n";
     std::cout << "  H1 " << 1e3 * r.h1_m << " mm, H2 " << 1e3 * r.h2_m << " mm, PL = H2/H1 "
               << r.passing_ratio << " (" << (pl ? *pl : std::string("no PL class")) << "), "
               << r.behind_bars_pct << " % of the sample behind the bars\n";
   }
-  throwIfInterrupted(r);
+  throwIfInterrupted(r, runId);
 }
 
 }  // namespace sccmix::app

@@ -34,7 +34,7 @@ void runSimulateSlump(const SimulateSlumpOptions& o, const AppContext& ctx) {
 
 namespace {
 
-void writeSlumpFlowCsv(const std::string& path, const sim::SlumpFlowResult& r) {
+std::string slumpFlowCsv(const sim::SlumpFlowResult& r) {
   // volume_error_pct is empty where it is not measured (too few particles with a full support)
   std::ostringstream f;
   f << "time_s,spread_mm,diameter_x_mm,diameter_y_mm,max_speed_m_s,volume_error_pct\n";
@@ -44,14 +44,14 @@ void writeSlumpFlowCsv(const std::string& path, const sim::SlumpFlowResult& r) {
     if (!std::isnan(h.volume_error)) f << 100 * h.volume_error;
     f << '\n';
   }
-  writeFileAtomically(path, f.str());
+  return f.str();
 }
 
 }  // namespace
 
 SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std::string& scene,
                                  const RingSetup& addRing, const AppContext& ctx) {
-  SlumpFlowRun run{loadSceneInputs(o.recipe, ctx), {}, {}, {}};
+  SlumpFlowRun run{loadSceneInputs(o.recipe, ctx), {}, {}, {}, {}};
   const SimDefaults& d = loadSimDefaults(ctx);
   sim::SlumpFlowParams& p = run.params;
   p = d.slump;
@@ -60,9 +60,10 @@ SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std
   if (addRing) addRing(p, d);
 
   sim::SlumpFlowResult& r = run.result;
-  runWithDisplay(ctx, o, scene, "spread", [&](const auto& progress, const auto& snapshot) {
-    r = sim::runSlumpFlow(p, progress, snapshot);
-  });
+  run.outputs =
+      runWithDisplay(ctx, o, scene, "spread", [&](const auto& progress, const auto& snapshot) {
+        r = sim::runSlumpFlow(p, progress, snapshot);
+      });
   if (r.cone_residue_pct > 1.0) {
     std::ostringstream w;
     w << r.cone_residue_pct
@@ -70,7 +71,6 @@ SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std
       << (r.cone_removed_s ? *r.cone_removed_s : 0.0) << " s); the spread after that lacks it";
     printWarning(ctx, w.str());
   }
-  if (!o.csv.empty()) writeSlumpFlowCsv(o.csv, r);
   return run;
 }
 
@@ -118,6 +118,7 @@ void reportSlumpFlow(const SlumpFlowRun& run, const SceneOptions& o, const std::
                 "late_front_speed_mm_s", "late_time_step_max_s", "inverted", "seed", "generation",
                 "particles", "spacing_mm", "bars", "bar_diameter_mm"},
                r.wall_time_s);
+  run.outputs.write(j["run_id"].get<std::string>(), o.csv, o.csv.empty() ? "" : slumpFlowCsv(r));
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -128,17 +129,17 @@ void reportSlumpFlow(const SlumpFlowRun& run, const SceneOptions& o, const std::
               << p.solver.plastic_viscosity_pa_s << " Pa s, yield stress "
               << p.solver.yield_stress_pa << " Pa (" << run.yield_stress_source << "), friction "
               << p.wall_friction_n_s_m << " N s/m\n";
-    std::cout << "  t500 " << optionalText(r.t500_s) << " s, spread " << 1e3 * r.spread_m
+    std::cout << "  t500 " << optionalText(r.t500_s, 1, "s") << ", spread " << 1e3 * r.spread_m
               << " mm at " << r.simulated_time_s << " s, final spread "
-              << optionalText(r.final_spread_m, 1e3) << " mm"
-              << (r.stopped ? ", stopped at " + optionalText(r.stop_time_s) + " s"
+              << optionalText(r.final_spread_m, 1e3, "mm")
+              << (r.stopped ? ", stopped at " + optionalText(r.stop_time_s, 1, "s")
                             : ", not stopped")
               << "\n";
     std::cout << ringLine;
     std::cout << "  volume error " << r.volume_error_pct << " % (at " << r.volume_error_time_s
               << " s; max " << r.max_volume_error_pct << " %)\n";
   }
-  throwIfInterrupted(r);
+  throwIfInterrupted(r, j["run_id"].get<std::string>());
 }
 
 }  // namespace sccmix::app

@@ -31,13 +31,14 @@ struct SlumpFlowRun {
   sccmix::sim::SlumpFlowParams params;
   std::string yield_stress_source;
   sccmix::sim::SlumpFlowResult result;
+  RunOutputs outputs;  ///< the .pvd and CSV, written once the run is stored
 };
 
 /// Sets the J-ring's ring (SlumpFlowParams::ring) from the defaults and the options.
 using RingSetup = std::function<void(sccmix::sim::SlumpFlowParams&, const SimDefaults&)>;
 
 /// Runs the slump-flow scene for `scene` ("slump", or "jring" with addRing): the recipe, the
-/// defaults and options, the run with its display, the cone-residue warning and the CSV.
+/// defaults and options, the run with its display and the cone-residue warning.
 SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std::string& scene,
                                  const RingSetup& addRing, const AppContext& ctx);
 
@@ -45,9 +46,9 @@ SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std
 nlohmann::ordered_json slumpFlowJson(
     const SlumpFlowRun& run, const std::function<void(nlohmann::ordered_json&)>& ringKeys = {});
 
-/// Stores the run in the project database (j gets its run_id) and prints j (--json) or the
-/// text, ringLine (the J-ring's line, or empty) before the volume error; then throws if the
-/// run was interrupted.
+/// Stores the run in the project database (j gets its run_id), writes its files (the .pvd and
+/// the CSV) and prints j (--json) or the text, ringLine (the J-ring's line, or empty) before
+/// the volume error; then throws if the run was interrupted.
 void reportSlumpFlow(const SlumpFlowRun& run, const SceneOptions& o, const std::string& scene,
                      nlohmann::ordered_json& j, const std::string& ringLine, const AppContext& ctx);
 

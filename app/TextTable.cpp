@@ -1,14 +1,21 @@
 #include "TextTable.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
 namespace sccmix::app {
 
 std::string fixed(double v, int digits) {
+  // Past kMaxFixed the digits before the point say nothing a reader can use (and would
+  // be cut): scientific notation, with as many decimals as asked, at least 3.
+  constexpr double kMaxFixed = 1e9;
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  if (std::isfinite(v) && std::abs(v) >= kMaxFixed)
+    std::snprintf(buf, sizeof buf, "%.*e", std::max(digits, 3), v);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f", std::min(digits, 17), v);
   return buf;
 }
 

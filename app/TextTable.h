@@ -21,7 +21,7 @@ class TextTable {
   std::vector<std::vector<std::string>> rows_;
 };
 
-/// Fixed-point formatting with `digits` decimals.
+/// Fixed-point formatting with `digits` decimals; scientific notation from 1e9 on.
 std::string fixed(double v, int digits);
 
 }  // namespace sccmix::app

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "AppContext.h"
+#include "OptionChecks.h"
 #include "RecipeFile.h"
 #include "TextTable.h"
 #include "Warnings.h"
@@ -21,17 +22,17 @@ void setupViscosityCommand(CLI::App& parent, AppContext& ctx) {
   cmd->add_option("--paste-viscosity", opt->paste_viscosity_pa_s,
                   "Paste viscosity in Pa s (overrides the recipe's; default: the recipe's, else "
                   "the paste model)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive("Pa s", core::PhysicalLimits::max_paste_viscosity_pa_s));
   cmd->add_option("--order", opt->order,
                   "Solid phases in the order they are added, finest first (comma list)")
       ->delimiter(',');
   cmd->add_option("--phi-max", opt->phi_max, "Maximum packing fraction phi_m [4.4]")
       ->capture_default_str()
-      ->check(CLI::Range(0.3, 0.95));
+      ->check(checks::range(0.3, 0.95));
   cmd->add_option("--intrinsic-viscosity", opt->intrinsic_viscosity,
                   "Intrinsic viscosity [eta] [4.3-4.4]")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 10.0));
+      ->check(checks::range(1.0, 10.0));
   cmd->add_flag("--json", opt->json, "JSON output");
   cmd->callback([opt, &ctx] { runViscosity(*opt, ctx); });
 }

@@ -2,12 +2,16 @@
 // main() parses once, runs the chosen subcommand, and maps every error to an
 // exit code with one clear message:
 //   0 ok, 1 input error (a field breaks a limit), 2 usage or syntax error,
-//   3 file error, 4 infeasible or not converged, 130 interrupted, 70 internal.
+//   3 file error (also a failed write to standard output), 4 infeasible or
+//   not converged, 130 interrupted (SIGINT), 143 terminated (SIGTERM),
+//   70 internal.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "AppContext.h"
 #include "Commands.h"
+#include "JsonFile.h"
+#include "OptionChecks.h"
 #include "core/Errors.h"
 
 #ifndef SCCMIX_VERSION
@@ -40,10 +44,12 @@ int main(int argc, char** argv) {
   sccmix::app::setupDesignCommand(cli, ctx);
   sccmix::app::setupMixTableCommand(cli, ctx);
   sccmix::app::setupSimulateCommand(cli, ctx);
+  sccmix::app::addNumberChecks(cli);
 
   using sccmix::core::ExitCode;
   try {
     cli.parse(argc, argv);
+    sccmix::app::checkStandardOutput();
   } catch (const CLI::ParseError& e) {
     // --help and --version exit 0; every other parse error is a usage error.
     return cli.exit(e) == 0 ? static_cast<int>(ExitCode::Ok) : static_cast<int>(ExitCode::Usage);

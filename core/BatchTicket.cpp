@@ -32,8 +32,10 @@ int kindRank(MaterialKind k) {
 }  // namespace
 
 BatchTicket makeBatchTicket(const Recipe& recipe, const BatchOptions& o) {
-  if (!std::isfinite(o.batch_volume_m3) || !(o.batch_volume_m3 > 0))
-    throw InputError("batch_volume_m3", formatNumber(o.batch_volume_m3), "must be > 0 m3");
+  if (!std::isfinite(o.batch_volume_m3) || !(o.batch_volume_m3 >= o.min_batch_volume_m3))
+    throw InputError(
+        "batch_volume_m3", formatNumber(o.batch_volume_m3),
+        "must be >= " + formatNumber(o.min_batch_volume_m3) + " m3 (a 1 l trial batch)");
   if (o.batch_volume_m3 > o.max_batch_volume_m3)
     throw InputError("batch_volume_m3", formatNumber(o.batch_volume_m3),
                      "must be <= " + formatNumber(o.max_batch_volume_m3) + " m3");

@@ -16,8 +16,11 @@
 namespace sccmix::core {
 
 struct BatchOptions {
-  double batch_volume_m3 = 1.0;  ///< (0, max_batch_volume_m3]
+  double batch_volume_m3 = 1.0;  ///< [min_batch_volume_m3, max_batch_volume_m3]
   bool yield_correction = true;
+  /// A 1 l trial batch at the least: below it the SP of a typical mix (5-20 kg/m3) is under
+  /// 5-20 g and the ticket's figures stop being weighable.
+  double min_batch_volume_m3 = 0.001;
   double max_batch_volume_m3 = 100.0;  ///< a sanity limit (a large truck holds 12 m3)
 };
 

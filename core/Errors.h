@@ -17,6 +17,7 @@ enum class ExitCode : int {
   Infeasible = 4,     ///< a design is infeasible or a solve did not converge
   Internal = 70,      ///< a fault of the program itself
   Interrupted = 130,  ///< SIGINT (Ctrl-C): what was finished is kept
+  Terminated = 143,   ///< SIGTERM (timeout, a batch scheduler, shutdown): as SIGINT
 };
 
 /// Base of every sccmix error: a message and the exit code it maps to.

@@ -195,15 +195,26 @@ ProportioningTrial Proportioning_DeebKarihaloo2013::trial(double cement, int num
   }
   r.paste_viscosity_pa_s = tr.paste_viscosity_pa_s;
 
-  // Step 8.
-  ViscosityOptions opt;
-  opt.suspension = in_.check_model;
-  for (const auto& name : order_) {
-    const std::string& ph = lib_.get(name, "order").phase;
-    if (std::find(opt.order.begin(), opt.order.end(), ph) == opt.order.end())
-      opt.order.push_back(ph);
+  // Step 8. Its model checks the amounts (volume within 100 % of the nominal 1 m3): steps
+  // 3-4 break it when the target needs solids packed so close to phi_m that they take several
+  // times the volume of the concrete.
+  ViscosityResult v;
+  try {
+    v = estimateViscosity(r, checkOptions());
+  } catch (const InputError& e) {
+    if (e.field() != "total volume") throw;
+    double phiMax = 0;
+    for (const auto& ph : phi_) phiMax = std::max(phiMax, ph.phi);
+    throw InputError("target viscosity", formatNumber(in_.target_viscosity_pa_s) + " Pa s",
+                     "out of reach: in trial " + std::to_string(number) + " (cement " +
+                         formatNumber(cement) + " kg/m3) steps 3-4 pack the solids up to phi " +
+                         formatNumber(phiMax) + " (phi_m " +
+                         formatNumber(in_.design_model.max_packing) + "), which takes " +
+                         formatNumber(tr.volume_m3) +
+                         " m3 per nominal m3; give a lower target or a more viscous paste "
+                         "(step 2's paste viscosity " +
+                         formatNumber(etaP_) + " Pa s)");
   }
-  const ViscosityResult v = estimateViscosity(r, opt);
   tr.steps = v.steps;
   tr.plastic_viscosity_without_fibres_pa_s = v.plastic_viscosity_without_fibres_pa_s;
   tr.plastic_viscosity_pa_s = v.plastic_viscosity_pa_s;
@@ -213,6 +224,29 @@ ProportioningTrial Proportioning_DeebKarihaloo2013::trial(double cement, int num
   tr.within_tolerance = std::abs(tr.error_pct) <= in_.tolerance * 100.0;
   return tr;
 }
+
+ViscosityOptions Proportioning_DeebKarihaloo2013::checkOptions() const {
+  ViscosityOptions opt;
+  opt.suspension = in_.check_model;
+  for (const auto& name : order_) {
+    const std::string& ph = lib_.get(name, "order").phase;
+    if (std::find(opt.order.begin(), opt.order.end(), ph) == opt.order.end())
+      opt.order.push_back(ph);
+  }
+  return opt;
+}
+
+namespace {
+
+/// The recipe with every volume divided by `volume_m3`: masses per m3 and the fibres' volume
+/// fraction alike, so that it fills exactly 1 m3.
+Recipe scaledToUnitVolume(Recipe r, double volume_m3) {
+  for (auto& c : r.constituents) c.mass_kg_m3 /= volume_m3;
+  if (r.fibres) r.fibres->volume_fraction /= volume_m3;
+  return r;
+}
+
+}  // namespace
 
 ProportioningResult Proportioning_DeebKarihaloo2013::run() const {
   ProportioningResult res;
@@ -263,10 +297,15 @@ ProportioningResult Proportioning_DeebKarihaloo2013::run() const {
   if (!res.converged && res.info.empty())
     res.info = "not converged after " + std::to_string(in_.max_trials) + " trials (eta_NF " +
                formatNumber(res.trials.back().error_pct) + " % from the target)";
-  res.recipe = res.trials.back().recipe;
+  const ProportioningTrial& last = res.trials.back();
+  res.unscaled_volume_m3 = last.volume_m3;
+  res.recipe = scaledToUnitVolume(last.recipe, last.volume_m3);
+  const ViscosityResult v = estimateViscosity(res.recipe, checkOptions());
+  res.recipe_viscosity_without_fibres_pa_s = v.plastic_viscosity_without_fibres_pa_s;
+  res.recipe_viscosity_pa_s = v.plastic_viscosity_pa_s;
   // Step 10.
   res.predicted = predictFlowTimes(in_.correlation ? *in_.correlation : thesisMix4Table(),
-                                   res.trials.back().plastic_viscosity_pa_s);
+                                   res.recipe_viscosity_pa_s);
   return res;
 }
 

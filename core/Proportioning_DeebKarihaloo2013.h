@@ -60,7 +60,14 @@
 //    direction of change is not what its own model predicts, which is why
 //    step 9 here is a secant and not "always less cement";
 //  - nothing in the method makes the volumes add up to 1 m3 (volume_m3 of
-//    each trial says how far they are).
+//    each trial says how far they are: 1.11 m3 at 15 Pa s from a 0.40 Pa s
+//    paste). The trials are kept as the method gives them; the result's
+//    recipe is the last trial scaled by 1/volume_m3 to exactly 1 m3. Scaling
+//    every volume alike leaves every volume fraction of [4.1]-[4.4], and the
+//    paste's w/c and SP/w, unchanged, so eta_NF is the trial's; the fibres'
+//    share of the concrete does change (their volume fraction is divided by
+//    volume_m3 too), so the viscosity with fibres is recomputed for the
+//    scaled recipe and reported beside the trial's.
 #include <optional>
 #include <string>
 #include <vector>
@@ -144,10 +151,15 @@ struct ProportioningResult {
   std::vector<PhasePhi> phi;  ///< in the order of t
   std::vector<ProportioningTrial> trials;
   bool converged = false;
-  int iterations = 0;            ///< trials run
-  std::string info;              ///< why it stopped
-  Recipe recipe;                 ///< the last trial's recipe (the final one when converged)
-  FlowTimePrediction predicted;  ///< step 10, for the last trial
+  int iterations = 0;  ///< trials run
+  std::string info;    ///< why it stopped
+  /// The last trial's recipe (the final one when converged) scaled to exactly 1 m3.
+  Recipe recipe;
+  double unscaled_volume_m3 = 0;  ///< the last trial's volume, before scaling
+  /// The scaled recipe's viscosities by [4.1]-[4.5] (eta_NF as the trial's, up to rounding).
+  double recipe_viscosity_without_fibres_pa_s = 0;
+  double recipe_viscosity_pa_s = 0;
+  FlowTimePrediction predicted;  ///< step 10, at recipe_viscosity_pa_s
 };
 
 /// Steps 2 alone: u, x and phi_i from [7.3]-[7.5]. Throws InputError for
@@ -174,6 +186,9 @@ class Proportioning_DeebKarihaloo2013 {
   const ProportioningInput& input() const { return in_; }
 
  private:
+  /// Step 8's model and order of phases.
+  ViscosityOptions checkOptions() const;
+
   ProportioningInput in_;
   const MaterialLibrary& lib_;
   double etaP_ = 0;

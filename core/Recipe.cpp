@@ -43,8 +43,10 @@ std::vector<std::string> validateRecipe(const Recipe& r, const VolumeTolerance& 
     const std::string field = "kg_per_m3." + c.name;
     if (!std::isfinite(c.mass_kg_m3) || c.mass_kg_m3 < 0)
       throw InputError(field, formatNumber(c.mass_kg_m3), "must be a number >= 0 kg/m3");
-    if (!(c.density_kg_m3 > 0))
-      throw InputError("density of " + c.name, formatNumber(c.density_kg_m3), "must be > 0 kg/m3");
+    if (!(c.density_kg_m3 > 0 && c.density_kg_m3 <= PhysicalLimits::max_density_kg_m3))
+      throw InputError(
+          "density of " + c.name, formatNumber(c.density_kg_m3),
+          "must be > 0 and at most " + formatNumber(PhysicalLimits::max_density_kg_m3) + " kg/m3");
   }
   if (r.massOfKind(MaterialKind::Water) <= 0)
     throw InputError("kg_per_m3.water", formatNumber(r.massOfKind(MaterialKind::Water)),
@@ -61,18 +63,24 @@ std::vector<std::string> validateRecipe(const Recipe& r, const VolumeTolerance& 
       throw InputError("fibres.length_mm", formatNumber(f.length_m * 1e3), "must be > 0 mm");
     if (!(f.diameter_m > 0))
       throw InputError("fibres.diameter_mm", formatNumber(f.diameter_m * 1e3), "must be > 0 mm");
-    if (!(f.aspectRatio() > 1))
+    if (!(f.aspectRatio() > 1 && f.aspectRatio() <= PhysicalLimits::max_fibre_aspect_ratio))
       throw InputError("fibres.length_mm / fibres.diameter_mm", formatNumber(f.aspectRatio()),
-                       "aspect ratio must be > 1 for the slender-rod law [4.5]");
-    if (!(f.density_kg_m3 > 0))
-      throw InputError("fibres.density_kg_m3", formatNumber(f.density_kg_m3), "must be > 0");
+                       "aspect ratio must be > 1 (the slender-rod law [4.5]) and at most " +
+                           formatNumber(PhysicalLimits::max_fibre_aspect_ratio));
+    if (!(f.density_kg_m3 > 0 && f.density_kg_m3 <= PhysicalLimits::max_density_kg_m3))
+      throw InputError(
+          "fibres.density_kg_m3", formatNumber(f.density_kg_m3),
+          "must be > 0 and at most " + formatNumber(PhysicalLimits::max_density_kg_m3) + " kg/m3");
   }
   if (!(r.air_content >= 0 && r.air_content < 0.2))
     throw InputError("air_content", formatNumber(r.air_content),
                      "volume fraction must be in [0, 0.2)");
-  if (r.paste_viscosity_pa_s && !(*r.paste_viscosity_pa_s > 0))
+  if (r.paste_viscosity_pa_s &&
+      !(*r.paste_viscosity_pa_s > 0 &&
+        *r.paste_viscosity_pa_s <= PhysicalLimits::max_paste_viscosity_pa_s))
     throw InputError("paste_viscosity_pa_s", formatNumber(*r.paste_viscosity_pa_s),
-                     "must be > 0 Pa s");
+                     "must be > 0 and at most " +
+                         formatNumber(PhysicalLimits::max_paste_viscosity_pa_s) + " Pa s");
   if (r.yield_stress_pa && !(*r.yield_stress_pa >= 0))
     throw InputError("yield_stress_pa", formatNumber(*r.yield_stress_pa), "must be >= 0 Pa");
 

@@ -60,6 +60,19 @@ struct VolumeTolerance {
   double error_fraction = 0.05;  ///< above this: an input error
 };
 
+/// Bounds beyond which an input describes no concrete: it is refused as bad
+/// input instead of being computed with (a viscosity of 1e71 Pa s, a
+/// simulation that never ends).
+struct PhysicalLimits {
+  /// Paste viscosity: two orders above the thesis's SCC pastes (0.1-2 Pa s).
+  static constexpr double max_paste_viscosity_pa_s = 100;
+  /// Density of any material: osmium's, the densest element.
+  static constexpr double max_density_kg_m3 = 22600;
+  /// Fibre length/diameter: steel fibres for concrete (EN 14889-1) lie
+  /// within 20-100; beyond 200 the slender-rod law [4.5] is not for concrete.
+  static constexpr double max_fibre_aspect_ratio = 200;
+};
+
 struct ConstituentVolume {
   std::string name;
   double mass_kg_m3;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 namespace sccmix::sim {
@@ -89,7 +90,13 @@ GeneratedParticles generateLattice(const RegionSdf& sdf, const Vec3& lo, const V
                                   static_cast<double>(k) + 0.5);
         if (sdf(p) > 0) g.x.push_back(p);
       }
-  if (g.x.empty()) throw std::invalid_argument("lattice spacing too coarse for the region");
+  if (g.x.empty()) {
+    std::ostringstream m;
+    m << "a particle spacing of " << 1e3 * spacing_m << " mm is too coarse for the region ("
+      << 1e3 * ext[0] << " x " << 1e3 * ext[1] << " x " << 1e3 * ext[2]
+      << " mm): no lattice point falls inside it";
+    throw std::invalid_argument(m.str());
+  }
   g.volume_m3 = regionVolume_m3 / static_cast<double>(g.x.size());
   g.spacing_m = std::cbrt(g.volume_m3);
   return g;
@@ -99,6 +106,17 @@ Particles generateFluid(const RegionSdf& sdf, const Vec3& lo, const Vec3& hi,
                         double regionVolume_m3, const std::string& method, int count,
                         double spacing_m, std::uint64_t seed) {
   GeneratedParticles g;
+  if (spacing_m > 0) {
+    // the count a spacing implies, checked before anything is allocated
+    const double implied = regionVolume_m3 / std::pow(spacing_m, 3);
+    if (!(implied >= 1 && implied <= kMaxGeneratedParticles)) {
+      std::ostringstream m;
+      m << "a particle spacing of " << 1e3 * spacing_m << " mm gives " << implied
+        << " particles in the region of " << 1e3 * regionVolume_m3 << " l; it must give 1 to "
+        << kMaxGeneratedParticles;
+      throw std::invalid_argument(m.str());
+    }
+  }
   if (method == "random") {
     const int n = spacing_m > 0
                       ? static_cast<int>(std::lround(regionVolume_m3 / std::pow(spacing_m, 3)))

@@ -11,6 +11,10 @@
 
 namespace sccmix::sim {
 
+/// The most particles a generation makes (about 10 GB of state); a spacing
+/// that implies more is refused before anything is allocated.
+inline constexpr double kMaxGeneratedParticles = 5e6;
+
 /// Signed distance of a point to the region boundary, > 0 inside.
 using RegionSdf = std::function<double(const Vec3&)>;
 
