@@ -8,6 +8,7 @@ endif()
 
 option(SCCMIX_BUILD_TESTS "Build the test suite" ON)
 option(SCCMIX_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SCCMIX_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # nlopt.hpp (libnlopt-cxx-dev) is a header-only C++ wrapper over NLopt::nlopt
@@ -32,6 +33,10 @@ if(SCCMIX_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(SCCMIX_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(SCCMIX_BUILD_BENCHMARKS)
