@@ -1,6 +1,7 @@
 # app tests: library tests (database, export, batch ticket), the grades and the
-# design search on the shipped data as the app reads it (GradeJson.h), and
-# end-to-end CLI tests that run the built sccmix (tests/app/CliRunner.h).
+# design search on the shipped data as the app reads it (GradeJson.h),
+# end-to-end CLI tests that run the built sccmix (tests/app/CliRunner.h), and
+# the inputs the fuzz targets found (tests/fuzz).
 add_executable(app_tests
   test_cli_smoke.cpp
   test_database.cpp
@@ -14,6 +15,7 @@ add_executable(app_tests
   test_cli_mix_table.cpp
   test_grades.cpp
   test_design.cpp
+  test_fuzz_regressions.cpp
 )
 target_link_libraries(app_tests PRIVATE sccmix_app_lib sccmix::warnings GTest::gtest_main)
 # the reference mixes of the core tests (TestMixes.h)
