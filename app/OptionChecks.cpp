@@ -35,12 +35,14 @@ bool integerText(const std::string& text, bool allowSign) {
   return true;
 }
 
-CLI::Validator numberCheck(const std::string& description,
+/// A validator of a finite number that passes `test`; `limit` (e.g. "in [0.1, 50] %") is
+/// quoted when the text is no finite number at all.
+CLI::Validator numberCheck(const std::string& description, const std::string& limit,
                            std::function<std::string(double, const std::string&)> test) {
   return CLI::Validator(
-      [test](std::string& text) -> std::string {
+      [test, limit](std::string& text) -> std::string {
         const auto v = finiteValue(text);
-        if (!v) return text + " is not a finite number";
+        if (!v) return text + " is not a finite number (it must be " + limit + ")";
         return test(*v, text);
       },
       description);
@@ -78,7 +80,9 @@ namespace checks {
 
 CLI::Validator positive(const std::string& unit, double max) {
   const bool bounded = std::isfinite(max);
-  return numberCheck(bounded ? "(0, " + core::formatNumber(max) + "]" : "> 0",
+  const std::string limit =
+      bounded ? "> 0 and at most " + withUnit(core::formatNumber(max), unit) : withUnit("> 0", unit);
+  return numberCheck(bounded ? "(0, " + core::formatNumber(max) + "]" : "> 0", limit,
                      [unit, max, bounded](double v, const std::string& t) -> std::string {
                        if (!(v > 0)) return t + " must be > 0" + (unit.empty() ? "" : " " + unit);
                        if (bounded && v > max)
@@ -88,14 +92,14 @@ CLI::Validator positive(const std::string& unit, double max) {
 }
 
 CLI::Validator nonNegative(const std::string& unit) {
-  return numberCheck(">= 0", [unit](double v, const std::string& t) -> std::string {
+  return numberCheck(">= 0", withUnit(">= 0", unit), [unit](double v, const std::string& t) -> std::string {
     return v >= 0 ? "" : t + " must be >= 0" + (unit.empty() ? "" : " " + unit);
   });
 }
 
 CLI::Validator range(double lo, double hi, const std::string& unit) {
   const std::string interval = "[" + core::formatNumber(lo) + ", " + core::formatNumber(hi) + "]";
-  return numberCheck(interval, [=](double v, const std::string& t) -> std::string {
+  return numberCheck(interval, "in " + withUnit(interval, unit), [=](double v, const std::string& t) -> std::string {
     return v >= lo && v <= hi ? "" : t + " must be in " + withUnit(interval, unit);
   });
 }
