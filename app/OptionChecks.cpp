@@ -80,8 +80,8 @@ namespace checks {
 
 CLI::Validator positive(const std::string& unit, double max) {
   const bool bounded = std::isfinite(max);
-  const std::string limit =
-      bounded ? "> 0 and at most " + withUnit(core::formatNumber(max), unit) : withUnit("> 0", unit);
+  const std::string limit = bounded ? "> 0 and at most " + withUnit(core::formatNumber(max), unit)
+                                    : withUnit("> 0", unit);
   return numberCheck(bounded ? "(0, " + core::formatNumber(max) + "]" : "> 0", limit,
                      [unit, max, bounded](double v, const std::string& t) -> std::string {
                        if (!(v > 0)) return t + " must be > 0" + (unit.empty() ? "" : " " + unit);
@@ -92,16 +92,19 @@ CLI::Validator positive(const std::string& unit, double max) {
 }
 
 CLI::Validator nonNegative(const std::string& unit) {
-  return numberCheck(">= 0", withUnit(">= 0", unit), [unit](double v, const std::string& t) -> std::string {
-    return v >= 0 ? "" : t + " must be >= 0" + (unit.empty() ? "" : " " + unit);
-  });
+  return numberCheck(">= 0", withUnit(">= 0", unit),
+                     [unit](double v, const std::string& t) -> std::string {
+                       return v >= 0 ? "" : t + " must be >= 0" + (unit.empty() ? "" : " " + unit);
+                     });
 }
 
 CLI::Validator range(double lo, double hi, const std::string& unit) {
   const std::string interval = "[" + core::formatNumber(lo) + ", " + core::formatNumber(hi) + "]";
-  return numberCheck(interval, "in " + withUnit(interval, unit), [=](double v, const std::string& t) -> std::string {
-    return v >= lo && v <= hi ? "" : t + " must be in " + withUnit(interval, unit);
-  });
+  return numberCheck(interval, "in " + withUnit(interval, unit),
+                     [=](double v, const std::string& t) -> std::string {
+                       return v >= lo && v <= hi ? ""
+                                                 : t + " must be in " + withUnit(interval, unit);
+                     });
 }
 
 CLI::Validator integerRange(long lo, long hi, const std::string& unit) {
