@@ -478,3 +478,21 @@ TEST(Robustness, ProgressAndSummaryShowADashForWhatIsNotKnown) {
   EXPECT_NE(r.out.find("t500 —"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
 }
+
+TEST(Robustness, ASnapshotThatFailsDuringTheRunLosesNeitherTheRunNorItsOtherFiles) {
+  const std::string dir = freshDir("snapfail");
+  const std::string db = dir + "/s.db";
+  // the snapshot of step 20 cannot be written: a directory stands at its path
+  fs::create_directories(dir + "/vtk/slump_000020.vtp");
+  const CliResult r =
+      runSccmixWith({"simulate", "slump", "mix4", "--particles", "300", "--until", "0.2", "-q",
+                     "--vtk", dir + "/vtk", "--every", "10", "--csv", dir + "/h.csv"},
+                    db);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("slump_000020.vtp"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the run is stored as run:1"), std::string::npos) << r.err;
+  EXPECT_EQ(countRows(db, "simulation_runs"), 1);
+  EXPECT_TRUE(fs::exists(dir + "/vtk/slump_000010.vtp"));
+  EXPECT_TRUE(fs::exists(dir + "/vtk/slump.pvd"));
+  EXPECT_NE(sccmix_test::readWholeFile(dir + "/h.csv").find("time_s"), std::string::npos);
+}
