@@ -150,6 +150,61 @@ double Solver::maxSpeed_m_s() const {
   return std::sqrt(vmax);
 }
 
+void Solver::saveState(StateWriter& w) const {
+  w.put(P_.x);
+  w.put(P_.v);
+  w.put(P_.p);
+  w.put(P_.dp);
+  w.put(P_.eta);
+  w.put(P_.aVisc);
+  w.put(P_.surface);
+  w.put(P_.tag);
+  w.put(P_.id);
+  w.put(P_.volume_m3);
+  w.put(time_);
+  w.put(dt_);
+  w.put(stats_);
+  w.put(params_.a3);
+  w.put(params_.dt_max_s);
+  w.put(params_.isolated_neighbours);
+  w.put(params_.a1_isolated);
+  w.put(meanInteriorS_);
+  w.put(interiorCount_);
+  w.put(d_.nl.count);
+  w.put(d_.nl.countFluid);
+}
+
+void Solver::loadState(StateReader& r) {
+  r.get(P_.x);
+  r.get(P_.v);
+  r.get(P_.p);
+  r.get(P_.dp);
+  r.get(P_.eta);
+  r.get(P_.aVisc);
+  r.get(P_.surface);
+  r.get(P_.tag);
+  r.get(P_.id);
+  r.get(P_.volume_m3);
+  const std::size_t n = P_.x.size();
+  for (std::size_t m : {P_.v.size(), P_.p.size(), P_.dp.size(), P_.eta.size(), P_.aVisc.size(),
+                        P_.surface.size(), P_.tag.size(), P_.id.size()})
+    if (m != n) throw std::runtime_error("run state damaged (particle arrays of unequal size)");
+  r.get(time_);
+  r.get(dt_);
+  r.get(stats_);
+  r.get(params_.a3);
+  r.get(params_.dt_max_s);
+  r.get(params_.isolated_neighbours);
+  r.get(params_.a1_isolated);
+  r.get(meanInteriorS_);
+  r.get(interiorCount_);
+  r.get(d_.nl.count);
+  r.get(d_.nl.countFluid);
+  if (!d_.nl.countFluid.empty() && d_.nl.countFluid.size() != n)
+    throw std::runtime_error("run state damaged (neighbour counts)");
+  for (auto& w : walls_) w->advance(time_);
+}
+
 void Solver::setTimeStepCaps(double a3, double dtMax_s) {
   if (!(a3 >= 0) || !(dtMax_s > 0)) throw std::invalid_argument("time-step caps must be positive");
   params_.a3 = a3;

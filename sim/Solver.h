@@ -21,6 +21,7 @@
 #include "sim/Particles.h"
 #include "sim/PressureSolver_ShaoLo2003.h"
 #include "sim/Rheology_Papanastasiou1987.h"
+#include "sim/RunState.h"
 #include "sim/ShiftingMethod.h"
 #include "sim/StepData.h"
 #include "sim/ViscositySolver.h"
@@ -161,6 +162,15 @@ class Solver {
   std::size_t interiorCount() const { return interiorCount_; }
   /// Reference kernel sum S_ref of a full lattice neighbourhood.
   double kernelSumRef() const { return d_.kernelSumRef; }
+
+  /// Writes what the next step reads, at a step boundary: the particles, the time and time
+  /// step, the statistics, the parameters a scene may change (the time-step caps and the
+  /// thin-part rule) and the last step's fluid-neighbour counts (the time-step rule reads
+  /// them). Everything else a step uses is rebuilt by the step from these.
+  void saveState(StateWriter& w) const;
+  /// Restores what saveState wrote into a solver built from the same parameters and walls;
+  /// the walls are moved to the restored time.
+  void loadState(StateReader& r);
 
  private:
   // The phases of step(), in order (SolverStats::Phase).

@@ -192,10 +192,28 @@ void LBoxScene::finish(const Solver& solver) {
       Q.size() ? 100.0 * static_cast<double>(behind) / static_cast<double>(Q.size()) : 0.0;
 }
 
+void LBoxScene::saveState(StateWriter& w) const {
+  w.put(res_.level_off_s);
+  w.put(res_.late_step_from_s);
+  w.put(res_.history);
+  w.put(frontSeries_);
+  w.put(h1Series_);
+  w.put(h2Series_);
+}
+
+void LBoxScene::loadState(StateReader& r) {
+  r.get(res_.level_off_s);
+  r.get(res_.late_step_from_s);
+  r.get(res_.history);
+  r.get(frontSeries_);
+  r.get(h1Series_);
+  r.get(h2Series_);
+}
+
 LBoxResult runLBox(const LBoxParams& params, const ProgressCallback& progress,
-                   const SnapshotCallback& snapshot) {
+                   const SnapshotCallback& snapshot, const RunCheckpoints& checkpoints) {
   LBoxScene scene(params);
-  return runSceneResult(scene, progress, snapshot);
+  return runSceneResult(scene, progress, snapshot, checkpoints);
 }
 
 }  // namespace sccmix::sim

@@ -86,6 +86,8 @@ class LBoxScene final : public Scene {
   void schedule(Solver& solver, double t) override;
   bool done(const Solver& solver, double t) override;
   void finish(const Solver& solver) override;
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
   /// The scene's results (the common part is the runner's).
   const LBoxResult& result() const { return res_; }
 
@@ -107,6 +109,6 @@ class LBoxScene final : public Scene {
 
 /// Runs the L-box scene.
 LBoxResult runLBox(const LBoxParams& params, const ProgressCallback& progress = {},
-                   const SnapshotCallback& snapshot = {});
+                   const SnapshotCallback& snapshot = {}, const RunCheckpoints& checkpoints = {});
 
 }  // namespace sccmix::sim

@@ -11,6 +11,11 @@
 //     schedule(t)                 switch the solver's time-step caps when due;
 //     done(t)                     the end criterion (stop, level-off): ends a run without until_s;
 // and after the run finish() takes the scene's final measurements.
+//
+// A run can be checkpointed between steps and resumed (RunCheckpoints): the scene writes
+// what it has measured and switched so far (saveState); a resumed run builds the scene again
+// (the same parameters give the same particles and walls), then restores the solver's state
+// and the scene's (loadState), and goes on as if it had never stopped.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/RunState.h"
 #include "sim/Solver.h"
 #include "sim/scenes/SccNumerics.h"
 
@@ -110,6 +116,22 @@ class Scene {
   /// True once the end criterion holds (checked after each sample).
   virtual bool done(const Solver& solver, double t) = 0;
   virtual void finish(const Solver& solver) = 0;
+  /// What the scene has measured and switched so far (after build(), between steps).
+  virtual void saveState(StateWriter& w) const = 0;
+  /// Restores saveState's values into a scene that has been built.
+  virtual void loadState(StateReader& r) = 0;
+};
+
+/// Checkpoints of a run: every `every_s` of simulated time (from time 0), between steps, the
+/// runner hands `write` the run's state (the solver's, the scene's and its own), which
+/// runScene can resume from (`resume_state`).
+struct RunCheckpoints {
+  double every_s = 0;  ///< <= 0: none
+  /// Receives the state and the simulated time it was taken at; throwing ends the run.
+  std::function<void(const std::string& state, double time_s, long steps)> write;
+  /// Not empty: resume from this state (written by `write` for the same scene and
+  /// parameters) instead of starting.
+  std::string resume_state;
 };
 
 }  // namespace sccmix::sim

@@ -2,15 +2,24 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <stdexcept>
 #include <utility>
 
 namespace sccmix::sim {
 
+namespace {
+/// First value of a run's state: which layout follows (changed whenever the state changes).
+constexpr std::uint32_t kRunStateLayout = 0x53430001;
+}  // namespace
+
 RunResult runScene(Scene& scene, const ProgressCallback& progress,
-                   const SnapshotCallback& snapshot) {
+                   const SnapshotCallback& snapshot, const RunCheckpoints& checkpoints) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const auto wallTime = [&wall0] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  double wallBefore = 0;  // of the run before it was resumed
+  const auto wallTime = [&wall0, &wallBefore] {
+    return wallBefore +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   const RunControl& rc = scene.control();
   SceneSetup setup = scene.build();
@@ -21,6 +30,19 @@ RunResult runScene(Scene& scene, const ProgressCallback& progress,
   res.spacing_m = solver.params().spacing_m;
   const double endTime = rc.until_s > 0 ? rc.until_s : rc.max_time_s;
   double nextSample = 0.0;
+  double nextCheckpoint = checkpoints.every_s;
+  if (!checkpoints.resume_state.empty()) {
+    StateReader r(checkpoints.resume_state);
+    std::uint32_t layout = 0;
+    r.get(layout);
+    if (layout != kRunStateLayout) throw std::runtime_error("run state of another layout");
+    r.get(nextSample);
+    r.get(nextCheckpoint);
+    r.get(wallBefore);
+    solver.loadState(r);
+    scene.loadState(r);
+    if (!r.atEnd()) throw std::runtime_error("run state damaged (bytes left over)");
+  }
   while (solver.time_s() < endTime - 1e-12) {
     solver.step();
     if (snapshot) snapshot(solver, solver.stats().steps);
@@ -37,6 +59,18 @@ RunResult runScene(Scene& scene, const ProgressCallback& progress,
     }
     scene.schedule(solver, t);
     if (scene.done(solver, t) && rc.until_s <= 0) break;
+    // a checkpoint between this step and the next: what the next iteration reads
+    if (checkpoints.every_s > 0 && checkpoints.write && t + 1e-12 >= nextCheckpoint) {
+      while (nextCheckpoint <= t + 1e-12) nextCheckpoint += checkpoints.every_s;
+      StateWriter w;
+      w.put(kRunStateLayout);
+      w.put(nextSample);
+      w.put(nextCheckpoint);
+      w.put(wallTime());
+      solver.saveState(w);
+      scene.saveState(w);
+      checkpoints.write(w.bytes(), t, solver.stats().steps);
+    }
   }
   scene.finish(solver);
   res.simulated_time_s = std::max(0.0, solver.time_s());

@@ -120,6 +120,8 @@ class SlumpFlowScene final : public Scene {
   void schedule(Solver& solver, double t) override;
   bool done(const Solver& solver, double t) override;
   void finish(const Solver& solver) override;
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
   /// The scene's results (the common part is the runner's).
   const SlumpFlowResult& result() const { return res_; }
 
@@ -141,6 +143,7 @@ class SlumpFlowScene final : public Scene {
 
 /// Runs the slump-flow (or J-ring) scene.
 SlumpFlowResult runSlumpFlow(const SlumpFlowParams& params, const ProgressCallback& progress = {},
-                             const SnapshotCallback& snapshot = {});
+                             const SnapshotCallback& snapshot = {},
+                             const RunCheckpoints& checkpoints = {});
 
 }  // namespace sccmix::sim

@@ -11,6 +11,7 @@ add_executable(sccmix_sim_tests
   test_jring.cpp
   test_kernel.cpp
   test_lbox.cpp
+  test_checkpoint.cpp
   test_neighbour.cpp
   test_poiseuille.cpp
   test_spread.cpp
