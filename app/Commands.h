@@ -1,7 +1,7 @@
 #pragma once
 // The registry of subcommands: each is one file pair (XCommand.h/.cpp) with
 // an options struct, setupX (declares flags, validators) and runX (calls one
-// library function). main() calls every setup function listed here.
+// library function). setupCommands calls every setup function listed here.
 #include <CLI/CLI.hpp>
 
 #include "AppContext.h"
@@ -15,6 +15,10 @@ void setupExportCommand(CLI::App& parent, AppContext& ctx);      // export
 void setupProportionCommand(CLI::App& parent, AppContext& ctx);  // proportion
 void setupDesignCommand(CLI::App& parent, AppContext& ctx);      // design
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx);    // mix-table
-void setupSimulateCommand(CLI::App& parent, AppContext& ctx);    // simulate slump
+void setupSimulateCommand(CLI::App& parent, AppContext& ctx);    // simulate slump|jring|lbox|resume
+
+/// The global options and every subcommand, with the number checks of every option: main's
+/// command line, and the command line of a run that `simulate resume` continues.
+void setupCommands(CLI::App& cli, AppContext& ctx);
 
 }  // namespace sccmix::app

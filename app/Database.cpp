@@ -489,6 +489,23 @@ std::int64_t Database::storeSimulationRun(const SimulationRunRecord& run) {
   return id;
 }
 
+bool Database::updateSimulationRun(std::int64_t id, const SimulationRunRecord& run) {
+  Transaction tx(*this);
+  prepare(
+      "UPDATE simulation_runs SET scene = ?2, recipe_json = ?3, parameters_json = ?4, "
+      "results_json = ?5, wall_time_s = ?6 WHERE id = ?1")
+      .bind(1, id)
+      .bind(2, run.scene)
+      .bind(3, run.recipe_json.empty() ? std::string("{}") : run.recipe_json)
+      .bind(4, run.parameters_json.empty() ? std::string("{}") : run.parameters_json)
+      .bind(5, run.results_json.empty() ? std::string("{}") : run.results_json)
+      .bind(6, run.wall_time_s)
+      .run();
+  const bool changed = sqlite3_changes(db_) > 0;
+  tx.commit();
+  return changed;
+}
+
 namespace {
 constexpr const char* kRunColumns =
     "SELECT id, scene, recipe_id, recipe_json, parameters_json, results_json, wall_time_s, "

@@ -188,6 +188,9 @@ class Database {
 
   // Simulation runs: what the SPH engine reports. Returns the run id.
   std::int64_t storeSimulationRun(const SimulationRunRecord& run);
+  /// Replaces the stored run `id` (a checkpointed run stored when it starts, its results when
+  /// it ends, or when it is resumed); false if there is no such run.
+  bool updateSimulationRun(std::int64_t id, const SimulationRunRecord& run);
   std::optional<SimulationRunRecord> simulationRun(std::int64_t id) const;
   std::vector<SimulationRunRecord> listSimulationRuns() const;
 

@@ -41,6 +41,7 @@ LoadedRecipe parseRecipe(const json& j, const core::MaterialLibrary& materials,
                          const std::string& source) {
   LoadedRecipe out;
   out.source = source;
+  out.original = j;
   core::Recipe& r = out.recipe;
   if (!j.is_object()) throw InputError("recipe", j.type_name(), "must be a JSON object");
   if (j.contains("schema") && j.at("schema") != kRecipeSchema)

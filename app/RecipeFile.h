@@ -16,6 +16,7 @@ struct LoadedRecipe {
   core::Recipe recipe;
   std::string source;                 ///< file path it came from
   std::vector<std::string> warnings;  ///< e.g. SP given twice
+  nlohmann::json original;            ///< the JSON it was read from (a checkpoint keeps it)
 };
 
 /// Parses a recipe object. `source` names it in messages. Throws

@@ -3,6 +3,7 @@
 #include "SimDefaults.h"
 #include "SimulateJRingCommand.h"
 #include "SimulateLBoxCommand.h"
+#include "SimulateResumeCommand.h"
 #include "SimulateSlumpCommand.h"
 
 namespace sccmix::app {
@@ -16,6 +17,7 @@ void setupSimulateCommand(CLI::App& parent, AppContext& ctx) {
   setupSimulateSlumpCommand(*simulate, ctx, help);
   setupSimulateJRingCommand(*simulate, ctx, help);
   setupSimulateLBoxCommand(*simulate, ctx, help);
+  setupSimulateResumeCommand(*simulate, ctx);
 }
 
 }  // namespace sccmix::app

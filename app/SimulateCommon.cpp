@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "Database.h"
+#include "Checkpoint.h"
 #include "JsonFile.h"
 #include "OptionChecks.h"
 #include "Warnings.h"
@@ -191,10 +192,22 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, const SceneHelp& help) {
       ->check(checks::positive("steps"))
       ->needs(vtk)
       ->capture_default_str();
+  auto* dir = cmd.add_option("--checkpoint-dir", o.checkpoint_dir,
+                             "Keep a checkpoint of the run here (checkpoint.sccmix), from which "
+                             "`simulate resume DIR` continues it after a stop or a kill");
+  cmd.add_option("--checkpoint-every", o.checkpoint_every_s,
+                 "Simulated time between checkpoints in s (default " +
+                     core::formatNumber(kDefaultCheckpointEvery_s) + ")")
+      ->check(checks::positive("s"))
+      ->needs(dir);
 }
 
 SceneInputs loadSceneInputs(const std::string& recipe, const AppContext& ctx) {
-  SceneInputs in{loadRecipeFile(recipe, ctx), 0, 0};
+  // a resumed run reads the recipe as it was when the run started
+  SceneInputs in{ctx.resumedRun() ? parseRecipe(ctx.resumedRun()->recipe, ctx.materials(),
+                                                "the checkpoint's recipe")
+                                  : loadRecipeFile(recipe, ctx),
+                 0, 0};
   printWarnings(ctx, in.loaded.warnings);
   in.density_kg_m3 = core::computeRecipeSummary(in.loaded.recipe).fresh_density_kg_m3;
   core::ViscosityOptions vo;
@@ -220,8 +233,55 @@ std::string applySceneOptions(const SceneOptions& o, const SceneInputs& in, doub
   return source;
 }
 
-RunOutputs runWithDisplay(const AppContext& ctx, const SceneOptions& o, const std::string& scene,
-                          const char* what, const SceneRun& run) {
+namespace {
+
+/// The command line of the run from "simulate" on (global options before it are not part of
+/// the run: `simulate resume` takes its own).
+std::vector<std::string> runCommandLine(const AppContext& ctx) {
+  const auto& all = ctx.commandLine();
+  const auto it = std::find(all.begin(), all.end(), "simulate");
+  return std::vector<std::string>(it, all.end());
+}
+
+/// The checkpoints of o for the run: its row stored when it starts (a resumed run keeps its
+/// own), every checkpoint written to o.checkpoint_dir.
+sim::RunCheckpoints makeCheckpoints(const AppContext& ctx, const SceneOptions& o,
+                                    const SceneInputs& in, const std::string& scene,
+                                    RunOutputs& out) {
+  sim::RunCheckpoints cp;
+  if (o.checkpoint_dir.empty()) return cp;
+  checkOutputDirectory(o.checkpoint_dir, "--checkpoint-dir");
+  out.checkpoint_dir = o.checkpoint_dir;
+  const ResumedRun* resumed = ctx.resumedRun();
+  if (resumed) {
+    out.run_id = resumed->run_id;
+    cp.resume_state = resumed->state;
+  } else {
+    SimulationRunRecord rec;
+    rec.scene = scene;
+    rec.recipe_json = recipeToJson(in.loaded.recipe).dump();
+    rec.parameters_json = nlohmann::json{{"checkpoint_dir", o.checkpoint_dir}}.dump();
+    rec.results_json = nlohmann::json{{"status", "running"}}.dump();
+    out.run_id = openProjectDatabase(ctx)->storeSimulationRun(rec);
+  }
+  CheckpointHeader h;
+  h.scene = scene;
+  h.command_line = resumed ? ctx.commandLine() : runCommandLine(ctx);
+  h.recipe = in.loaded.original;
+  h.run_id = *out.run_id;
+  cp.every_s = o.checkpoint_every_s.value_or(kDefaultCheckpointEvery_s);
+  cp.write = [h, dir = o.checkpoint_dir](const std::string& state, double t, long steps) mutable {
+    h.time_s = t;
+    h.steps = steps;
+    writeCheckpoint(dir, h, state);
+  };
+  return cp;
+}
+
+}  // namespace
+
+RunOutputs runWithDisplay(const AppContext& ctx, const SceneOptions& o, const SceneInputs& in,
+                          const std::string& scene, const char* what, const SceneRun& run) {
   if (!o.csv.empty()) checkOutputFile(o.csv, "--csv");
   RunOutputs out;
   if (!o.vtk_dir.empty()) {
@@ -233,13 +293,17 @@ RunOutputs runWithDisplay(const AppContext& ctx, const SceneOptions& o, const st
   const bool quiet = ctx.options().quiet;
   const auto progress = makeProgress(quiet, what);
   const auto snapshot = makeVtkSnapshots(o, scene, out);
+  const sim::RunCheckpoints checkpoints = makeCheckpoints(ctx, o, in, scene, out);
   {
     StopSignals signals;
     try {
-      run(progress, snapshot);
+      run(progress, snapshot, checkpoints);
     } catch (const std::invalid_argument& e) {
       throw core::Error(std::string("the ") + scene + " scene refuses its parameters: " + e.what(),
                         core::ExitCode::Input);
+    } catch (const std::runtime_error& e) {
+      if (checkpoints.resume_state.empty() || dynamic_cast<const core::Error*>(&e)) throw;
+      throw core::FileError("cannot resume from checkpoint " + o.checkpoint_dir + ": " + e.what());
     }
   }
   if (isatty(STDERR_FILENO) != 0 && !quiet) std::fprintf(stderr, "\n");
@@ -312,17 +376,22 @@ void putMaterial(nlohmann::ordered_json& j, const sim::SceneParams& p,
 
 std::string storeRun(const AppContext& ctx, const std::string& scene, const LoadedRecipe& loaded,
                      const nlohmann::ordered_json& j,
-                     std::initializer_list<const char*> parameterKeys, double wall_s) {
+                     std::initializer_list<const char*> parameterKeys, double wall_s,
+                     const RunOutputs& outputs) {
   SimulationRunRecord rec;
   rec.scene = scene;
   rec.recipe_json = recipeToJson(loaded.recipe).dump();
   nlohmann::ordered_json params;
   for (const char* key : parameterKeys)
     if (j.contains(key)) params[key] = j[key];
+  if (!outputs.checkpoint_dir.empty()) params["checkpoint_dir"] = outputs.checkpoint_dir;
   rec.parameters_json = params.dump();
   rec.results_json = j.dump();
   rec.wall_time_s = wall_s;
-  return "run:" + std::to_string(openProjectDatabase(ctx)->storeSimulationRun(rec));
+  auto db = openProjectDatabase(ctx);
+  if (outputs.run_id && db->updateSimulationRun(*outputs.run_id, rec))
+    return "run:" + std::to_string(*outputs.run_id);
+  return "run:" + std::to_string(db->storeSimulationRun(rec));
 }
 
 void throwIfInterrupted(const sim::RunResult& r, const std::string& runId) {

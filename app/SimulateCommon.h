@@ -15,6 +15,7 @@
 #include "AppContext.h"
 #include "RecipeFile.h"
 #include "sim/scenes/Scene.h"
+#include <cstdint>
 
 namespace sccmix::app {
 
@@ -36,7 +37,14 @@ struct SceneOptions {
   std::string csv;
   std::string vtk_dir;
   int every = 50;  ///< steps between VTK snapshots
+  std::optional<double> checkpoint_every_s;  ///< simulated s between checkpoints
+  std::string checkpoint_dir;                ///< where the checkpoint is kept; empty: none
 };
+
+/// Simulated time between checkpoints when only --checkpoint-dir is given, s: at the default
+/// resolution a slump-flow second costs about 10 s of wall time, a checkpoint a few
+/// milliseconds.
+inline constexpr double kDefaultCheckpointEvery_s = 1.0;
 
 /// How the help texts of one scene's options read.
 struct SceneHelp {
@@ -71,9 +79,10 @@ SceneInputs loadSceneInputs(const std::string& recipe, const AppContext& ctx);
 std::string applySceneOptions(const SceneOptions& o, const SceneInputs& in, double coneVolume_m3,
                               sccmix::sim::SceneParams& p);
 
-/// A scene's run: calls the scene's run function with these callbacks.
+/// A scene's run: calls the scene's run function with these callbacks and checkpoints.
 using SceneRun =
-    std::function<void(const sccmix::sim::ProgressCallback&, const sccmix::sim::SnapshotCallback&)>;
+    std::function<void(const sccmix::sim::ProgressCallback&, const sccmix::sim::SnapshotCallback&,
+                       const sccmix::sim::RunCheckpoints&)>;
 
 /// What a run writes besides standard output: the VTK series (--vtk) and the CSV history
 /// (--csv). Their paths are checked before the run starts; the .pvd and the CSV are written
@@ -83,6 +92,10 @@ struct RunOutputs {
   std::string pvd_name;                                ///< "<scene>.pvd"
   std::vector<std::pair<double, std::string>> frames;  ///< (time, .vtp file) written
   std::string vtk_error;  ///< the first snapshot that could not be written; later ones skipped
+  /// With checkpoints: the run's row, stored when it starts (or the resumed run's), and
+  /// where its checkpoint is.
+  std::optional<std::int64_t> run_id;
+  std::string checkpoint_dir;
 
   /// Writes the .pvd (with --vtk) and the CSV text to csvPath (if not empty). Throws
   /// core::FileError naming the stored run (runId) if a file, or a snapshot, failed.
@@ -92,10 +105,13 @@ struct RunOutputs {
 
 /// Runs with the progress display on stderr (`what` names the measured length), Ctrl-C
 /// (SIGINT) or SIGTERM ending the run cleanly with what it has, and the VTK snapshots of o
-/// (files named after `scene`). The output paths of o are checked first (core::FileError);
-/// a scene that refuses its parameters (std::invalid_argument) is an input error (exit 1).
-RunOutputs runWithDisplay(const AppContext& ctx, const SceneOptions& o, const std::string& scene,
-                          const char* what, const SceneRun& run);
+/// (files named after `scene`), and the checkpoints of o (a run that checkpoints is stored
+/// when it starts, so that a resumed run is the same run). The output paths of o are checked
+/// first (core::FileError); a scene that refuses its parameters (std::invalid_argument) is an
+/// input error (exit 1). A run of `simulate resume` (ctx.resumedRun()) starts from its
+/// checkpoint.
+RunOutputs runWithDisplay(const AppContext& ctx, const SceneOptions& o, const SceneInputs& in,
+                          const std::string& scene, const char* what, const SceneRun& run);
 
 /// null, or scale * v.
 nlohmann::json optionalJson(const std::optional<double>& v, double scale = 1.0);
@@ -113,10 +129,12 @@ void putMaterial(nlohmann::ordered_json& j, const sccmix::sim::SceneParams& p,
                  const std::string& yieldStressSource);
 
 /// Stores the run (finished or interrupted) in the project database with the parameters
-/// j has of parameterKeys; returns "run:ID".
+/// j has of parameterKeys (in the row of outputs.run_id when the run checkpoints); returns
+/// "run:ID".
 std::string storeRun(const AppContext& ctx, const std::string& scene, const LoadedRecipe& loaded,
                      const nlohmann::ordered_json& j,
-                     std::initializer_list<const char*> parameterKeys, double wall_s);
+                     std::initializer_list<const char*> parameterKeys, double wall_s,
+                     const RunOutputs& outputs);
 
 /// Throws core::CommandFailed (exit 130 after SIGINT, 143 after SIGTERM) if the run was
 /// interrupted (after its output); runId names where it is stored.

@@ -89,9 +89,11 @@ void runSimulateLBox(const SimulateLBoxOptions& o, const AppContext& ctx) {
   if (o.gate_speed_m_s) p.gate_speed_m_s = *o.gate_speed_m_s;
 
   sim::LBoxResult r;
-  const RunOutputs outputs = runWithDisplay(
-      ctx, o.scene, "lbox", "front",
-      [&](const auto& progress, const auto& snapshot) { r = sim::runLBox(p, progress, snapshot); });
+  const RunOutputs outputs =
+      runWithDisplay(ctx, o.scene, in, "lbox", "front",
+                     [&](const auto& progress, const auto& snapshot, const auto& checkpoints) {
+                       r = sim::runLBox(p, progress, snapshot, checkpoints);
+                     });
   const auto pl = core::classify(loadClassRules(ctx), "PL", r.passing_ratio, p.bars);
   nlohmann::ordered_json j = lboxJson(in.loaded, p, r, yieldStressSource, pl);
   j["run_id"] =
@@ -99,7 +101,7 @@ void runSimulateLBox(const SimulateLBoxOptions& o, const AppContext& ctx) {
                {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
                 "wall_friction_n_s_m", "wall_friction_layer_mm", "bars", "bar_diameter_mm",
                 "gate_speed_m_s", "fill_volume_l", "seed", "generation", "particles", "spacing_mm"},
-               r.wall_time_s);
+               r.wall_time_s, outputs);
   const std::string runId = j["run_id"].get<std::string>();
   outputs.write(runId, o.scene.csv, o.scene.csv.empty() ? "" : lboxCsv(r));
   if (o.scene.json) {

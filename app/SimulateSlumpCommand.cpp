@@ -61,9 +61,10 @@ SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std
 
   sim::SlumpFlowResult& r = run.result;
   run.outputs =
-      runWithDisplay(ctx, o, scene, "spread", [&](const auto& progress, const auto& snapshot) {
-        r = sim::runSlumpFlow(p, progress, snapshot);
-      });
+      runWithDisplay(ctx, o, run.in, scene, "spread",
+                     [&](const auto& progress, const auto& snapshot, const auto& checkpoints) {
+                       r = sim::runSlumpFlow(p, progress, snapshot, checkpoints);
+                     });
   if (r.cone_residue_pct > 1.0) {
     std::ostringstream w;
     w << r.cone_residue_pct
@@ -117,7 +118,7 @@ void reportSlumpFlow(const SlumpFlowRun& run, const SceneOptions& o, const std::
                 "wall_friction_n_s_m", "wall_friction_layer_mm", "cone_removal_height_mm",
                 "late_front_speed_mm_s", "late_time_step_max_s", "inverted", "seed", "generation",
                 "particles", "spacing_mm", "bars", "bar_diameter_mm"},
-               r.wall_time_s);
+               r.wall_time_s, run.outputs);
   run.outputs.write(j["run_id"].get<std::string>(), o.csv, o.csv.empty() ? "" : slumpFlowCsv(r));
   if (o.json) {
     std::cout << j.dump(2) << "\n";

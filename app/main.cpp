@@ -7,11 +7,12 @@
 //   70 internal.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "AppContext.h"
 #include "Commands.h"
 #include "JsonFile.h"
-#include "OptionChecks.h"
 #include "core/Errors.h"
 
 #ifndef SCCMIX_VERSION
@@ -22,29 +23,9 @@ int main(int argc, char** argv) {
   CLI::App cli{"sccmix " SCCMIX_VERSION
                " - proportion self-compacting concrete by computation: plastic viscosity, "
                "mix design, and 3D SPH simulation of the slump-flow, L-box and J-ring tests"};
-  cli.set_version_flag("--version", std::string("sccmix ") + SCCMIX_VERSION);
-  cli.require_subcommand(1);
-  // Global options (--db, --data-dir, -q) may also follow the subcommand.
-  cli.fallthrough();
   sccmix::app::AppContext ctx;
-  sccmix::app::GlobalOptions& global = ctx.parsedOptions();
-  cli.add_option("--data-dir", global.data_dir,
-                 "Directory with materials.json, mixes/, grades.json ... (default: "
-                 "$SCCMIX_DATA_DIR, else the installed data)");
-  cli.add_option("--db", global.db_path,
-                 "Project database (default: $SCCMIX_DB, else ./sccmix.db)");
-  cli.add_flag("-q,--quiet", global.quiet, "No warnings or progress on stderr");
-  // Subcommands run from CLI11 callbacks after parsing, when `global` is filled;
-  // each gets the one context explicitly.
-  sccmix::app::setupRecipeCommand(cli, ctx);
-  sccmix::app::setupViscosityCommand(cli, ctx);
-  sccmix::app::setupDbCommand(cli, ctx);
-  sccmix::app::setupExportCommand(cli, ctx);
-  sccmix::app::setupProportionCommand(cli, ctx);
-  sccmix::app::setupDesignCommand(cli, ctx);
-  sccmix::app::setupMixTableCommand(cli, ctx);
-  sccmix::app::setupSimulateCommand(cli, ctx);
-  sccmix::app::addNumberChecks(cli);
+  ctx.setCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+  sccmix::app::setupCommands(cli, ctx);
 
   using sccmix::core::ExitCode;
   try {

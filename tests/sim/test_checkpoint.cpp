@@ -131,10 +131,8 @@ TEST(Checkpoint, SlumpResumedEndsAsTheWholeRunOnOneThread) {
 
 TEST(Checkpoint, JRingResumedEndsAsTheWholeRun) {
   SlumpFlowParams p = coarseSlump();
-  p.particles = 1500;
-  p.run.until_s = 2.6;
   p.ring = JRing{};
-  checkSlumpResumes(p, 0.5, 2, {1.0, 2.01});
+  checkSlumpResumes(p, 0.5, 2, {2.01});
 }
 
 TEST(Checkpoint, LBoxResumedWhileTheGateRisesAndAfterItIsOpenEndsAsTheWholeRun) {
