@@ -82,8 +82,8 @@ Checkpoint readCheckpoint(const std::string& dir) {
   const auto bytes = j.value("state_bytes", std::uint64_t{0});
   constexpr std::size_t kTrailer = 18;  // "\n" + 16 hex digits + "\n"
   if (text.size() != header.size() + bytes + kTrailer)
-    refuse(path, "truncated or damaged: " + std::to_string(text.size()) + " bytes, the header says " +
-                     std::to_string(header.size() + bytes + kTrailer));
+    refuse(path, "truncated or damaged: " + std::to_string(text.size()) +
+                     " bytes, the header says " + std::to_string(header.size() + bytes + kTrailer));
   Checkpoint c;
   c.state = text.substr(header.size(), bytes);
   const std::string trailer = text.substr(header.size() + bytes);

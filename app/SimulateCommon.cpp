@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "Database.h"
 #include "Checkpoint.h"
+#include "Database.h"
 #include "JsonFile.h"
 #include "OptionChecks.h"
 #include "Warnings.h"

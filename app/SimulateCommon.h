@@ -15,7 +15,6 @@
 #include "AppContext.h"
 #include "RecipeFile.h"
 #include "sim/scenes/Scene.h"
-#include <cstdint>
 
 namespace sccmix::app {
 
@@ -36,7 +35,7 @@ struct SceneOptions {
   bool json = false;
   std::string csv;
   std::string vtk_dir;
-  int every = 50;  ///< steps between VTK snapshots
+  int every = 50;                            ///< steps between VTK snapshots
   std::optional<double> checkpoint_every_s;  ///< simulated s between checkpoints
   std::string checkpoint_dir;                ///< where the checkpoint is kept; empty: none
 };

@@ -26,7 +26,8 @@ namespace {
 std::string checkpointDir(const std::string& what, const AppContext& ctx) {
   if (!looksLikeDbRef(what)) return what;
   const auto ref = parseDbRef(what, "run");
-  if (!ref || ref->kind != "run") throw core::UsageError(what + ": give a run (run:N) or a directory");
+  if (!ref || ref->kind != "run")
+    throw core::UsageError(what + ": give a run (run:N) or a directory");
   const auto run = openProjectDatabase(ctx, DbUse::Read)->simulationRun(ref->id);
   if (!run) throw core::FileError(what + ": no such run in " + ctx.dbPath());
   const auto params = nlohmann::json::parse(run->parameters_json, nullptr, false);

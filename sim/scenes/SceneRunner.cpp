@@ -13,8 +13,8 @@ namespace {
 constexpr std::uint32_t kRunStateLayout = 0x53430001;
 }  // namespace
 
-RunResult runScene(Scene& scene, const ProgressCallback& progress,
-                   const SnapshotCallback& snapshot, const RunCheckpoints& checkpoints) {
+RunResult runScene(Scene& scene, const ProgressCallback& progress, const SnapshotCallback& snapshot,
+                   const RunCheckpoints& checkpoints) {
   const auto wall0 = std::chrono::steady_clock::now();
   double wallBefore = 0;  // of the run before it was resumed
   const auto wallTime = [&wall0, &wallBefore] {

@@ -16,6 +16,7 @@ add_executable(app_tests
   test_grades.cpp
   test_design.cpp
   test_cli_robustness.cpp
+  test_cli_checkpoint.cpp
   test_fuzz_regressions.cpp
 )
 target_link_libraries(app_tests PRIVATE sccmix_app_lib sccmix::warnings GTest::gtest_main)

@@ -121,6 +121,27 @@ inline CliResult runSccmixWith(const std::vector<std::string>& args, const std::
   return r;
 }
 
+/// Runs a /bin/sh script in which $SCCMIX stands for the executable, with the source data and
+/// the database `db` in its environment; stdout and stderr are captured.
+inline CliResult runShell(const std::string& script, const std::string& db) {
+  static int counter = 0;
+  const std::string err = tempDir() + "/shell" + std::to_string(counter++) + ".err";
+  const std::string cmd = "SCCMIX_DATA_DIR=" + shellQuote(SCCMIX_DATA_DIR) +
+                          " SCCMIX_DB=" + shellQuote(db) + " SCCMIX=" + shellQuote(SCCMIX_EXE) +
+                          " sh -c " + shellQuote(script) + " 2>" + shellQuote(err);
+  CliResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.err = readWholeFile(err);
+  std::remove(err.c_str());
+  return r;
+}
+
 /// Runs `sccmix args...` on the source data with the per-process test database.
 inline CliResult runSccmix(const std::vector<std::string>& args) {
   return runSccmixWith(args, defaultTestDb());

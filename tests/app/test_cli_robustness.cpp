@@ -40,23 +40,7 @@ void writeText(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-/// Runs a /bin/sh command line in which $SCCMIX stands for the executable (with the source
-/// data and database `db`); stdout and stderr are captured.
-CliResult runShell(const std::string& script, const std::string& db) {
-  const std::string err = tempDir() + "/shell.err";
-  const std::string cmd = "SCCMIX_DATA_DIR=" + shellQuote(SCCMIX_DATA_DIR) +
-                          " SCCMIX_DB=" + shellQuote(db) + " SCCMIX=" + shellQuote(SCCMIX_EXE) +
-                          " sh -c " + shellQuote(script) + " 2>" + shellQuote(err);
-  CliResult r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.err = sccmix_test::readWholeFile(err);
-  return r;
-}
+using sccmix_test::runShell;
 
 std::string mixText(const std::string& id) {
   return sccmix_test::readWholeFile(std::string(SCCMIX_DATA_DIR) + "/mixes/" + id + ".json");
