@@ -22,6 +22,8 @@ add_library(sccmix_app_lib STATIC
   SimulateJRingCommand.cpp
   SimulateLBoxCommand.cpp
   SimulateCommand.cpp
+  StrengthModelFile.cpp
+  StrengthCommand.cpp
 )
 target_include_directories(sccmix_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sccmix_app_lib PUBLIC

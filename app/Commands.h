@@ -16,5 +16,6 @@ void setupProportionCommand(CLI::App& parent, AppContext& ctx);  // proportion
 void setupDesignCommand(CLI::App& parent, AppContext& ctx);      // design
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx);    // mix-table
 void setupSimulateCommand(CLI::App& parent, AppContext& ctx);    // simulate slump
+void setupStrengthCommand(CLI::App& parent, AppContext& ctx);    // strength, strength fit
 
 }  // namespace sccmix::app

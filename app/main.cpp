@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   sccmix::app::setupDesignCommand(cli, ctx);
   sccmix::app::setupMixTableCommand(cli, ctx);
   sccmix::app::setupSimulateCommand(cli, ctx);
+  sccmix::app::setupStrengthCommand(cli, ctx);
 
   using sccmix::core::ExitCode;
   try {

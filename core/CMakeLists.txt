@@ -9,6 +9,11 @@ add_library(sccmix_core
   Proportioning_DeebKarihaloo2013.cpp
   Correlation.cpp
   Classes_EN206.cpp
+  CompressiveClasses_EN206.cpp
+  Strength.cpp
+  Strength_Feret1892.cpp
+  Strength_Bolomey1935.cpp
+  StrengthFit_NLopt.cpp
   Grades.cpp
   DesignProblem.cpp
   DesignSolver_NLopt.cpp
