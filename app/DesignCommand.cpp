@@ -1,5 +1,6 @@
 #include "DesignCommand.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "JsonFile.h"
 #include "MixOutput.h"
 #include "RecipeFile.h"
+#include "StrengthModelFile.h"
 #include "Warnings.h"
 #include "core/Errors.h"
 
@@ -17,10 +19,65 @@ namespace sccmix::app {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
+namespace {
+
+/// Re-raises an InputError of a core field under the option's name.
+[[noreturn]] void asOption(const core::InputError& e, const std::string& field,
+                           const std::string& option) {
+  if (e.field() == field) throw core::InputError(option, e.value(), e.limit());
+  throw e;
+}
+
+/// The grade of --strength-mpa or --class, interpolated between the reference grades.
+core::InterpolatedGrade strengthGrade(const DesignCommandOptions& o, const AppContext& ctx) {
+  const core::StrengthModels& models = loadStrengthModels(ctx);
+  double fck = 0;
+  std::string id;
+  std::optional<std::string> cls;
+  if (!o.strength_class.empty()) {
+    try {
+      const core::CompressiveClass& c =
+          core::findCompressiveClass(models.classes, o.strength_class);
+      fck = c.cube_mpa;
+      cls = c.name;
+      id = c.name;
+      std::replace(id.begin(), id.end(), '/', '-');  // ids name files (--out)
+    } catch (const core::InputError& e) {
+      asOption(e, "strength_class", "--class");
+    }
+  } else {
+    fck = *o.strength_mpa;
+    id = "fck" + core::formatNumber(fck);
+  }
+  try {
+    core::InterpolatedGrade g = core::interpolateGrade(
+        loadGrades(ctx), fck, models, [&](const std::string& mix) { return loadRecipe(mix, ctx); },
+        id);
+    g.grade.strength_class = cls;
+    return g;
+  } catch (const core::InputError& e) {
+    asOption(e, "strength_mpa", cls ? "--class" : "--strength-mpa");
+  }
+}
+
+}  // namespace
+
 core::DesignRequest makeDesignRequest(const DesignCommandOptions& o, const AppContext& ctx,
-                                      const Database& db) {
+                                      const Database& db,
+                                      std::optional<core::InterpolatedGrade>* interpolated) {
+  const int given =
+      (o.grade.empty() ? 0 : 1) + (o.strength_mpa ? 1 : 0) + (o.strength_class.empty() ? 0 : 1);
+  if (given != 1) throw core::UsageError("design: give one of --grade, --strength-mpa and --class");
   core::DesignRequest rq;
-  rq.grade = core::findGrade(loadGrades(ctx), o.grade);
+  std::optional<core::InterpolatedGrade> ig;
+  if (!o.grade.empty()) {
+    rq.grade = core::findGrade(loadGrades(ctx), o.grade);
+  } else {
+    ig = strengthGrade(o, ctx);
+    rq.grade = ig->grade;
+    rq.min_cube_strength_mpa = ig->target_mean_cube_strength_mpa;
+  }
+  if (const core::StrengthModels* sm = findStrengthModels(ctx)) rq.strength = *sm;
   rq.materials = ctx.materials();
   if (!rq.grade.reference_mix.empty()) rq.reference_mix = loadRecipe(rq.grade.reference_mix, ctx);
   rq.target_viscosity_pa_s = o.target_viscosity_pa_s;
@@ -33,13 +90,51 @@ core::DesignRequest makeDesignRequest(const DesignCommandOptions& o, const AppCo
   rq.paste_model = ctx.pasteModel();
   rq.correlation = correlationTableFromDb(db);
   rq.classes = loadClassRules(ctx);
+  if (o.target_t500_s) {
+    if (o.target_viscosity_pa_s)
+      throw core::UsageError("design: give --target-viscosity or --target-t500, not both");
+    if (rq.grade.fibres_volume_fraction > 0 || o.fibres_volume_fraction.value_or(0) > 0)
+      throw core::UsageError(
+          "design: --target-t500 sets the viscosity without fibres; with fibres give "
+          "--target-viscosity");
+    try {
+      rq.target_viscosity_pa_s = core::viscosityForT500(*rq.correlation, *o.target_t500_s);
+    } catch (const core::InputError& e) {
+      asOption(e, "target_t500_s", "--target-t500");
+    }
+  }
+  if (interpolated) *interpolated = ig;
   return rq;
+}
+
+ordered_json strengthTargetJson(const core::InterpolatedGrade& g, const DesignCommandOptions& o) {
+  ordered_json j;
+  j["characteristic_cube_strength_mpa"] = g.characteristic_cube_strength_mpa;
+  j["strength_class"] =
+      g.grade.strength_class ? ordered_json(*g.grade.strength_class) : ordered_json();
+  j["margin_mpa"] = g.margin_mpa;
+  j["target_mean_cube_strength_mpa"] = g.target_mean_cube_strength_mpa;
+  j["strength_model"] = g.strength_model;
+  j["lower_grade"] = g.neighbours.lower->id;
+  j["upper_grade"] = g.neighbours.upper->id;
+  j["weight_of_upper"] = g.neighbours.weight;
+  j["water_to_binder"] = g.grade.water_to_binder;
+  j["superplasticiser_to_water"] = g.grade.superplasticiser_to_water;
+  j["paste_to_solids"] = g.grade.paste_to_solids;
+  j["target_viscosity_source"] =
+      o.target_t500_s ? "--target-t500"
+                      : (o.target_viscosity_pa_s ? "--target-viscosity" : "interpolated");
+  j["rule"] = g.rule;
+  return j;
 }
 
 ordered_json designInputsJson(const DesignCommandOptions& o, const core::DesignRequest& rq) {
   ordered_json j;
   j["grade"] = rq.grade.id;
   j["grade_query"] = o.grade;
+  if (o.strength_mpa) j["strength_mpa"] = *o.strength_mpa;
+  if (!o.strength_class.empty()) j["strength_class"] = o.strength_class;
+  if (o.target_t500_s) j["target_t500_s"] = *o.target_t500_s;
   j["target_viscosity_pa_s"] =
       o.target_viscosity_pa_s ? ordered_json(*o.target_viscosity_pa_s) : ordered_json();
   j["count"] = o.count;
@@ -84,6 +179,7 @@ ordered_json designedMixJson(const core::DesignedMix& m, const core::DesignReque
   j["min_distance_to_others"] = m.min_distance_to_others;
   j["predicted"] = predictionJson(m.predicted);
   j["classes"] = classesJson(m.classes);
+  if (m.strength) j["strength"] = strengthPredictionJson(*m.strength);
   return j;
 }
 
@@ -176,6 +272,21 @@ TextTable designTable(const core::DesignResult& r) {
   });
   row("cost (EUR/m3)", [](const core::DesignedMix& m) { return fixed(m.cost_eur_m3, 1); });
   row("CO2 (kg/m3)", [](const core::DesignedMix& m) { return fixed(m.co2_kg_m3, 1); });
+  if (!r.mixes.front().strength) return t;
+  // One figure per cell, so that the table keeps its widths.
+  auto strength = [](const core::DesignedMix& m) { return *m.strength; };
+  row("cube strength (MPa)",
+      [&](const core::DesignedMix& m) { return fixed(strength(m).cube_strength_mpa, 1); });
+  row("cube sigma (MPa)", [&](const core::DesignedMix& m) {
+    return fixed(strength(m).cube_strength_uncertainty_mpa, 1);
+  });
+  row("cylinder strength (MPa)",
+      [&](const core::DesignedMix& m) { return fixed(strength(m).cylinder_strength_mpa, 1); });
+  row("cylinder sigma (MPa)", [&](const core::DesignedMix& m) {
+    return fixed(strength(m).cylinder_strength_uncertainty_mpa, 1);
+  });
+  row("strength class",
+      [&](const core::DesignedMix& m) { return strength(m).strength_class.value_or("-"); });
   return t;
 }
 
@@ -209,13 +320,26 @@ void setupDesignCommand(CLI::App& parent, AppContext& ctx) {
   auto o = std::make_shared<DesignCommandOptions>();
   auto* cmd = parent.add_subcommand(
       "design",
-      "Design N distinct mixes of a strength grade (exactly 1 m3) at a target plastic viscosity");
-  cmd->add_option("--grade", o->grade,
-                  "Strength grade: 35, 45, 60, 80, 100, 100f, 140, 160 or C50/60-style")
-      ->required();
-  cmd->add_option("--target-viscosity", o->target_viscosity_pa_s,
-                  "Target plastic viscosity without fibres, Pa s (default: the grade's)")
-      ->check(CLI::PositiveNumber);
+      "Design N distinct mixes of a strength grade or any strength (exactly 1 m3) at a target "
+      "plastic viscosity");
+  auto* grade = cmd->add_option(
+      "--grade", o->grade, "Strength grade: 35, 45, 60, 80, 100, 100f, 140, 160 or C50/60-style");
+  auto* strength = cmd->add_option("--strength-mpa", o->strength_mpa,
+                                   "Any characteristic cube strength f_ck,cube, MPa: the search "
+                                   "holds the predicted mean strength >= f_ck + margin")
+                       ->check(CLI::PositiveNumber);
+  auto* cls = cmd->add_option("--class", o->strength_class,
+                              "EN 206 compressive-strength class, e.g. C55/67 (its f_ck,cube)");
+  grade->excludes(strength)->excludes(cls);
+  strength->excludes(cls);
+  auto* visc = cmd->add_option("--target-viscosity", o->target_viscosity_pa_s,
+                               "Target plastic viscosity without fibres, Pa s (default: the "
+                               "grade's, interpolated for --strength-mpa and --class)")
+                   ->check(CLI::PositiveNumber);
+  cmd->add_option("--target-t500", o->target_t500_s,
+                  "Target slump-flow t500, s: the viscosity the correlation table gives it")
+      ->check(CLI::PositiveNumber)
+      ->excludes(visc);
   cmd->add_option("--count", o->count, "Number of distinct mixes")
       ->capture_default_str()
       ->check(CLI::Range(1, 50));
@@ -239,10 +363,12 @@ void setupDesignCommand(CLI::App& parent, AppContext& ctx) {
 
 void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
   auto db = openProjectDatabase(ctx);
-  const core::DesignRequest rq = makeDesignRequest(o, ctx, *db);
+  std::optional<core::InterpolatedGrade> ig;
+  const core::DesignRequest rq = makeDesignRequest(o, ctx, *db, &ig);
   const ordered_json inputs = designInputsJson(o, rq);
   const core::DesignResult r = core::designMixes(rq);
   ordered_json j = designResultJson(r, rq, inputs);
+  if (ig) j["strength_target"] = strengthTargetJson(*ig, o);
   if (!r.feasible || r.mixes.empty()) {
     if (o.json) std::cout << j.dump(2) << "\n";
     throw core::CommandFailed(infeasibleMessage(r, rq), core::ExitCode::Infeasible);
@@ -270,6 +396,12 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
     std::cout << out.dump(2) << "\n";
     return;
   }
+  if (ig)
+    std::cout << "Strength f_ck,cube " << fixed(ig->characteristic_cube_strength_mpa, 1) << " MPa"
+              << (ig->grade.strength_class ? " (" + *ig->grade.strength_class + ")" : "")
+              << ": target mean " << fixed(ig->target_mean_cube_strength_mpa, 1)
+              << " MPa, a constraint of the search (" << ig->strength_model << ")\n"
+              << ig->rule << "\n";
   std::cout << "Grade " << rq.grade.id << " (" << rq.grade.cube_strength_mpa
             << " MPa): " << r.mixes.size() << " mixes, objective " << core::toString(rq.objective)
             << ", target "
@@ -279,6 +411,10 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
   if (!r.mixes.empty())
     std::cout << "\npredictions from table " << r.mixes.front().predicted.table
               << " (* extrapolated beyond the table)\n";
+  if (!r.mixes.empty() && r.mixes.front().strength)
+    std::cout << "strengths: mean 28-day and 1 sigma by " << r.mixes.front().strength->model
+              << " (data/strength_model.json); class: EN 206, f_ck = mean - "
+              << fixed(r.mixes.front().strength->margin_mpa, 1) << " MPa\n";
 }
 
 }  // namespace sccmix::app

@@ -1,7 +1,14 @@
 #pragma once
-// `sccmix design --grade G [--target-viscosity PA_S] [--count N] [--fibres VF]
+// `sccmix design (--grade G | --strength-mpa F | --class C55/67)
+//   [--target-viscosity PA_S | --target-t500 S] [--count N] [--fibres VF]
 //   [--objective closest|min-cement|min-cost|min-co2] [--air PCT] [--tolerance PCT]
 //   [--json] [--out DIR]`
+//
+// --strength-mpa F (a characteristic cube strength f_ck,cube) or --class (its
+// f_ck,cube) designs for any strength between the reference grades
+// (core/GradeInterpolation.h): the target mean strength f_ck + margin is a
+// constraint of the search; JSON then also has `strength_target`.
+// Every mix has `strength` (its predicted strength, core/Strength.h).
 //
 // The NLopt design search (core::designMixes): N distinct mixes of exactly
 // 1 m3 (minus air) at the grade's w/b and SP/w within the tolerance of the
@@ -24,12 +31,16 @@
 #include "Database.h"
 #include "TextTable.h"
 #include "core/DesignSearch.h"
+#include "core/GradeInterpolation.h"
 
 namespace sccmix::app {
 
 struct DesignCommandOptions {
   std::string grade;
+  std::optional<double> strength_mpa;  ///< f_ck,cube, MPa
+  std::string strength_class;          ///< EN 206, "C55/67"
   std::optional<double> target_viscosity_pa_s;
+  std::optional<double> target_t500_s;
   int count = 4;
   std::optional<double> fibres_volume_fraction;
   std::string objective = "closest";
@@ -41,9 +52,16 @@ struct DesignCommandOptions {
 
 /// The core request for a grade: data/grades.json, the reference mix, the
 /// material library, the paste model, the database's default correlation
-/// table and data/classes.json.
-core::DesignRequest makeDesignRequest(const DesignCommandOptions& options, const AppContext& ctx,
-                                      const Database& db);
+/// table, data/classes.json and data/strength_model.json. For --strength-mpa
+/// or --class the grade is interpolated (into `interpolated` if given).
+core::DesignRequest makeDesignRequest(
+    const DesignCommandOptions& options, const AppContext& ctx, const Database& db,
+    std::optional<core::InterpolatedGrade>* interpolated = nullptr);
+
+/// `strength_target` of an interpolated design: f_ck, target mean, margin,
+/// model, neighbours, weight and the rule.
+nlohmann::ordered_json strengthTargetJson(const core::InterpolatedGrade& g,
+                                          const DesignCommandOptions& options);
 
 /// One designed mix as JSON: a recipe v1 plus the design keys (docs/mix-design-cli.md).
 nlohmann::ordered_json designedMixJson(const core::DesignedMix& mix,

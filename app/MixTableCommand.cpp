@@ -37,11 +37,29 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
           constituents.push_back(n);
   std::vector<std::string> header = {"grade", "mix"};
   for (const auto& c : constituents) header.push_back(c + "_kg_m3");
-  for (const char* h :
-       {"steel_fibre_kg_m3", "volume_m3", "superplasticiser_to_water", "water_to_binder",
-        "water_to_cement", "paste_to_solids", "plastic_viscosity_without_fibres_pa_s",
-        "plastic_viscosity_pa_s", "target_viscosity_pa_s", "error_pct", "t500_s", "t200_s",
-        "t400_s", "level_off_s", "extrapolated", "table", "classes"})
+  for (const char* h : {"steel_fibre_kg_m3",
+                        "volume_m3",
+                        "superplasticiser_to_water",
+                        "water_to_binder",
+                        "water_to_cement",
+                        "paste_to_solids",
+                        "plastic_viscosity_without_fibres_pa_s",
+                        "plastic_viscosity_pa_s",
+                        "target_viscosity_pa_s",
+                        "error_pct",
+                        "t500_s",
+                        "t200_s",
+                        "t400_s",
+                        "level_off_s",
+                        "extrapolated",
+                        "table",
+                        "classes",
+                        "cube_strength_mpa",
+                        "cube_strength_uncertainty_mpa",
+                        "cylinder_strength_mpa",
+                        "cylinder_strength_uncertainty_mpa",
+                        "strength_class",
+                        "strength_model"})
     header.push_back(h);
   TextTable t(header);
   for (const auto& g : runs) {
@@ -73,6 +91,13 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
       std::string cls;
       for (const auto& [f, c] : m.classes.asMap()) cls += (cls.empty() ? "" : " ") + c;
       row.push_back(cls);
+      const auto& st = m.strength;
+      row.push_back(st ? fixed(st->cube_strength_mpa, 2) : std::string());
+      row.push_back(st ? fixed(st->cube_strength_uncertainty_mpa, 2) : std::string());
+      row.push_back(st ? fixed(st->cylinder_strength_mpa, 2) : std::string());
+      row.push_back(st ? fixed(st->cylinder_strength_uncertainty_mpa, 2) : std::string());
+      row.push_back(st ? st->strength_class.value_or("") : std::string());
+      row.push_back(st ? st->model : std::string());
       t.addRow(row);
     }
   }

@@ -6,7 +6,9 @@
 // constituents, SP/w, w/b, w/c, viscosity without and with fibres, error %,
 // predicted t500, t200, t400, level-off time (from the database's default
 // correlation table, thesis_mix4 until the engine builds its own; every
-// prediction names its table) and EN 206 classes. README's main job.
+// prediction names its table), EN 206 classes, and the predicted cube and
+// cylinder strength with its EN 206 compressive-strength class
+// (data/strength_model.json). README's main job.
 // csv: one row per mix (grade, mix, constituents in kg/m3, ratios, ...).
 // json: {"correlation_table", "grades": [design of each grade (as `design --json`)]}.
 // A grade that is infeasible is reported and the command exits 4 at the end.

@@ -6,6 +6,7 @@
 
 #include "AppContext.h"
 #include "RecipeFile.h"
+#include "StrengthModelFile.h"
 #include "TextTable.h"
 #include "Warnings.h"
 
@@ -27,6 +28,9 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
   const core::RecipeSummary s = core::computeRecipeSummary(loaded.recipe);
   printWarnings(ctx, loaded.warnings);
+  std::optional<core::StrengthPrediction> strength;
+  if (const core::StrengthModels* models = findStrengthModels(ctx))
+    strength = core::predictStrength(*models, loaded.recipe);
 
   if (o.json) {
     nlohmann::ordered_json j;
@@ -51,6 +55,7 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
     j["paste_to_solids"] = s.paste_to_solids;
     j["fresh_density_kg_m3"] = s.fresh_density_kg_m3;
     j["warnings"] = s.warnings;
+    if (strength) j["strength"] = strengthPredictionJson(*strength);
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -68,7 +73,17 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   r.addRow({"solids volume (m3)", fixed(s.solids_volume_m3, 4)});
   r.addRow({"paste/solids", fixed(s.paste_to_solids, 3)});
   r.addRow({"fresh density (kg/m3)", fixed(s.fresh_density_kg_m3, 1)});
+  if (strength) {  // one figure per cell, so that the table keeps its widths
+    r.addRow({"cube strength (MPa)", fixed(strength->cube_strength_mpa, 1)});
+    r.addRow({"cube sigma (MPa)", fixed(strength->cube_strength_uncertainty_mpa, 1)});
+    r.addRow({"cyl. strength (MPa)", fixed(strength->cylinder_strength_mpa, 1)});
+    r.addRow({"cyl. sigma (MPa)", fixed(strength->cylinder_strength_uncertainty_mpa, 1)});
+    r.addRow({"strength class", strength->strength_class.value_or("< C8/10")});
+  }
   std::cout << r.str();
+  if (strength)
+    std::cout << "strength: predicted mean 28-day and 1 sigma by " << strength->model
+              << ", class EN 206 (sccmix strength " << o.recipe << ")\n";
 }
 
 }  // namespace sccmix::app

@@ -11,7 +11,9 @@ struct RecipeShowOptions {
   bool json = false;
 };
 
-/// `sccmix recipe show RECIPE [--json]`: volumes and ratios (core::computeRecipeSummary).
+/// `sccmix recipe show RECIPE [--json]`: volumes and ratios (core::computeRecipeSummary), and the
+/// predicted strength (core::predictStrength; JSON key `strength`) where data/ has a strength
+/// model.
 void setupRecipeCommand(CLI::App& parent, AppContext& ctx);
 void runRecipeShow(const RecipeShowOptions& options, const AppContext& ctx);
 

@@ -15,6 +15,7 @@ add_library(sccmix_core
   Strength_Bolomey1935.cpp
   StrengthFit_NLopt.cpp
   Grades.cpp
+  GradeInterpolation.cpp
   DesignProblem.cpp
   DesignSolver_NLopt.cpp
   DesignSearch.cpp

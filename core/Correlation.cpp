@@ -115,6 +115,27 @@ FlowTimePrediction predictFlowTimes(const CorrelationTable& t, double eta, Inter
   return p;
 }
 
+double viscosityForT500(const CorrelationTable& t, double t500, Interpolation method) {
+  validateCorrelationTable(t);
+  if (t.t500_s.empty())
+    throw InputError("table " + t.name + ".t500_s", "missing", "needs a t500 column");
+  const auto& x = t.plastic_viscosity_pa_s;
+  double lo = x.front(), hi = x.back();
+  auto at = [&](double eta) { return interpolateMonotone(x, t.t500_s, eta, method); };
+  const double a = at(lo), b = at(hi);
+  if (!(a < b) || !(t500 >= a && t500 <= b))
+    throw InputError("target_t500_s", formatNumber(t500),
+                     "outside the t500 range " + formatNumber(a) + "-" + formatNumber(b) +
+                         " s of table " + t.name + " (" + formatNumber(lo) + "-" +
+                         formatNumber(hi) + " Pa s)");
+  constexpr int kSteps = 60;  // bisection: far below any printed digit
+  for (int i = 0; i < kSteps; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (at(mid) < t500 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 CorrelationTable thesisMix4Table() {
   CorrelationTable t;
   t.name = "thesis_mix4";

@@ -64,6 +64,13 @@ FlowTimePrediction predictFlowTimes(const CorrelationTable& table, double plasti
                                     Interpolation method = Interpolation::Pchip,
                                     Extrapolation extrapolation = Extrapolation::Linear);
 
+/// The plastic viscosity (Pa s) at which the table's t500 is `t500_s`: the
+/// inverse of its monotone interpolation, within the table's viscosity range.
+/// Throws InputError when t500_s lies outside the table's t500 range or the
+/// table has no t500 column.
+double viscosityForT500(const CorrelationTable& table, double t500_s,
+                        Interpolation method = Interpolation::Pchip);
+
 /// The thesis's Mix 4 table (mixes.json -> thesis_correlation_mix4), built in,
 /// for tests and as the default where no other table is given;
 /// the same numbers are in data/tables/thesis_mix4.json.

@@ -35,6 +35,7 @@ DesignProblem::DesignProblem(const DesignRequest& request)
   setUpVariables();
   setUpPhases();
   setUpLinearForms();
+  setUpStrength();
 }
 
 // --- set-up ------------------------------------------------------------------
@@ -193,6 +194,40 @@ void DesignProblem::setUpLinearForms() {
   if (!any_solid)
     throw InputError("grades[" + g.id + "].solid_phases", "no aggregate",
                      "paste/solids needs a fine or coarse aggregate");
+}
+
+void DesignProblem::setUpStrength() {
+  if (!rq_.min_cube_strength_mpa) return;
+  if (!rq_.strength)
+    throw InputError("min_cube_strength_mpa", formatNumber(*rq_.min_cube_strength_mpa),
+                     "a strength constraint needs the strength models");
+  if (!(*rq_.min_cube_strength_mpa > 0) || !std::isfinite(*rq_.min_cube_strength_mpa))
+    throw InputError("min_cube_strength_mpa", formatNumber(*rq_.min_cube_strength_mpa),
+                     "must be > 0 MPa");
+  strengthModel_ = &rq_.strength->get();
+  strengthValues_ = strengthModel_->values();
+  minStrength_ = *rq_.min_cube_strength_mpa;
+}
+
+double DesignProblem::cubeStrength(const double* x) const {
+  if (!strengthModel_) return 0;
+  StrengthComposition c;
+  double binder = 0;
+  for (size_t j = 0; j < n(); ++j) {
+    if (!isBinder_[j]) continue;
+    binder += x[j];
+    const Material& m = *vars_[j].material;
+    if (m.kind == MaterialKind::Binder) {
+      c.cement_kg_m3 += x[j];
+      c.cement_volume_m3 += x[j] / m.density_kg_m3;
+    } else {
+      c.additions.push_back({m.name, x[j], x[j] / m.density_kg_m3});
+    }
+  }
+  c.water_kg_m3 = rq_.grade.water_to_binder * binder;
+  c.water_volume_m3 = c.water_kg_m3 / water_->density_kg_m3;
+  c.air_volume_m3 = rq_.air_content;
+  return strengthModel_->model->cubeStrengthMpa(c, strengthValues_);
 }
 
 // --- linear forms --------------------------------------------------------------

@@ -101,6 +101,12 @@ class DesignProblem {
   /// Phases within the request's branch_window of the Einstein limit at x.
   std::vector<size_t> nearSwitch(const double* x) const;
 
+  /// Whether the request holds a strength constraint (min_cube_strength_mpa).
+  bool hasStrengthConstraint() const { return strengthModel_ != nullptr; }
+  double minCubeStrength() const { return minStrength_; }
+  /// Predicted mean cube strength at x, MPa (the default strength model).
+  double cubeStrength(const double* x) const;
+
   /// The solver's objective at x and, if grad_x, its gradient in x.
   double objective(const double* x, double* grad_x) const;
   /// The objective in its own unit, for the report: rms relative deviation
@@ -141,6 +147,7 @@ class DesignProblem {
   void setUpVariables();
   void setUpPhases();
   void setUpLinearForms();
+  void setUpStrength();
 
   const DesignRequest& rq_;
   Viscosity_GhanbariKarihaloo2009 model_;
@@ -158,6 +165,9 @@ class DesignProblem {
   double fixedVolume_ = 0, fixedCost_ = 0, fixedCo2_ = 0;
   std::vector<double> aVol_, aPaste_, aSolids_, aPv_, aCost_, aCo2_;
   std::vector<std::vector<double>> aPhase_, aBefore_;
+  const CalibratedStrengthModel* strengthModel_ = nullptr;
+  std::vector<double> strengthValues_;
+  double minStrength_ = 0;
   mutable int evals_ = 0;
 };
 

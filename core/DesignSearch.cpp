@@ -122,6 +122,7 @@ class Designer {
 
   void diagnose(const std::vector<double>& x0, DesignResult& res);
   bool diagnoseVolume(const std::vector<double>& x0, DesignResult& res);
+  bool diagnoseStrength(const std::vector<double>& x0, DesignResult& res);
   void diagnoseViscosity(const std::vector<double>& x0, DesignResult& res);
   void active(const std::vector<double>& x, DesignResult& res) const;
 
@@ -384,6 +385,9 @@ std::optional<Candidate> Designer::verify(const std::vector<double>& x,
   if (std::abs(m.error_pct) > accept_tolerance * kPercent) return std::nullopt;
   if (std::abs(sum.total_volume_m3 - kDesignVolumeM3) > rq_.volume_tolerance_m3)
     return std::nullopt;
+  if (p_.hasStrengthConstraint() &&
+      predictStrength(*rq_.strength, m.recipe).cube_strength_mpa < p_.minCubeStrength())
+    return std::nullopt;
   for (const auto& o : others)
     if (mixDistance(m.recipe, o.mix.recipe, varNames_) < rq_.min_distance * (1 - kDistanceRelTol))
       return std::nullopt;
@@ -417,13 +421,37 @@ void Designer::describe(const std::vector<double>& x, double eta_p, const Viscos
   FreshProperties fp;
   fp.t500_s = m.predicted.t500_s;
   m.classes = classifyFresh(classes_, fp);
+  if (rq_.strength) m.strength = predictStrength(*rq_.strength, m.recipe);
 }
 
 // --- diagnosis of an infeasible request ----------------------------------------------
 
 void Designer::diagnose(const std::vector<double>& x0, DesignResult& res) {
   if (diagnoseVolume(x0, res)) return;
+  if (diagnoseStrength(x0, res)) return;
   diagnoseViscosity(x0, res);
+}
+
+/// The highest strength the bounds, the volume and the paste/solids band
+/// allow; true if it falls short of the constraint (reported into res).
+bool Designer::diagnoseStrength(const std::vector<double>& x0, DesignResult& res) {
+  if (!p_.hasStrengthConstraint()) return false;
+  DesignSolver_NLopt s = makeSolver(p_.branchesAt(x0.data()), lb_, ub_, DesignAim::MaxStrength);
+  const auto x = runSolver(s, x0, DesignAlgorithm::SLSQP);
+  const double f = std::max(p_.cubeStrength(x.data()), p_.cubeStrength(x0.data()));
+  if (!(f < p_.minCubeStrength())) return false;
+  BindingConstraint b;
+  b.name = "strength";
+  b.value = f;
+  b.limit = p_.minCubeStrength();
+  b.violation = b.limit - f;
+  b.message = "the highest predicted mean cube strength the bounds allow is " + formatNumber(f) +
+              " MPa, " + formatNumber(b.violation) + " MPa below the target mean strength " +
+              formatNumber(b.limit) + " MPa";
+  res.binding.push_back(b);
+  active(x, res);
+  res.info = "infeasible: " + b.message;
+  return true;
 }
 
 /// Volume with the bounds and the paste/solids band alone; true if that

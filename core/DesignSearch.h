@@ -14,7 +14,9 @@
 //   viscosity:     |eta_NF - target| <= tolerance x target, eta_NF by the stepwise
 //                  model of the thesis's Ch. 4 ([4.1]-[4.4]) with the paste viscosity
 //                  of the paste model (or a fixed value), phases finest first;
-//   bounds:        per constituent, from data/grades.json.
+//   bounds:        per constituent, from data/grades.json;
+//   strength:      with min_cube_strength_mpa, f_cm,cube(x) >= that, f_cm,cube by the
+//                  default strength model (Strength.h) of the binder and water of x.
 // The target is the viscosity WITHOUT fibres (as the thesis's targets are);
 // the viscosity with fibres ([4.5]) is reported beside it.
 //
@@ -69,6 +71,7 @@
 #include "Materials.h"
 #include "PasteViscosity.h"
 #include "Recipe.h"
+#include "Strength.h"
 #include "Viscosity_GhanbariKarihaloo2009.h"
 
 namespace sccmix::core {
@@ -105,6 +108,11 @@ struct DesignRequest {
   std::vector<std::string> order;  ///< phases, finest first; empty: materials' phase_order
   std::optional<CorrelationTable> correlation;  ///< empty: thesisMix4Table()
   std::optional<ClassRules> classes;            ///< empty: en206Classes()
+  /// Strength models (Strength.h): every mix gets its predicted strength by
+  /// the default model (DesignedMix::strength); none: no strength is reported.
+  std::optional<StrengthModels> strength;
+  /// With `strength`: the constraint predicted mean cube strength >= this, MPa.
+  std::optional<double> min_cube_strength_mpa;
   unsigned seed = 20130101;
   int max_evaluations = 400;  ///< per local solve
   double fd_step = 1e-7;      ///< forward-difference step on the scaled masses
@@ -129,9 +137,10 @@ struct DesignedMix {
   double co2_kg_m3 = 0;
   std::string objective;
   double objective_value = 0;
-  double min_distance_to_others = 0;  ///< d to the nearest other mix (1 if alone)
-  FlowTimePrediction predicted;       ///< at the viscosity with fibres
-  FreshClasses classes;               ///< from the predicted t500 (VS)
+  double min_distance_to_others = 0;           ///< d to the nearest other mix (1 if alone)
+  FlowTimePrediction predicted;                ///< at the viscosity with fibres
+  FreshClasses classes;                        ///< from the predicted t500 (VS)
+  std::optional<StrengthPrediction> strength;  ///< with DesignRequest::strength
 };
 
 struct BindingConstraint {

@@ -42,15 +42,17 @@ DesignSolver_NLopt::DesignSolver_NLopt(const DesignProblem& problem, DesignAim a
       lnTarget_(std::log(problem.target())),
       fdStep_(problem.request().fd_step),
       viscosityConstraints_(aim == DesignAim::Objective),
-      volumeConstraint_(aim != DesignAim::HitVolume) {
+      volumeConstraint_(aim != DesignAim::HitVolume),
+      strengthConstraint_(aim == DesignAim::Objective && problem.hasStrengthConstraint()) {
   rows_.push_back(p_.psUpperRow());
   rows_.push_back(p_.psLowerRow());
-  if (aim != DesignAim::HitVolume)
+  if (aim == DesignAim::Objective || aim == DesignAim::HitViscosity)
     for (size_t i = 0; i < laws_.size(); ++i) rows_.push_back(p_.branchRow(i, laws_[i]));
 }
 
 unsigned DesignSolver_NLopt::inequalities() const {
-  return static_cast<unsigned>((viscosityConstraints_ ? 2 : 0) + rows_.size());
+  return static_cast<unsigned>((viscosityConstraints_ ? 2 : 0) + (strengthConstraint_ ? 1 : 0) +
+                               rows_.size());
 }
 
 std::vector<double> DesignSolver_NLopt::toX(const double* y) const {
@@ -70,6 +72,16 @@ void DesignSolver_NLopt::lnEtaGradient(const std::vector<double>& x, double ln_e
   }
 }
 
+void DesignSolver_NLopt::strengthGradient(const std::vector<double>& x, double f_x,
+                                          double* grad) const {
+  const auto& v = p_.vars();
+  for (size_t j = 0; j < x.size(); ++j) {
+    std::vector<double> xh = x;
+    xh[j] += fdStep_ * v[j].scale;
+    grad[j] = -(p_.cubeStrength(xh.data()) - f_x) / (fdStep_ * kStrengthUnitMpa);
+  }
+}
+
 double DesignSolver_NLopt::objectiveCb(unsigned n, const double* y, double* grad, void* data) {
   auto& s = *static_cast<DesignSolver_NLopt*>(data);
   ++s.iterations_;
@@ -81,6 +93,15 @@ double DesignSolver_NLopt::objectiveCb(unsigned n, const double* y, double* grad
     if (grad)
       for (unsigned j = 0; j < n; ++j) grad[j] = gx[j] * v[j].scale;
     return f;
+  }
+  if (s.aim_ == DesignAim::MaxStrength) {
+    const double f = s.p_.cubeStrength(x.data());
+    if (grad) {  // d(-f/unit) = d(min - f)/unit
+      std::vector<double> g(n);
+      s.strengthGradient(x, f, g.data());
+      for (unsigned j = 0; j < n; ++j) grad[j] = g[j];
+    }
+    return -f / kStrengthUnitMpa;
   }
   if (s.aim_ == DesignAim::HitVolume) {
     const double r = s.p_.volume(x.data()) - s.p_.volumeTarget();
@@ -111,6 +132,12 @@ void DesignSolver_NLopt::inequalityCb(unsigned /*m*/, double* result, unsigned n
       for (unsigned j = 0; j < n; ++j) grad[1 * n + j] = -grad[j];
     }
     k = 2;
+  }
+  if (s.strengthConstraint_) {  // f_cm(x) >= min
+    const double f = s.p_.cubeStrength(x.data());
+    result[k] = (s.p_.minCubeStrength() * (1 + kStrengthInset) - f) / kStrengthUnitMpa;
+    if (grad) s.strengthGradient(x, f, grad + k * n);
+    ++k;
   }
   for (const auto& row : s.rows_) {
     result[k] = s.p_.dot(row, x.data());

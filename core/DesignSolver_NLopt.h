@@ -2,10 +2,10 @@
 // core::DesignSolver_NLopt: one local solve of a DesignProblem with NLopt
 // (LD_SLSQP or LN_COBYLA) on the masses scaled by their upper bounds,
 // y = x / scale. Volume, paste/solids and the phases' law rows are linear in
-// the masses and get exact gradients; ln(eta_NF) gets forward-difference
-// gradients (step `fd_step` of the request, in y); the objectives have exact
-// gradients. Like Eigen's iterative solvers, it reports info(), iterations()
-// and error() of the last solve.
+// the masses and get exact gradients; ln(eta_NF) and, with a strength
+// constraint, the predicted strength get forward-difference gradients (step
+// `fd_step` of the request, in y); the objectives have exact gradients. Like Eigen's iterative
+// solvers, it reports info(), iterations() and error() of the last solve.
 #include <vector>
 
 #include "DesignProblem.h"
@@ -18,6 +18,7 @@ enum class DesignAim {
   Objective,     ///< the objective; viscosity band, volume, paste/solids and law rows
   HitViscosity,  ///< (ln eta - ln target)^2; volume, paste/solids and law rows
   HitVolume,     ///< kHitVolumeWeight (V - 1 m3)^2; bounds and paste/solids only
+  MaxStrength,   ///< -f_cm / kStrengthUnitMpa; volume and paste/solids (diagnosis)
 };
 
 enum class DesignAlgorithm { SLSQP, COBYLA };
@@ -58,6 +59,11 @@ class DesignSolver_NLopt {
   static constexpr double kConstraintTol = 1e-10;
   /// NLopt's relative tolerance on the scaled masses.
   static constexpr double kXtolRel = 1e-10;
+  /// MPa per unit of the strength constraint (min - f_cm) / unit <= 0.
+  static constexpr double kStrengthUnitMpa = 10.0;
+  /// The solver aims this share above the strength limit, so that the
+  /// library's re-check (f_cm >= limit) passes.
+  static constexpr double kStrengthInset = 1e-7;
 
  private:
   static double objectiveCb(unsigned n, const double* y, double* grad, void* data);
@@ -70,6 +76,8 @@ class DesignSolver_NLopt {
   /// ln_eta_x: grad[j] = weight (ln eta(x + h scale_j e_j) - ln_eta_x) / h.
   void lnEtaGradient(const std::vector<double>& x, double ln_eta_x, double weight,
                      double* grad) const;
+  /// Forward-difference gradient in y of the strength row (min - f_cm(x)) / kStrengthUnitMpa.
+  void strengthGradient(const std::vector<double>& x, double f_x, double* grad) const;
   unsigned inequalities() const;
 
   const DesignProblem& p_;
@@ -78,7 +86,7 @@ class DesignSolver_NLopt {
   std::vector<double> lb_, ub_;  ///< masses, kg/m3
   double lnLo_, lnHi_, lnTarget_;
   double fdStep_;
-  bool viscosityConstraints_, volumeConstraint_;
+  bool viscosityConstraints_, volumeConstraint_, strengthConstraint_;
   std::vector<std::vector<double>> rows_;  ///< linear inequalities, row . x <= 0
   DesignSolverInfo info_ = DesignSolverInfo::Success;
   int iterations_ = 0;
