@@ -14,6 +14,7 @@ add_executable(app_tests
   test_cli_mix_table.cpp
   test_grades.cpp
   test_design.cpp
+  test_strength.cpp
 )
 target_link_libraries(app_tests PRIVATE sccmix_app_lib sccmix::warnings GTest::gtest_main)
 # the reference mixes of the core tests (TestMixes.h)

@@ -8,6 +8,7 @@ add_executable(core_tests
   test_proportioning.cpp
   test_correlation.cpp
   test_classes.cpp
+  test_strength.cpp
 )
 target_link_libraries(core_tests PRIVATE sccmix::core sccmix::warnings GTest::gtest_main
   nlohmann_json::nlohmann_json)
