@@ -24,6 +24,11 @@ add_library(sccmix_app_lib STATIC
   SimulateCommand.cpp
   StrengthModelFile.cpp
   StrengthCommand.cpp
+  ReportCommand.cpp
+  report/Svg.cpp
+  report/Html.cpp
+  report/ReportMix.cpp
+  report/ReportRun.cpp
 )
 target_include_directories(sccmix_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sccmix_app_lib PUBLIC

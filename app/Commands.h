@@ -17,5 +17,6 @@ void setupDesignCommand(CLI::App& parent, AppContext& ctx);      // design
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx);    // mix-table
 void setupSimulateCommand(CLI::App& parent, AppContext& ctx);    // simulate slump
 void setupStrengthCommand(CLI::App& parent, AppContext& ctx);    // strength, strength fit
+void setupReportCommand(CLI::App& parent, AppContext& ctx);      // report --html
 
 }  // namespace sccmix::app

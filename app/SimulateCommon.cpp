@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -258,7 +259,8 @@ void putMaterial(nlohmann::ordered_json& j, const sim::SceneParams& p,
 
 std::string storeRun(const AppContext& ctx, const std::string& scene, const LoadedRecipe& loaded,
                      const nlohmann::ordered_json& j,
-                     std::initializer_list<const char*> parameterKeys, double wall_s) {
+                     std::initializer_list<const char*> parameterKeys, double wall_s,
+                     const nlohmann::ordered_json& stored) {
   SimulationRunRecord rec;
   rec.scene = scene;
   rec.recipe_json = recipeToJson(loaded.recipe).dump();
@@ -266,9 +268,44 @@ std::string storeRun(const AppContext& ctx, const std::string& scene, const Load
   for (const char* key : parameterKeys)
     if (j.contains(key)) params[key] = j[key];
   rec.parameters_json = params.dump();
-  rec.results_json = j.dump();
+  nlohmann::ordered_json results = j;
+  for (const auto& [k, v] : stored.items()) results[k] = v;
+  rec.results_json = results.dump();
   rec.wall_time_s = wall_s;
   return "run:" + std::to_string(openProjectDatabase(ctx)->storeSimulationRun(rec));
+}
+
+sim::SnapshotCallback ParticleKeeper::wrap(const sim::SnapshotCallback& inner) {
+  return [this, inner](const sim::Solver& s, long step) {
+    const sim::Particles& P = s.particles();
+    total_ = static_cast<int>(P.x.size());
+    time_s_ = s.time_s();
+    const int every = std::max(1, (total_ + kMaxParticles - 1) / kMaxParticles);
+    kept_.clear();
+    for (size_t i = 0; i < P.x.size(); ++i)
+      if (P.id[i] % every == 0)
+        kept_.push_back({P.id[i], static_cast<float>(1e3 * P.x[i].x()),
+                         static_cast<float>(1e3 * P.x[i].y()), static_cast<float>(1e3 * P.x[i].z()),
+                         static_cast<float>(P.v[i].norm())});
+    if (inner) inner(s, step);
+  };
+}
+
+nlohmann::ordered_json ParticleKeeper::json() const {
+  if (kept_.empty()) return nullptr;
+  std::vector<Kept> k = kept_;
+  std::sort(k.begin(), k.end(), [](const Kept& a, const Kept& b) { return a.id < b.id; });
+  auto mm = [](float v) { return std::round(10.0 * v) / 10.0; };  // 0.1 mm
+  nlohmann::ordered_json xs = nlohmann::ordered_json::array(), sp = nlohmann::ordered_json::array();
+  for (const auto& p : k) {
+    xs.push_back({mm(p.x), mm(p.y), mm(p.z)});
+    sp.push_back(std::round(1e4 * p.speed) / 1e4);
+  }
+  return {{"stored", k.size()},
+          {"total", total_},
+          {"time_s", time_s_},
+          {"x_mm", xs},
+          {"speed_m_s", sp}};
 }
 
 void throwIfInterrupted(const sim::RunResult& r) {

@@ -93,10 +93,33 @@ void putMaterial(nlohmann::ordered_json& j, const sccmix::sim::SceneParams& p,
                  const std::string& yieldStressSource);
 
 /// Stores the run (finished or interrupted) in the project database with the parameters
-/// j has of parameterKeys; returns "run:ID".
+/// j has of parameterKeys; returns "run:ID". The keys of `stored` (histories, the last
+/// particles: what `sccmix report` draws) go into the stored results only, not into j.
 std::string storeRun(const AppContext& ctx, const std::string& scene, const LoadedRecipe& loaded,
                      const nlohmann::ordered_json& j,
-                     std::initializer_list<const char*> parameterKeys, double wall_s);
+                     std::initializer_list<const char*> parameterKeys, double wall_s,
+                     const nlohmann::ordered_json& stored = nlohmann::ordered_json::object());
+
+/// The fluid particles of the last step a snapshot callback saw, for the report: every k-th
+/// by original index so that at most kMaxParticles are kept; positions in mm, speeds in m/s.
+class ParticleKeeper {
+ public:
+  static constexpr int kMaxParticles = 4000;
+  /// A snapshot callback that keeps the step's particles, then calls `inner` (if any).
+  sccmix::sim::SnapshotCallback wrap(const sccmix::sim::SnapshotCallback& inner);
+  /// {"stored", "total", "time_s", "x_mm": [[x, y, z], ...], "speed_m_s": [...]} in
+  /// original order; null before any step.
+  nlohmann::ordered_json json() const;
+
+ private:
+  struct Kept {
+    int id;
+    float x, y, z, speed;
+  };
+  std::vector<Kept> kept_;
+  int total_ = 0;
+  double time_s_ = 0;
+};
 
 /// Throws core::CommandFailed (exit 130) if the run was interrupted (after its output).
 void throwIfInterrupted(const sccmix::sim::RunResult& r);

@@ -45,6 +45,20 @@ void writeLBoxCsv(const std::string& path, const sim::LBoxResult& r) {
   writeFileAtomically(path, f.str());
 }
 
+/// What the database keeps beyond the JSON output: the front's and depths' history and the
+/// last particles (`sccmix report` draws them).
+nlohmann::ordered_json lboxStored(const sim::LBoxResult& r, const ParticleKeeper& particles) {
+  nlohmann::ordered_json t = nlohmann::ordered_json::array(), f = t, h1 = t, h2 = t;
+  for (const auto& h : r.history) {
+    t.push_back(h.time_s);
+    f.push_back(1e3 * h.front_m);
+    h1.push_back(1e3 * h.h1_m);
+    h2.push_back(1e3 * h.h2_m);
+  }
+  return {{"history", {{"time_s", t}, {"front_mm", f}, {"h1_mm", h1}, {"h2_mm", h2}}},
+          {"final_particles", particles.json()}};
+}
+
 nlohmann::ordered_json lboxJson(const LoadedRecipe& loaded, const sim::LBoxParams& p,
                                 const sim::LBoxResult& r, const std::string& yieldStressSource,
                                 const std::optional<std::string>& pl) {
@@ -88,8 +102,9 @@ void runSimulateLBox(const SimulateLBoxOptions& o, const AppContext& ctx) {
   if (o.gate_speed_m_s) p.gate_speed_m_s = *o.gate_speed_m_s;
 
   sim::LBoxResult r;
+  ParticleKeeper particles;  // the last step's, for the report
   runWithDisplay(ctx, o.scene, "lbox", "front", [&](const auto& progress, const auto& snapshot) {
-    r = sim::runLBox(p, progress, snapshot);
+    r = sim::runLBox(p, progress, particles.wrap(snapshot));
   });
   if (!o.scene.csv.empty()) writeLBoxCsv(o.scene.csv, r);
   const auto pl = core::classify(loadClassRules(ctx), "PL", r.passing_ratio, p.bars);
@@ -99,7 +114,7 @@ void runSimulateLBox(const SimulateLBoxOptions& o, const AppContext& ctx) {
                {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
                 "wall_friction_n_s_m", "wall_friction_layer_mm", "bars", "bar_diameter_mm",
                 "gate_speed_m_s", "fill_volume_l", "seed", "generation", "particles", "spacing_mm"},
-               r.wall_time_s);
+               r.wall_time_s, lboxStored(r, particles));
   if (o.scene.json) {
     std::cout << j.dump(2) << "\n";
   } else {

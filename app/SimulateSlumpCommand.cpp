@@ -34,6 +34,27 @@ void runSimulateSlump(const SimulateSlumpOptions& o, const AppContext& ctx) {
 
 namespace {
 
+/// What the database keeps beyond the JSON output: the spread's history, the final height
+/// profile and the last particles (`sccmix report` draws them).
+nlohmann::ordered_json slumpFlowStored(const SlumpFlowRun& run) {
+  const sim::SlumpFlowResult& r = run.result;
+  nlohmann::ordered_json t = nlohmann::ordered_json::array(), s = t, dx = t, dy = t, pr = t, ph = t;
+  for (const auto& h : r.history) {
+    t.push_back(h.time_s);
+    s.push_back(1e3 * h.spread_m);
+    dx.push_back(1e3 * h.diameter_x_m);
+    dy.push_back(1e3 * h.diameter_y_m);
+  }
+  for (const auto& p : r.height_profile) {
+    pr.push_back(1e3 * p.radius_m);
+    ph.push_back(1e3 * p.height_m);
+  }
+  return {
+      {"history", {{"time_s", t}, {"spread_mm", s}, {"diameter_x_mm", dx}, {"diameter_y_mm", dy}}},
+      {"height_profile", {{"radius_mm", pr}, {"height_mm", ph}}},
+      {"final_particles", run.particles.json()}};
+}
+
 void writeSlumpFlowCsv(const std::string& path, const sim::SlumpFlowResult& r) {
   // volume_error_pct is empty where it is not measured (too few particles with a full support)
   std::ostringstream f;
@@ -51,7 +72,7 @@ void writeSlumpFlowCsv(const std::string& path, const sim::SlumpFlowResult& r) {
 
 SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std::string& scene,
                                  const RingSetup& addRing, const AppContext& ctx) {
-  SlumpFlowRun run{loadSceneInputs(o.recipe, ctx), {}, {}, {}};
+  SlumpFlowRun run{loadSceneInputs(o.recipe, ctx), {}, {}, {}, {}};
   const SimDefaults& d = loadSimDefaults(ctx);
   sim::SlumpFlowParams& p = run.params;
   p = d.slump;
@@ -61,7 +82,7 @@ SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std
 
   sim::SlumpFlowResult& r = run.result;
   runWithDisplay(ctx, o, scene, "spread", [&](const auto& progress, const auto& snapshot) {
-    r = sim::runSlumpFlow(p, progress, snapshot);
+    r = sim::runSlumpFlow(p, progress, run.particles.wrap(snapshot));
   });
   if (r.cone_residue_pct > 1.0) {
     std::ostringstream w;
@@ -117,7 +138,7 @@ void reportSlumpFlow(const SlumpFlowRun& run, const SceneOptions& o, const std::
                 "wall_friction_n_s_m", "wall_friction_layer_mm", "cone_removal_height_mm",
                 "late_front_speed_mm_s", "late_time_step_max_s", "inverted", "seed", "generation",
                 "particles", "spacing_mm", "bars", "bar_diameter_mm"},
-               r.wall_time_s);
+               r.wall_time_s, slumpFlowStored(run));
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {

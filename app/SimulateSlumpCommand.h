@@ -31,6 +31,7 @@ struct SlumpFlowRun {
   sccmix::sim::SlumpFlowParams params;
   std::string yield_stress_source;
   sccmix::sim::SlumpFlowResult result;
+  ParticleKeeper particles;  ///< the last step's, for the report
 };
 
 /// Sets the J-ring's ring (SlumpFlowParams::ring) from the defaults and the options.

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   sccmix::app::setupMixTableCommand(cli, ctx);
   sccmix::app::setupSimulateCommand(cli, ctx);
   sccmix::app::setupStrengthCommand(cli, ctx);
+  sccmix::app::setupReportCommand(cli, ctx);
 
   using sccmix::core::ExitCode;
   try {
