@@ -108,7 +108,9 @@ void viscositySteps(HtmlDocument& doc, const std::vector<MixFigures>& mixes,
   std::vector<std::vector<std::string>> rows;
   for (const auto& m : mixes)
     rows.push_back({m.label, fixed(m.viscosity.paste_viscosity_pa_s, 3),
-                    m.viscosity.paste_viscosity_source,
+                    m.band && m.viscosity.paste_viscosity_source == "recipe"
+                        ? "recipe (the paste model's, at design)"
+                        : m.viscosity.paste_viscosity_source,
                     fixed(m.viscosity.plastic_viscosity_without_fibres_pa_s, 2),
                     fixed(m.viscosity.plastic_viscosity_pa_s, 2)});
   doc.table({"mix", "paste (Pa s)", "paste from", "without fibres (Pa s)", "with fibres (Pa s)"},

@@ -15,13 +15,16 @@ add_executable(app_tests
   test_grades.cpp
   test_design.cpp
   test_strength.cpp
+  test_report.cpp
 )
 target_link_libraries(app_tests PRIVATE sccmix_app_lib sccmix::warnings GTest::gtest_main)
 # the reference mixes of the core tests (TestMixes.h)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_compile_definitions(app_tests PRIVATE
   SCCMIX_EXE="$<TARGET_FILE:sccmix>"
-  SCCMIX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  SCCMIX_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  SCCMIX_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SCCMIX_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 # The CLI tests run the executable: build it with the tests.
 add_dependencies(app_tests sccmix)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
