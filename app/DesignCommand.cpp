@@ -71,7 +71,14 @@ core::DesignRequest makeDesignRequest(const DesignCommandOptions& o, const AppCo
   core::DesignRequest rq;
   std::optional<core::InterpolatedGrade> ig;
   if (!o.grade.empty()) {
-    rq.grade = core::findGrade(loadGrades(ctx), o.grade);
+    try {
+      rq.grade = core::findGrade(loadGrades(ctx), o.grade);
+    } catch (const core::InputError& e) {
+      throw core::InputError("--grade", e.value(),
+                             e.limit() +
+                                 "; for a strength between the grades give --strength-mpa "
+                                 "or --class");
+    }
   } else {
     ig = strengthGrade(o, ctx);
     rq.grade = ig->grade;

@@ -44,34 +44,44 @@ int count(const std::string& s, const std::string& what) {
   return n;
 }
 
-/// One project database with a design for 70 MPa and a coarse slump and L-box run.
+/// A project database with a design for 70 MPa (design:1) and, with runs, a coarse slump
+/// (run:1) and L-box run (run:2).
+std::string makeDb(const std::string& name, bool runs_too) {
+  const std::string p = sccmix_test::tempDir() + "/" + name;
+  for (const char* s : {"", "-wal", "-shm"}) fs::remove(p + s);
+  const char* runs[][9] = {
+      {"design", "--strength-mpa", "70", "--count", "3", "", "", "", ""},
+      {"simulate", "slump", "mix4", "--particles", "3000", "--until", "0.3", "", ""},
+      {"simulate", "lbox", "mix4", "--particles", "4000", "--until", "0.3", "", ""}};
+  for (const auto& r : runs) {
+    if (!runs_too && std::string(r[0]) == "simulate") continue;
+    std::vector<std::string> args = {"-q"};
+    for (const char* a : r)
+      if (*a) args.push_back(a);
+    const CliResult c = runSccmixWith(args, p);
+    if (c.exit_code != 0) ADD_FAILURE() << args[1] << ": " << c.err;
+  }
+  return p;
+}
+
 const std::string& reportDb() {
-  static const std::string db = [] {
-    const std::string p = sccmix_test::tempDir() + "/report.db";
-    for (const char* s : {"", "-wal", "-shm"}) fs::remove(p + s);
-    const char* runs[][9] = {
-        {"design", "--strength-mpa", "70", "--count", "3", "", "", "", ""},
-        {"simulate", "slump", "mix4", "--particles", "3000", "--until", "0.4", "", ""},
-        {"simulate", "lbox", "mix4", "--particles", "4000", "--until", "0.4", "", ""}};
-    for (const auto& r : runs) {
-      std::vector<std::string> args = {"-q"};
-      for (const char* a : r)
-        if (*a) args.push_back(a);
-      const CliResult c = runSccmixWith(args, p);
-      if (c.exit_code != 0) ADD_FAILURE() << args[1] << ": " << c.err;
-    }
-    return p;
-  }();
+  static const std::string db = makeDb("report.db", true);
   return db;
 }
 
-std::string writeReport(const std::vector<std::string>& items, const std::string& name) {
+const std::string& designDb() {
+  static const std::string db = makeDb("design.db", false);
+  return db;
+}
+
+std::string writeReport(const std::vector<std::string>& items, const std::string& name,
+                        const std::string& db = reportDb()) {
   const std::string out = sccmix_test::tempDir() + "/" + name;
   std::vector<std::string> args = {"report"};
   args.insert(args.end(), items.begin(), items.end());
   args.push_back("--html");
   args.push_back(out);
-  const CliResult r = runSccmixWith(args, reportDb());
+  const CliResult r = runSccmixWith(args, db);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return out;
 }
@@ -140,13 +150,14 @@ TEST(Report, DesignAndRunsAreWellFormedSelfContainedAndReproducible) {
 TEST(Report, AMixTableListsEveryGrade) {
   const std::string table = sccmix_test::tempDir() + "/mix_table.json";
   const CliResult t = runSccmixWith(
-      {"mix-table", "--grades", "35,140", "--count", "1", "--format", "json"}, reportDb());
+      {"mix-table", "--grades", "35,140", "--count", "1", "--format", "json"}, designDb());
   ASSERT_EQ(t.exit_code, 0) << t.err;
   {
     std::ofstream f(table);
     f << t.out;
   }
-  const std::string html = sccmix_test::readWholeFile(writeReport({table}, "mix_table.html"));
+  const std::string html =
+      sccmix_test::readWholeFile(writeReport({table}, "mix_table.html", designDb()));
   EXPECT_NE(html.find("<h2>Grade 35</h2>"), std::string::npos);
   EXPECT_NE(html.find("<h2>Grade 140</h2>"), std::string::npos);
   EXPECT_NE(html.find("data-chart=\"item1-g0-composition\""), std::string::npos);
@@ -157,13 +168,13 @@ TEST(Report, AMixTableListsEveryGrade) {
 TEST(Report, BadItemsAreErrorsAndWriteNothing) {
   const std::string out = sccmix_test::tempDir() + "/bad.html";
   fs::remove(out);
-  CliResult r = runSccmixWith({"report", "run:99", "--html", out}, reportDb());
+  CliResult r = runSccmixWith({"report", "run:99", "--html", out}, designDb());
   EXPECT_EQ(r.exit_code, 3) << r.err;
-  r = runSccmixWith({"report", "design:1", "table:1", "--html", out}, reportDb());
+  r = runSccmixWith({"report", "design:1", "table:1", "--html", out}, designDb());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  r = runSccmixWith({"report", "no_such_file.json", "--html", out}, reportDb());
+  r = runSccmixWith({"report", "no_such_file.json", "--html", out}, designDb());
   EXPECT_EQ(r.exit_code, 3) << r.err;
-  r = runSccmixWith({"report", "design:1"}, reportDb());  // --html is required
+  r = runSccmixWith({"report", "design:1"}, designDb());  // --html is required
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
