@@ -26,6 +26,13 @@ add_library(sccmix_app_lib STATIC
   SimulateResumeCommand.cpp
   Checkpoint.cpp
   Commands.cpp
+  StrengthModelFile.cpp
+  StrengthCommand.cpp
+  ReportCommand.cpp
+  report/Svg.cpp
+  report/Html.cpp
+  report/ReportMix.cpp
+  report/ReportRun.cpp
 )
 target_include_directories(sccmix_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sccmix_app_lib PUBLIC

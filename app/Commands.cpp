@@ -30,6 +30,8 @@ void setupCommands(CLI::App& cli, AppContext& ctx) {
   setupDesignCommand(cli, ctx);
   setupMixTableCommand(cli, ctx);
   setupSimulateCommand(cli, ctx);
+  setupStrengthCommand(cli, ctx);
+  setupReportCommand(cli, ctx);
   addNumberChecks(cli);
 }
 

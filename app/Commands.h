@@ -16,6 +16,8 @@ void setupProportionCommand(CLI::App& parent, AppContext& ctx);  // proportion
 void setupDesignCommand(CLI::App& parent, AppContext& ctx);      // design
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx);    // mix-table
 void setupSimulateCommand(CLI::App& parent, AppContext& ctx);    // simulate slump|jring|lbox|resume
+void setupStrengthCommand(CLI::App& parent, AppContext& ctx);    // strength, strength fit
+void setupReportCommand(CLI::App& parent, AppContext& ctx);      // report --html
 
 /// The global options and every subcommand, with the number checks of every option: main's
 /// command line, and the command line of a run that `simulate resume` continues.

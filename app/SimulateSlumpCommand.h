@@ -31,7 +31,8 @@ struct SlumpFlowRun {
   sccmix::sim::SlumpFlowParams params;
   std::string yield_stress_source;
   sccmix::sim::SlumpFlowResult result;
-  RunOutputs outputs;  ///< the .pvd and CSV, written once the run is stored
+  RunOutputs outputs;        ///< the .pvd and CSV, written once the run is stored
+  ParticleKeeper particles;  ///< the last step's, for the report
 };
 
 /// Sets the J-ring's ring (SlumpFlowParams::ring) from the defaults and the options.
