@@ -23,3 +23,7 @@ add_dependencies(bench_cli sccmix)
 add_executable(bench_neighbours bench_neighbours.cpp)
 target_link_libraries(bench_neighbours PRIVATE sccmix::sim benchmark::benchmark sccmix::warnings sccmix::optimise)
 target_include_directories(bench_neighbours PRIVATE ${PROJECT_SOURCE_DIR})
+
+# checkpoints (sim): size per particle, time per checkpoint, overhead on the default L-box
+add_executable(bench_checkpoint bench_checkpoint.cpp)
+target_link_libraries(bench_checkpoint PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
