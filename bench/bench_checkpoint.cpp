@@ -1,9 +1,10 @@
 // Cost of checkpoints (not a test; prints figures): the state's size per particle, the time
-// to take it and to write it to disk (temporary file, fsync, rename), and the overhead on an
-// L-box run at the default resolution, measured by running it with and without checkpoints.
+// to take it (Solver::saveState and the scene's) and to write it to disk (temporary file,
+// fsync, rename), each timed directly, and the overhead they make at the default interval on
+// an L-box run at the default resolution, whose wall time per simulated second is measured
+// by the same program (a run to until_s with checkpoints every every_s, the same steps as
+// without them).
 // usage: bench_checkpoint [particles=59568] [until_s=0.3] [every_s=0.05] [dir=/tmp]
-// The overhead is measured at `every_s` (denser than the default 1 s, so that it can be seen
-// in a short run) and scaled to the default interval by the number of checkpoints.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -50,38 +51,46 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 4 ? argv[4] : "/tmp";
   constexpr double kDefaultEvery_s = 1.0;  // the application's default interval
 
-  auto t0 = Clock::now();
-  const LBoxResult plain = runLBox(p);
-  const double plainWall = since(t0);
+  // the state's cost, timed where the run loop takes it: after the first samples
+  LBoxScene scene(p);
+  SceneSetup setup = scene.build();
+  Solver solver(setup.solver, std::move(setup.particles), std::move(setup.walls), 0.0);
+  for (int k = 0; k < 3; ++k) solver.step();
+  constexpr int kRepeats = 10;
+  double stateTime = 0, writeTime = 0, bytes = 0;
+  for (int k = 0; k < kRepeats; ++k) {
+    const auto t0 = Clock::now();
+    StateWriter w;
+    solver.saveState(w);
+    scene.saveState(w);
+    stateTime += since(t0);
+    bytes = static_cast<double>(w.bytes().size());
+    writeTime += writeDurably(dir, w.bytes());
+  }
+  std::remove((dir + "/bench_checkpoint.bin").c_str());
+  stateTime /= kRepeats;
+  writeTime /= kRepeats;
 
+  // the run's wall time per simulated second, with checkpoints (which must not change it)
   long count = 0;
-  double writeTime = 0, bytes = 0;
   RunCheckpoints cp;
   cp.every_s = every_s;
-  cp.write = [&](const std::string& state, double, long) {
-    ++count;
-    bytes = static_cast<double>(state.size());
-    writeTime += writeDurably(dir, state);
-  };
-  t0 = Clock::now();
+  cp.write = [&](const std::string&, double, long) { ++count; };
+  auto t0 = Clock::now();
   const LBoxResult checked = runLBox(p, {}, {}, cp);
-  const double checkedWall = since(t0);
-  std::remove((dir + "/bench_checkpoint.bin").c_str());
-
-  const double perParticle = bytes / plain.particles;
-  const double perCheckpoint = (checkedWall - plainWall) / std::max<long>(1, count);
-  const double wallPerSimS = plainWall / std::max(1e-9, plain.simulated_time_s);
-  std::printf("L-box, %d particles, %.2f s simulated, %ld steps (%ld with checkpoints)\n",
-              plain.particles, plain.simulated_time_s, plain.steps, checked.steps);
-  std::printf("  without checkpoints: %.2f s wall (%.1f s per simulated s)\n", plainWall,
-              wallPerSimS);
-  std::printf("  with %ld checkpoints (every %.3f s): %.2f s wall\n", count, every_s, checkedWall);
-  std::printf("  state: %.0f bytes, %.1f bytes per particle\n", bytes, perParticle);
-  std::printf("  writing (temporary file, fsync, rename): %.1f ms per checkpoint\n",
-              1e3 * writeTime / std::max<long>(1, count));
-  std::printf("  whole cost per checkpoint (state + write, from the two runs): %.1f ms\n",
-              1e3 * perCheckpoint);
-  std::printf("  overhead at the default interval (%.0f s): %.3f %%\n", kDefaultEvery_s,
-              100.0 * std::max(0.0, perCheckpoint) / (kDefaultEvery_s * wallPerSimS));
-  return plain.steps == checked.steps ? 0 : 1;
+  const double wall = since(t0);
+  const double wallPerSimS = wall / std::max(1e-9, checked.simulated_time_s);
+  const double perCheckpoint = stateTime + writeTime;
+  std::printf(
+      "L-box, %d particles, %.2f s simulated, %ld steps, %ld checkpoints, %.2f s wall "
+      "(%.1f s per simulated s)\n",
+      checked.particles, checked.simulated_time_s, checked.steps, count, wall, wallPerSimS);
+  std::printf("  state: %.0f bytes, %.1f bytes per particle\n", bytes, bytes / checked.particles);
+  std::printf(
+      "  taking it: %.1f ms; writing it (temporary file, fsync, rename): %.1f ms "
+      "(mean of %d)\n",
+      1e3 * stateTime, 1e3 * writeTime, kRepeats);
+  std::printf("  overhead at the default interval (%.0f s simulated): %.3f %%\n", kDefaultEvery_s,
+              100.0 * perCheckpoint / (kDefaultEvery_s * wallPerSimS));
+  return count > 0 ? 0 : 1;
 }

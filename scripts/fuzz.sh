@@ -59,8 +59,11 @@ mkdir -p "$artifacts"
 
 failures=()
 
-# run TARGET SEED... : fuzzes TARGET for $seconds on a copy of the seeds.
-run() {
+declare -A pids=()
+
+# launch TARGET SEED... : starts fuzzing TARGET for $seconds on a copy of the seeds, in the
+# background (the targets run side by side, one per core).
+launch() {
   local target=$1
   shift
   local corpus="$work/$target" out="$artifacts/$target" log="$artifacts/$target.log"
@@ -70,8 +73,16 @@ run() {
               -dict=tests/fuzz/json.dict -artifact_prefix="$out/" -print_final_stats=1)
   ((keep_going)) && args+=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
   echo "sccmix fuzz: $target for ${seconds} s on $# seeds (log: $log)"
+  "$build/tests/fuzz/$target" "${args[@]}" "$corpus" >"$log" 2>&1 &
+  pids[$target]=$!
+}
+
+# report TARGET : waits for TARGET and reports its figures and findings.
+report() {
+  local target=$1
+  local out="$artifacts/$target" log="$artifacts/$target.log"
   local rc=0
-  "$build/tests/fuzz/$target" "${args[@]}" "$corpus" >"$log" 2>&1 || rc=$?
+  wait "${pids[$target]}" || rc=$?
 
   # The last status line has the coverage. The executions come from the
   # final statistics; in fork mode, whose statistics are per job, from the
@@ -132,8 +143,10 @@ why() {
 }
 
 shopt -s nullglob
-run fuzz_recipe data/mixes/*.json
-run fuzz_table data/tables/*.json
+launch fuzz_recipe data/mixes/*.json
+launch fuzz_table data/tables/*.json
+report fuzz_recipe
+report fuzz_table
 t2=$(date +%s)
 echo "sccmix fuzz: fuzzing took $((t2 - t1)) s, $((t2 - t0)) s in all"
 

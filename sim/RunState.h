@@ -48,6 +48,11 @@ class StateWriter {
     put(static_cast<std::uint64_t>(s.size()));
     bytes_.append(s);
   }
+  /// The same as put: one list of io() calls serves to write and to read a state.
+  template <class T>
+  void io(const T& v) {
+    put(v);
+  }
   const std::string& bytes() const { return bytes_; }
 
  private:
@@ -90,6 +95,11 @@ class StateReader {
     const std::uint64_t n = length(1);
     s.assign(bytes_, pos_, static_cast<std::size_t>(n));
     pos_ += static_cast<std::size_t>(n);
+  }
+  /// The same as get (see StateWriter::io).
+  template <class T>
+  void io(T& v) {
+    get(v);
   }
   bool atEnd() const { return pos_ == bytes_.size(); }
 

@@ -150,56 +150,37 @@ double Solver::maxSpeed_m_s() const {
   return std::sqrt(vmax);
 }
 
+template <class Archive, class Self>
+void Solver::visitState(Archive& a, Self& s) {
+  for (auto* v : {&s.P_.x, &s.P_.v, &s.P_.aVisc}) a.io(*v);
+  for (auto* v : {&s.P_.p, &s.P_.dp, &s.P_.eta}) a.io(*v);
+  a.io(s.P_.surface);
+  a.io(s.P_.tag);
+  a.io(s.P_.id);
+  a.io(s.P_.volume_m3);
+  a.io(s.time_);
+  a.io(s.dt_);
+  a.io(s.stats_);
+  a.io(s.params_.a3);
+  a.io(s.params_.dt_max_s);
+  a.io(s.params_.isolated_neighbours);
+  a.io(s.params_.a1_isolated);
+  a.io(s.meanInteriorS_);
+  a.io(s.interiorCount_);
+  a.io(s.d_.nl.count);
+  a.io(s.d_.nl.countFluid);
+}
+
 void Solver::saveState(StateWriter& w) const {
-  w.put(P_.x);
-  w.put(P_.v);
-  w.put(P_.p);
-  w.put(P_.dp);
-  w.put(P_.eta);
-  w.put(P_.aVisc);
-  w.put(P_.surface);
-  w.put(P_.tag);
-  w.put(P_.id);
-  w.put(P_.volume_m3);
-  w.put(time_);
-  w.put(dt_);
-  w.put(stats_);
-  w.put(params_.a3);
-  w.put(params_.dt_max_s);
-  w.put(params_.isolated_neighbours);
-  w.put(params_.a1_isolated);
-  w.put(meanInteriorS_);
-  w.put(interiorCount_);
-  w.put(d_.nl.count);
-  w.put(d_.nl.countFluid);
+  visitState(w, *this);
 }
 
 void Solver::loadState(StateReader& r) {
-  r.get(P_.x);
-  r.get(P_.v);
-  r.get(P_.p);
-  r.get(P_.dp);
-  r.get(P_.eta);
-  r.get(P_.aVisc);
-  r.get(P_.surface);
-  r.get(P_.tag);
-  r.get(P_.id);
-  r.get(P_.volume_m3);
+  visitState(r, *this);
   const std::size_t n = P_.x.size();
   for (std::size_t m : {P_.v.size(), P_.p.size(), P_.dp.size(), P_.eta.size(), P_.aVisc.size(),
                         P_.surface.size(), P_.tag.size(), P_.id.size()})
     if (m != n) throw std::runtime_error("run state damaged (particle arrays of unequal size)");
-  r.get(time_);
-  r.get(dt_);
-  r.get(stats_);
-  r.get(params_.a3);
-  r.get(params_.dt_max_s);
-  r.get(params_.isolated_neighbours);
-  r.get(params_.a1_isolated);
-  r.get(meanInteriorS_);
-  r.get(interiorCount_);
-  r.get(d_.nl.count);
-  r.get(d_.nl.countFluid);
   if (!d_.nl.countFluid.empty() && d_.nl.countFluid.size() != n)
     throw std::runtime_error("run state damaged (neighbour counts)");
   for (auto& w : walls_) w->advance(time_);

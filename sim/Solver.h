@@ -195,6 +195,9 @@ class Solver {
 
   void reorder();
   double computeDt() const;
+  /// saveState's and loadState's one list of the state (Archive: StateWriter or StateReader).
+  template <class Archive, class Self>
+  static void visitState(Archive& a, Self& s);
 
   SolverParams params_;
   Particles P_;

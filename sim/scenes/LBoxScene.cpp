@@ -192,22 +192,22 @@ void LBoxScene::finish(const Solver& solver) {
       Q.size() ? 100.0 * static_cast<double>(behind) / static_cast<double>(Q.size()) : 0.0;
 }
 
+template <class Archive, class Self>
+void LBoxScene::visitState(Archive& a, Self& s) {
+  a.io(s.res_.level_off_s);
+  a.io(s.res_.late_step_from_s);
+  a.io(s.res_.history);
+  a.io(s.frontSeries_);
+  a.io(s.h1Series_);
+  a.io(s.h2Series_);
+}
+
 void LBoxScene::saveState(StateWriter& w) const {
-  w.put(res_.level_off_s);
-  w.put(res_.late_step_from_s);
-  w.put(res_.history);
-  w.put(frontSeries_);
-  w.put(h1Series_);
-  w.put(h2Series_);
+  visitState(w, *this);
 }
 
 void LBoxScene::loadState(StateReader& r) {
-  r.get(res_.level_off_s);
-  r.get(res_.late_step_from_s);
-  r.get(res_.history);
-  r.get(frontSeries_);
-  r.get(h1Series_);
-  r.get(h2Series_);
+  visitState(r, *this);
 }
 
 LBoxResult runLBox(const LBoxParams& params, const ProgressCallback& progress,

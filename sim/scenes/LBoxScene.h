@@ -92,6 +92,9 @@ class LBoxScene final : public Scene {
   const LBoxResult& result() const { return res_; }
 
  private:
+  /// saveState's and loadState's one list of the state (Archive: StateWriter or StateReader).
+  template <class Archive, class Self>
+  static void visitState(Archive& a, Self& s);
   Particles fill() const;
   std::vector<std::unique_ptr<Wall>> walls(const SolverParams& solver);
   double front(const Particles& P) const;

@@ -189,38 +189,30 @@ JRingMeasure SlumpFlowScene::ringHeights(const Particles& P) const {
   return jr;
 }
 
+template <class Archive, class Self>
+void SlumpFlowScene::visitState(Archive& a, Self& s) {
+  a.io(s.res_.cone_removed_s);
+  a.io(s.res_.cone_residue_particles);
+  a.io(s.res_.cone_residue_pct);
+  a.io(s.res_.late_step_from_s);
+  a.io(s.res_.stopped);
+  a.io(s.res_.stop_time_s);
+  a.io(s.res_.final_spread_m);
+  a.io(s.res_.volume_error_pct);
+  a.io(s.res_.volume_error_time_s);
+  a.io(s.res_.max_volume_error_pct);
+  a.io(s.res_.history);
+  a.io(s.spreadSeries_);
+  a.io(s.sRef_);
+  a.io(s.coneClear_);
+}
+
 void SlumpFlowScene::saveState(StateWriter& w) const {
-  w.put(res_.cone_removed_s);
-  w.put(res_.cone_residue_particles);
-  w.put(res_.cone_residue_pct);
-  w.put(res_.late_step_from_s);
-  w.put(res_.stopped);
-  w.put(res_.stop_time_s);
-  w.put(res_.final_spread_m);
-  w.put(res_.volume_error_pct);
-  w.put(res_.volume_error_time_s);
-  w.put(res_.max_volume_error_pct);
-  w.put(res_.history);
-  w.put(spreadSeries_);
-  w.put(sRef_);
-  w.put(coneClear_);
+  visitState(w, *this);
 }
 
 void SlumpFlowScene::loadState(StateReader& r) {
-  r.get(res_.cone_removed_s);
-  r.get(res_.cone_residue_particles);
-  r.get(res_.cone_residue_pct);
-  r.get(res_.late_step_from_s);
-  r.get(res_.stopped);
-  r.get(res_.stop_time_s);
-  r.get(res_.final_spread_m);
-  r.get(res_.volume_error_pct);
-  r.get(res_.volume_error_time_s);
-  r.get(res_.max_volume_error_pct);
-  r.get(res_.history);
-  r.get(spreadSeries_);
-  r.get(sRef_);
-  r.get(coneClear_);
+  visitState(r, *this);
 }
 
 SlumpFlowResult runSlumpFlow(const SlumpFlowParams& params, const ProgressCallback& progress,

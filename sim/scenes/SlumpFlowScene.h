@@ -126,6 +126,9 @@ class SlumpFlowScene final : public Scene {
   const SlumpFlowResult& result() const { return res_; }
 
  private:
+  /// saveState's and loadState's one list of the state (Archive: StateWriter or StateReader).
+  template <class Archive, class Self>
+  static void visitState(Archive& a, Self& s);
   std::vector<Cylinder> ringBars() const;
   void takeAwayCone(Solver& solver, double t);
   JRingMeasure ringHeights(const Particles& P) const;
