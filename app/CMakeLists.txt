@@ -26,6 +26,7 @@ add_library(sccmix_app_lib STATIC
   SimulateResumeCommand.cpp
   Checkpoint.cpp
   Commands.cpp
+  TablesCommand.cpp
   StrengthModelFile.cpp
   StrengthCommand.cpp
   ReportCommand.cpp

@@ -32,6 +32,7 @@ void setupCommands(CLI::App& cli, AppContext& ctx) {
   setupSimulateCommand(cli, ctx);
   setupStrengthCommand(cli, ctx);
   setupReportCommand(cli, ctx);
+  setupTablesCommand(cli, ctx);
   addNumberChecks(cli);
 }
 

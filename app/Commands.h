@@ -18,6 +18,7 @@ void setupMixTableCommand(CLI::App& parent, AppContext& ctx);    // mix-table
 void setupSimulateCommand(CLI::App& parent, AppContext& ctx);    // simulate slump|jring|lbox|resume
 void setupStrengthCommand(CLI::App& parent, AppContext& ctx);    // strength, strength fit
 void setupReportCommand(CLI::App& parent, AppContext& ctx);      // report --html
+void setupTablesCommand(CLI::App& parent, AppContext& ctx);      // tables build|list|show|...
 
 /// The global options and every subcommand, with the number checks of every option: main's
 /// command line, and the command line of a run that `simulate resume` continues.

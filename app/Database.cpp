@@ -558,6 +558,14 @@ std::int64_t Database::upsertCorrelationTable(const CorrelationTableRecord& t) {
   return id;
 }
 
+bool Database::deleteCorrelationTable(const std::string& name) {
+  Transaction tx(*this);
+  prepare("DELETE FROM correlation_tables WHERE name = ?1").bind(1, name).run();
+  const bool changed = sqlite3_changes(db_) > 0;
+  tx.commit();
+  return changed;
+}
+
 void Database::seedCorrelationTable(const CorrelationTableRecord& t) {
   Transaction tx(*this);
   prepare("INSERT OR IGNORE INTO correlation_tables(name, source, json) VALUES(?1, ?2, ?3)")

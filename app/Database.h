@@ -197,6 +197,8 @@ class Database {
   // Correlation tables
   /// Inserts or replaces the table of this name; returns its id.
   std::int64_t upsertCorrelationTable(const CorrelationTableRecord& t);
+  /// Deletes the table `name`; false if there is none.
+  bool deleteCorrelationTable(const std::string& name);
   /// Inserts the table only if no table of that name exists (seeding).
   void seedCorrelationTable(const CorrelationTableRecord& t);
   std::optional<CorrelationTableRecord> correlationTable(const std::string& name) const;

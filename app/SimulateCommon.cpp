@@ -96,26 +96,6 @@ sim::SnapshotCallback makeVtkSnapshots(const SceneOptions& o, const std::string&
   };
 }
 
-/// Restores the previous SIGINT and SIGTERM handlers when it goes out of scope.
-class StopSignals {
- public:
-  StopSignals() {
-    gSignal = 0;
-    int_ = std::signal(SIGINT, onStopSignal);
-    term_ = std::signal(SIGTERM, onStopSignal);
-  }
-  ~StopSignals() {
-    std::signal(SIGINT, int_);
-    std::signal(SIGTERM, term_);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  void (*int_)(int) = SIG_DFL;
-  void (*term_)(int) = SIG_DFL;
-};
-
 /// The yield stress and where it came from (see applySceneOptions).
 double resolveYieldStress(const SceneOptions& o, const SceneInputs& in, double coneVolume_m3,
                           double defaultYieldStress_pa, std::string& source) {
@@ -137,6 +117,21 @@ double resolveYieldStress(const SceneOptions& o, const SceneInputs& in, double c
 }
 
 }  // namespace
+
+StopSignals::StopSignals() {
+  gSignal = 0;
+  int_ = std::signal(SIGINT, onStopSignal);
+  term_ = std::signal(SIGTERM, onStopSignal);
+}
+
+StopSignals::~StopSignals() {
+  std::signal(SIGINT, int_);
+  std::signal(SIGTERM, term_);
+}
+
+int stopSignal() {
+  return gSignal.load();
+}
 
 std::string helpDefault(bool known, const std::string& value) {
   return known ? "default " + value : "default from data/sim/defaults.json";

@@ -3,6 +3,7 @@
 // material and the yield stress, the run with its progress display, Ctrl-C and VTK snapshots,
 // the JSON and text helpers, and storing the run in the project database.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
@@ -44,6 +45,23 @@ struct SceneOptions {
 /// resolution a slump-flow second costs about 10 s of wall time, a checkpoint a few
 /// milliseconds.
 inline constexpr double kDefaultCheckpointEvery_s = 1.0;
+
+/// Catches SIGINT and SIGTERM while it lives (stopSignal() then says which came) and restores
+/// the previous handlers when it goes out of scope.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  void (*int_)(int) = SIG_DFL;
+  void (*term_)(int) = SIG_DFL;
+};
+
+/// The signal that asked the running work to stop (SIGINT, SIGTERM), 0 while none has.
+int stopSignal();
 
 /// How the help texts of one scene's options read.
 struct SceneHelp {

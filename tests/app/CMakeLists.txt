@@ -17,6 +17,7 @@ add_executable(app_tests
   test_design.cpp
   test_cli_robustness.cpp
   test_cli_checkpoint.cpp
+  test_cli_tables.cpp
   test_fuzz_regressions.cpp
   test_strength.cpp
   test_report.cpp

@@ -204,6 +204,7 @@ const std::map<std::string, std::vector<std::string>>& requiredArguments() {
       {"design", {"--grade", "60"}}, {"mix-table", {}},
       {"export", {"mix4"}},          {"simulate slump", {"mix4"}},
       {"simulate jring", {"mix4"}},  {"simulate lbox", {"mix4"}},
+      {"tables build", {"t"}},
   };
   return args;
 }
@@ -212,14 +213,7 @@ const std::map<std::string, std::vector<std::string>>& requiredArguments() {
 std::vector<std::pair<std::string, std::string>> floatingPointOptions() {
   CLI::App cli;
   sccmix::app::AppContext ctx;
-  sccmix::app::setupRecipeCommand(cli, ctx);
-  sccmix::app::setupViscosityCommand(cli, ctx);
-  sccmix::app::setupDbCommand(cli, ctx);
-  sccmix::app::setupExportCommand(cli, ctx);
-  sccmix::app::setupProportionCommand(cli, ctx);
-  sccmix::app::setupDesignCommand(cli, ctx);
-  sccmix::app::setupMixTableCommand(cli, ctx);
-  sccmix::app::setupSimulateCommand(cli, ctx);
+  sccmix::app::setupCommands(cli, ctx);
   std::vector<std::pair<std::string, std::string>> out;
   std::function<void(CLI::App&, const std::string&)> walk = [&](CLI::App& app,
                                                                 const std::string& path) {

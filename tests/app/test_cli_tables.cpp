@@ -1,0 +1,75 @@
+// `sccmix tables build`: a coarse table of the engine, built whole; built again (a no-op);
+// and built with its first run killed by SIGKILL after its first checkpoint, then built
+// again: the killed run goes on from its checkpoint and the table is the same, to the bit.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "CliRunner.h"
+#include "TablesCommand.h"
+#include "core/Errors.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using sccmix_test::runShell;
+using sccmix_test::shellQuote;
+using sccmix_test::tempDir;
+
+namespace {
+
+const char* const kBuild =
+    "$SCCMIX tables build tiny --tests slump --viscosities 6,8 --particles 2000 --until 2.8 -q "
+    "--checkpoint-every 0.2 --json";
+
+std::string fresh(const std::string& name) {
+  const std::string d = tempDir() + "/" + name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(TablesBuild, ViscosityGrids) {
+  using sccmix::app::parseViscosityGrid;
+  EXPECT_EQ(parseViscosityGrid("6:14:2"), (std::vector<double>{6, 8, 10, 12, 14}));
+  EXPECT_EQ(parseViscosityGrid("6,8,10"), (std::vector<double>{6, 8, 10}));
+  EXPECT_THROW(parseViscosityGrid("8,6"), sccmix::core::UsageError);
+  EXPECT_THROW(parseViscosityGrid("6"), sccmix::core::UsageError);
+  EXPECT_THROW(parseViscosityGrid("6:nan:2"), sccmix::core::UsageError);
+  EXPECT_THROW(parseViscosityGrid("6:14"), sccmix::core::UsageError);
+}
+
+TEST(TablesBuild, AKilledBuildGoesOnInsideItsRunAndEndsWithTheSameTable) {
+  const std::string dir = fresh("tables");
+  const CliResult whole = runShell(kBuild, dir + "/whole.db");
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const json w = json::parse(whole.out);
+  EXPECT_EQ(w["ran"], 2);
+  ASSERT_EQ(w["table"]["t500_s"].size(), 2u);
+
+  // built again: every run is stored, nothing runs
+  const CliResult again = runShell(kBuild, dir + "/whole.db");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(json::parse(again.out)["ran"], 0);
+  EXPECT_EQ(json::parse(again.out)["table"]["t500_s"], w["table"]["t500_s"]);
+
+  // killed in its first run, after that run's first checkpoint
+  const std::string db = dir + "/killed.db";
+  const std::string ck = shellQuote(db + ".tables");
+  const CliResult killed = runShell(
+      std::string(kBuild) + " > /dev/null & pid=$!; while [ -z \"$(find " + ck +
+          " -name checkpoint.sccmix 2>/dev/null)\" ] && kill -0 $pid 2>/dev/null; do sleep 0.02; "
+          "done; sleep 0.3; kill -KILL $pid; wait $pid",
+      db);
+  ASSERT_EQ(killed.exit_code, 137) << "the build ended before the kill: " << killed.err;
+  const CliResult resumed = runShell(kBuild, db);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const json r = json::parse(resumed.out);
+  EXPECT_EQ(r["resumed_from_checkpoint"], 1) << resumed.out;
+  EXPECT_EQ(r["table"]["t500_s"], w["table"]["t500_s"]) << "the resumed build's table differs";
+  EXPECT_FALSE(fs::exists(db + ".tables") && !fs::is_empty(db + ".tables"))
+      << "a stored run's checkpoint was left";
+}
