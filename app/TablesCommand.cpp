@@ -169,26 +169,25 @@ std::optional<json> runOne(const TableRun& r, const Family& f, const std::string
   };
   if (fs::exists(fs::path(dir) / kCheckpointFile)) cp.resume_state = readCheckpoint(dir).state;
   json out;
-  bool interrupted = false;
+  sim::RunResult common;
   if (r.scene == "slump") {
     sim::SlumpFlowParams p = f.slump;
     p.solver.plastic_viscosity_pa_s = r.viscosity_pa_s;
     const sim::SlumpFlowResult res = sim::runSlumpFlow(p, progress, {}, cp);
-    interrupted = res.interrupted;
-    wall_s = res.wall_time_s;
-    steps = res.steps;
+    common = res;
     out["t500_s"] = optionalJson(res.t500_s);
   } else {
     sim::LBoxParams p = f.lbox;
     p.solver.plastic_viscosity_pa_s = r.viscosity_pa_s;
     const sim::LBoxResult res = sim::runLBox(p, progress, {}, cp);
-    interrupted = res.interrupted;
-    wall_s = res.wall_time_s;
-    steps = res.steps;
+    common = res;
     out["lbox_t200_s"] = optionalJson(res.t200_s);
     out["lbox_t400_s"] = optionalJson(res.t400_s);
     out["lbox_level_off_s"] = optionalJson(res.level_off_s);
   }
+  wall_s = common.wall_time_s;
+  steps = common.steps;
+  const bool interrupted = common.interrupted;
   if (interrupted) return std::nullopt;
   return out;
 }
@@ -374,8 +373,9 @@ void setupTablesCommand(CLI::App& parent, AppContext& ctx) {
       ->capture_default_str();
   build->add_option("--particles", o->particles, "Particles per run (default: the scenes')")
       ->check(checks::integerRange(200, 5000000));
-  build->add_option("--until", o->until_s,
-                    "Every run to this simulated time in s (default: to its end criterion)")
+  build
+      ->add_option("--until", o->until_s,
+                   "Every run to this simulated time in s (default: to its end criterion)")
       ->check(checks::positive("s"));
   build
       ->add_option("--checkpoint-every", o->checkpoint_every_s,
