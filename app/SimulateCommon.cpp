@@ -240,15 +240,20 @@ std::vector<std::string> runCommandLine(const AppContext& ctx) {
 }
 
 /// The checkpoints of o for the run: its row stored when it starts (a resumed run keeps its
-/// own), every checkpoint written to o.checkpoint_dir.
+/// own), every checkpoint written to o.checkpoint_dir (made absolute, so that `resume run:N`
+/// finds it from anywhere).
 sim::RunCheckpoints makeCheckpoints(const AppContext& ctx, const SceneOptions& o,
                                     const SceneInputs& in, const std::string& scene,
                                     RunOutputs& out) {
   sim::RunCheckpoints cp;
   if (o.checkpoint_dir.empty()) return cp;
-  checkOutputDirectory(o.checkpoint_dir, "--checkpoint-dir");
-  out.checkpoint_dir = o.checkpoint_dir;
+  // a resumed run keeps its checkpoints where `simulate resume` found them (the stored
+  // --checkpoint-dir may be relative to another working directory)
   const ResumedRun* resumed = ctx.resumedRun();
+  const std::string dir =
+      resumed ? resumed->checkpoint_dir : std::filesystem::absolute(o.checkpoint_dir).string();
+  checkOutputDirectory(dir, "--checkpoint-dir");
+  out.checkpoint_dir = dir;
   if (resumed) {
     out.run_id = resumed->run_id;
     cp.resume_state = resumed->state;
@@ -256,7 +261,7 @@ sim::RunCheckpoints makeCheckpoints(const AppContext& ctx, const SceneOptions& o
     SimulationRunRecord rec;
     rec.scene = scene;
     rec.recipe_json = recipeToJson(in.loaded.recipe).dump();
-    rec.parameters_json = nlohmann::json{{"checkpoint_dir", o.checkpoint_dir}}.dump();
+    rec.parameters_json = nlohmann::json{{"checkpoint_dir", dir}}.dump();
     rec.results_json = nlohmann::json{{"status", "running"}}.dump();
     out.run_id = openProjectDatabase(ctx)->storeSimulationRun(rec);
   }
@@ -266,7 +271,7 @@ sim::RunCheckpoints makeCheckpoints(const AppContext& ctx, const SceneOptions& o
   h.recipe = in.loaded.original;
   h.run_id = *out.run_id;
   cp.every_s = o.checkpoint_every_s.value_or(kDefaultCheckpointEvery_s);
-  cp.write = [h, dir = o.checkpoint_dir](const std::string& state, double t, long steps) mutable {
+  cp.write = [h, dir](const std::string& state, double t, long steps) mutable {
     h.time_s = t;
     h.steps = steps;
     writeCheckpoint(dir, h, state);
@@ -299,7 +304,8 @@ RunOutputs runWithDisplay(const AppContext& ctx, const SceneOptions& o, const Sc
                         core::ExitCode::Input);
     } catch (const std::runtime_error& e) {
       if (checkpoints.resume_state.empty() || dynamic_cast<const core::Error*>(&e)) throw;
-      throw core::FileError("cannot resume from checkpoint " + o.checkpoint_dir + ": " + e.what());
+      throw core::FileError("cannot resume from checkpoint " + out.checkpoint_dir + ": " +
+                            e.what());
     }
   }
   if (isatty(STDERR_FILENO) != 0 && !quiet) std::fprintf(stderr, "\n");

@@ -32,4 +32,6 @@ target_compile_definitions(app_tests PRIVATE
   SCCMIX_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 # The CLI tests run the executable: build it with the tests.
 add_dependencies(app_tests sccmix)
-gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+# The simulations the CLI tests start wait passively at OpenMP barriers: ctest -j runs tests
+# side by side, and oversubscribed threads that spin there slow each other several times.
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
