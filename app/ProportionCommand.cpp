@@ -159,16 +159,11 @@ void setupProportionCommand(CLI::App& parent, AppContext& ctx) {
   cmd->callback([o, &ctx] { runProportion(*o, ctx); });
 }
 
-void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
-  core::ProportioningInput in = proportioningInput(o, ctx);
-  // Step 10: flow times from the database's correlation table.
-  auto db = openProjectDatabase(ctx);
-  in.correlation = correlationTableFromDb(*db);
-  const core::ProportioningResult r = core::proportionToViscosity(in, ctx.materials());
-  const double final_eta = r.recipe_viscosity_pa_s;
-  const core::FlowTimePrediction& pred = r.predicted;
-  const core::FreshClasses classes = classesFromPrediction(loadClassRules(ctx), pred);
+namespace {
 
+/// The inputs as the recipe's provenance records them.
+ordered_json proportionInputsJson(const ProportionCommandOptions& o,
+                                  const core::ProportioningInput& in) {
   ordered_json inputs;
   inputs["target_viscosity_pa_s"] = o.target_viscosity_pa_s;
   inputs["paste_viscosity_pa_s"] =
@@ -187,6 +182,112 @@ void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
   inputs["fibre_diameter_mm"] = o.fibre_diameter_mm;
   inputs["tolerance_pct"] = o.tolerance_pct;
 
+  return inputs;
+}
+
+/// `proportion --json`: u, x, phi, every trial, the scaled recipe and its predictions.
+void printProportionJson(const ProportionCommandOptions& o, const core::ProportioningResult& r,
+                         const core::FreshClasses& classes, const core::Recipe& final_recipe,
+                         const ordered_json& target, const ordered_json& inputs) {
+  const core::FlowTimePrediction& pred = r.predicted;
+  ordered_json j;
+  j["method"] = "deeb-karihaloo-2013";
+  j["target_viscosity_pa_s"] = o.target_viscosity_pa_s;
+  j["u"] = r.u;
+  j["x"] = r.x;
+  ordered_json phi = ordered_json::object();
+  for (const auto& p : r.phi) phi[p.phase] = p.phi;
+  j["phi"] = phi;
+  ordered_json trials = ordered_json::array();
+  for (const auto& t : r.trials) {
+    ordered_json kg = ordered_json::object();
+    for (const auto& [n, m] : t.kg_per_m3) kg[n] = m;
+    ordered_json tr;
+    tr["trial"] = t.trial;
+    tr["cement_kg_m3"] = t.cement_kg_m3;
+    tr["kg_per_m3"] = kg;
+    tr["volume_m3"] = t.volume_m3;
+    tr["paste_viscosity_pa_s"] = t.paste_viscosity_pa_s;
+    tr["paste_viscosity_source"] = t.paste_viscosity_source;
+    tr["plastic_viscosity_without_fibres_pa_s"] = t.plastic_viscosity_without_fibres_pa_s;
+    tr["fibre_factor"] = t.fibre_factor;
+    tr["plastic_viscosity_pa_s"] = t.plastic_viscosity_pa_s;
+    tr["error_pct"] = t.error_pct;
+    tr["within_tolerance"] = t.within_tolerance;
+    trials.push_back(tr);
+  }
+  j["trials"] = trials;
+  j["converged"] = r.converged;
+  j["iterations"] = r.iterations;
+  j["info"] = r.info;
+  // the last trial scaled to 1 m3 (the method does not hold the volume), and its viscosity
+  j["unscaled_volume_m3"] = r.unscaled_volume_m3;
+  j["scale_factor"] = 1.0 / r.unscaled_volume_m3;
+  j["recipe_plastic_viscosity_without_fibres_pa_s"] = r.recipe_viscosity_without_fibres_pa_s;
+  j["recipe_plastic_viscosity_pa_s"] = r.recipe_viscosity_pa_s;
+  j["predicted"] = predictionJson(pred);
+  j["classes"] = classesJson(classes);
+  j["recipe"] = recipeJsonWithProvenance(final_recipe, "deeb-karihaloo-2013", target, inputs);
+  std::cout << j.dump(2) << "\n";
+}
+
+/// The text output: the phases, a row per trial, the scaled recipe, predictions and classes.
+void printProportionText(const ProportionCommandOptions& o, const core::ProportioningResult& r,
+                         const core::FreshClasses& classes) {
+  const core::FlowTimePrediction& pred = r.predicted;
+  std::cout << "Proportioning to " << fixed(o.target_viscosity_pa_s, 2)
+            << " Pa s without fibres (thesis Ch. 7, Deeb & Karihaloo 2013)\n";
+  std::cout << "u = " << fixed(r.u, 5) << ", x = " << fixed(r.x, 5) << "\n\n";
+  TextTable pt({"phase", "t", "phi"});
+  for (const auto& p : r.phi) pt.addRow({p.phase, fixed(p.t, 4), fixed(p.phi, 4)});
+  std::cout << pt.str() << "\n";
+  std::vector<std::string> header = {"trial"};
+  if (!r.trials.empty())
+    for (const auto& [n, m] : r.trials.front().kg_per_m3) header.push_back(n + " kg");
+  for (const char* h : {"V m3", "eta_p Pa s", "eta_NF Pa s", "eta Pa s", "error %"})
+    header.push_back(h);
+  TextTable tt(header);
+  for (const auto& t : r.trials) {
+    std::vector<std::string> row = {std::to_string(t.trial)};
+    for (const auto& [n, m] : t.kg_per_m3) row.push_back(fixed(m, 2));
+    row.push_back(fixed(t.volume_m3, 4));
+    row.push_back(fixed(t.paste_viscosity_pa_s, 3));
+    row.push_back(fixed(t.plastic_viscosity_without_fibres_pa_s, 2));
+    row.push_back(fixed(t.plastic_viscosity_pa_s, 2));
+    row.push_back(fixed(t.error_pct, 2));
+    tt.addRow(row);
+  }
+  std::cout << tt.str() << "\n";
+  std::cout << (r.converged ? "" : "NOT converged: ") << r.info << "\n";
+  std::cout << "recipe: trial " << r.iterations << " scaled from " << fixed(r.unscaled_volume_m3, 4)
+            << " m3 to 1 m3 (x " << fixed(1.0 / r.unscaled_volume_m3, 4) << "): eta_NF "
+            << fixed(r.recipe_viscosity_without_fibres_pa_s, 2) << " Pa s, eta "
+            << fixed(r.recipe_viscosity_pa_s, 2) << " Pa s\n";
+  auto show = [](const std::optional<double>& v) {
+    return v ? fixed(*v, 2) + " s" : std::string("-");
+  };
+  std::cout << "predicted (table " << pred.table << (pred.extrapolated ? ", extrapolated" : "")
+            << "): t500 " << show(pred.t500_s) << ", L-box t200 " << show(pred.t200_s) << ", t400 "
+            << show(pred.t400_s) << ", level-off " << show(pred.level_off_s) << "\n";
+  std::string cls;
+  for (const auto& [f, c] : classes.asMap()) cls += (cls.empty() ? "" : ", ") + c;
+  std::cout << "EN 206 classes: " << (cls.empty() ? "-" : cls) << "\n";
+}
+
+}  // namespace
+
+void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
+  core::ProportioningInput in = proportioningInput(o, ctx);
+  // Step 10: flow times from the database's correlation table.
+  auto db = openProjectDatabase(ctx);
+  in.correlation = correlationTableFromDb(*db);
+  const core::ProportioningResult r = core::proportionToViscosity(in, ctx.materials());
+  const double final_eta = r.recipe_viscosity_pa_s;
+  const core::FlowTimePrediction& pred = r.predicted;
+  const core::FreshClasses classes = classesFromPrediction(loadClassRules(ctx), pred);
+
+  const ordered_json inputs = proportionInputsJson(o, in);
+
   core::Recipe final_recipe = r.recipe;
   if (final_recipe.id.empty()) final_recipe.id = "proportioned";
   if (final_recipe.name.empty())
@@ -194,86 +295,10 @@ void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
   const ordered_json target = {{"plastic_viscosity_without_fibres_pa_s", o.target_viscosity_pa_s},
                                {"tolerance_pct", o.tolerance_pct}};
 
-  if (o.json) {
-    ordered_json j;
-    j["method"] = "deeb-karihaloo-2013";
-    j["target_viscosity_pa_s"] = o.target_viscosity_pa_s;
-    j["u"] = r.u;
-    j["x"] = r.x;
-    ordered_json phi = ordered_json::object();
-    for (const auto& p : r.phi) phi[p.phase] = p.phi;
-    j["phi"] = phi;
-    ordered_json trials = ordered_json::array();
-    for (const auto& t : r.trials) {
-      ordered_json kg = ordered_json::object();
-      for (const auto& [n, m] : t.kg_per_m3) kg[n] = m;
-      ordered_json tr;
-      tr["trial"] = t.trial;
-      tr["cement_kg_m3"] = t.cement_kg_m3;
-      tr["kg_per_m3"] = kg;
-      tr["volume_m3"] = t.volume_m3;
-      tr["paste_viscosity_pa_s"] = t.paste_viscosity_pa_s;
-      tr["paste_viscosity_source"] = t.paste_viscosity_source;
-      tr["plastic_viscosity_without_fibres_pa_s"] = t.plastic_viscosity_without_fibres_pa_s;
-      tr["fibre_factor"] = t.fibre_factor;
-      tr["plastic_viscosity_pa_s"] = t.plastic_viscosity_pa_s;
-      tr["error_pct"] = t.error_pct;
-      tr["within_tolerance"] = t.within_tolerance;
-      trials.push_back(tr);
-    }
-    j["trials"] = trials;
-    j["converged"] = r.converged;
-    j["iterations"] = r.iterations;
-    j["info"] = r.info;
-    // the last trial scaled to 1 m3 (the method does not hold the volume), and its viscosity
-    j["unscaled_volume_m3"] = r.unscaled_volume_m3;
-    j["scale_factor"] = 1.0 / r.unscaled_volume_m3;
-    j["recipe_plastic_viscosity_without_fibres_pa_s"] = r.recipe_viscosity_without_fibres_pa_s;
-    j["recipe_plastic_viscosity_pa_s"] = r.recipe_viscosity_pa_s;
-    j["predicted"] = predictionJson(pred);
-    j["classes"] = classesJson(classes);
-    j["recipe"] = recipeJsonWithProvenance(final_recipe, "deeb-karihaloo-2013", target, inputs);
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << "Proportioning to " << fixed(o.target_viscosity_pa_s, 2)
-              << " Pa s without fibres (thesis Ch. 7, Deeb & Karihaloo 2013)\n";
-    std::cout << "u = " << fixed(r.u, 5) << ", x = " << fixed(r.x, 5) << "\n\n";
-    TextTable pt({"phase", "t", "phi"});
-    for (const auto& p : r.phi) pt.addRow({p.phase, fixed(p.t, 4), fixed(p.phi, 4)});
-    std::cout << pt.str() << "\n";
-    std::vector<std::string> header = {"trial"};
-    if (!r.trials.empty())
-      for (const auto& [n, m] : r.trials.front().kg_per_m3) header.push_back(n + " kg");
-    for (const char* h : {"V m3", "eta_p Pa s", "eta_NF Pa s", "eta Pa s", "error %"})
-      header.push_back(h);
-    TextTable tt(header);
-    for (const auto& t : r.trials) {
-      std::vector<std::string> row = {std::to_string(t.trial)};
-      for (const auto& [n, m] : t.kg_per_m3) row.push_back(fixed(m, 2));
-      row.push_back(fixed(t.volume_m3, 4));
-      row.push_back(fixed(t.paste_viscosity_pa_s, 3));
-      row.push_back(fixed(t.plastic_viscosity_without_fibres_pa_s, 2));
-      row.push_back(fixed(t.plastic_viscosity_pa_s, 2));
-      row.push_back(fixed(t.error_pct, 2));
-      tt.addRow(row);
-    }
-    std::cout << tt.str() << "\n";
-    std::cout << (r.converged ? "" : "NOT converged: ") << r.info << "\n";
-    std::cout << "recipe: trial " << r.iterations << " scaled from "
-              << fixed(r.unscaled_volume_m3, 4) << " m3 to 1 m3 (x "
-              << fixed(1.0 / r.unscaled_volume_m3, 4) << "): eta_NF "
-              << fixed(r.recipe_viscosity_without_fibres_pa_s, 2) << " Pa s, eta "
-              << fixed(r.recipe_viscosity_pa_s, 2) << " Pa s\n";
-    auto show = [](const std::optional<double>& v) {
-      return v ? fixed(*v, 2) + " s" : std::string("-");
-    };
-    std::cout << "predicted (table " << pred.table << (pred.extrapolated ? ", extrapolated" : "")
-              << "): t500 " << show(pred.t500_s) << ", L-box t200 " << show(pred.t200_s)
-              << ", t400 " << show(pred.t400_s) << ", level-off " << show(pred.level_off_s) << "\n";
-    std::string cls;
-    for (const auto& [f, c] : classes.asMap()) cls += (cls.empty() ? "" : ", ") + c;
-    std::cout << "EN 206 classes: " << (cls.empty() ? "-" : cls) << "\n";
-  }
+  if (o.json)
+    printProportionJson(o, r, classes, final_recipe, target, inputs);
+  else
+    printProportionText(o, r, classes);
   if (pred.extrapolated)
     printWarning(ctx, "the viscosity " + fixed(final_eta, 2) + " Pa s lies outside table " +
                           pred.table + " (" + fixed(pred.table_min_viscosity_pa_s, 1) + "-" +
