@@ -173,6 +173,12 @@ void addSceneOptions(CLI::App& cmd, SceneOptions& o, const SceneHelp& help) {
                  "Thickness of the wall-friction layer " + help.layerWhere + " in mm (" + layer +
                      (d && d->wall_friction_layer_m > 0 ? help.layerNote : "") + ")")
       ->check(checks::positive("mm"));
+  cmd.add_option("--wall-law", o.wall_law,
+                 "Law of the " + help.wallsWhere +
+                     ": friction (the thesis's slip with friction), navier-slip (Navier's "
+                     "law at the wall surface, k = friction / r0_ref^2), no-slip or free-slip "
+                     "(default friction)")
+      ->check(CLI::IsMember({"friction", "navier-slip", "no-slip", "free-slip"}));
   cmd.add_option(
       "--seed", o.seed,
       "Seed of the random particle generation (default " + std::to_string(fixed.seed) + ")");
@@ -223,6 +229,11 @@ std::string applySceneOptions(const SceneOptions& o, const SceneInputs& in, doub
   if (o.spacing_mm) p.spacing_m = *o.spacing_mm * 1e-3;
   if (o.friction_n_s_m) p.wall_friction_n_s_m = *o.friction_n_s_m;
   if (o.friction_layer_mm) p.wall_friction_layer_m = 1e-3 * *o.friction_layer_mm;
+  if (o.wall_law)
+    p.wall_law = *o.wall_law == "no-slip"       ? sim::WallLaw::NoSlip
+                 : *o.wall_law == "free-slip"   ? sim::WallLaw::FreeSlip
+                 : *o.wall_law == "navier-slip" ? sim::WallLaw::NavierSlip
+                                                : sim::WallLaw::Friction;
   if (o.seed) p.seed = *o.seed;
   if (o.generation) p.generation = *o.generation;
   if (o.until_s) p.run.until_s = *o.until_s;
@@ -374,6 +385,7 @@ void putMaterial(nlohmann::ordered_json& j, const sim::SceneParams& p,
   j["yield_stress_source"] = yieldStressSource;
   j["wall_friction_n_s_m"] = p.wall_friction_n_s_m;
   j["wall_friction_layer_mm"] = 1e3 * p.wall_friction_layer_m;
+  j["wall_law"] = sim::wallLawName(p.wall_law);
 }
 
 std::string storeRun(const AppContext& ctx, const std::string& scene, const LoadedRecipe& loaded,

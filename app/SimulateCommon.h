@@ -31,6 +31,7 @@ struct SceneOptions {
   bool recipe_tau_y = false;
   std::optional<double> friction_n_s_m;
   std::optional<double> friction_layer_mm;
+  std::optional<std::string> wall_law;  ///< "friction", "no-slip" or "free-slip"
   std::optional<std::uint64_t> seed;
   std::optional<std::string> generation;
   bool json = false;
@@ -70,6 +71,7 @@ struct SceneHelp {
   std::string end;         ///< what ends a run without --until: "the flow stops"
   std::string layerWhere;  ///< where the friction layer lies: "on the plate"
   std::string layerNote;   ///< after the layer's default, e.g. ", calibrated on Mix 4"
+  std::string wallsWhere;  ///< the walls --wall-law sets: "plate"
 };
 
 /// "default X" from a scene's defaults, or "default from data/sim/defaults.json" without them.

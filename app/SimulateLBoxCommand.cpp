@@ -22,7 +22,8 @@ void setupSimulateLBoxCommand(CLI::App& simulate, AppContext& ctx, const SimDefa
   auto* cmd =
       simulate.add_subcommand("lbox", "L-box test (EN 12350-10): t200, t400, level-off, H2/H1");
   const sim::LBoxParams* d = help ? &help->lbox : nullptr;
-  addSceneOptions(*cmd, opt->scene, {d, "the flow levels off", "on the box", ""});
+  addSceneOptions(*cmd, opt->scene,
+                  {d, "the flow levels off", "on the box", "", "box, the gate and the bars"});
   cmd->add_option("--bars", opt->bars,
                   "Bars across the opening: 2 (gaps 59 mm) or 3 (gaps 41 mm) (" +
                       helpDefault(d != nullptr, d ? std::to_string(d->bars) : "") + ")")
@@ -111,12 +112,12 @@ void runSimulateLBox(const SimulateLBoxOptions& o, const AppContext& ctx) {
                      });
   const auto pl = core::classify(loadClassRules(ctx), "PL", r.passing_ratio, p.bars);
   nlohmann::ordered_json j = lboxJson(in.loaded, p, r, yieldStressSource, pl);
-  j["run_id"] =
-      storeRun(ctx, "lbox", in.loaded, j,
-               {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
-                "wall_friction_n_s_m", "wall_friction_layer_mm", "bars", "bar_diameter_mm",
-                "gate_speed_m_s", "fill_volume_l", "seed", "generation", "particles", "spacing_mm"},
-               r.wall_time_s, outputs, lboxStored(r, particles));
+  j["run_id"] = storeRun(
+      ctx, "lbox", in.loaded, j,
+      {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
+       "wall_friction_n_s_m", "wall_friction_layer_mm", "wall_law", "bars", "bar_diameter_mm",
+       "gate_speed_m_s", "fill_volume_l", "seed", "generation", "particles", "spacing_mm"},
+      r.wall_time_s, outputs, lboxStored(r, particles));
   const std::string runId = j["run_id"].get<std::string>();
   outputs.write(runId, o.scene.csv, o.scene.csv.empty() ? "" : lboxCsv(r));
   if (o.scene.json) {

@@ -13,9 +13,9 @@ namespace sccmix::app {
 namespace sim = sccmix::sim;
 
 void addSlumpFlowOptions(CLI::App& cmd, SceneOptions& o, bool& inverted, const SimDefaults* help) {
-  addSceneOptions(
-      cmd, o,
-      {help ? &help->slump : nullptr, "the flow stops", "on the plate", ", calibrated on Mix 4"});
+  addSceneOptions(cmd, o,
+                  {help ? &help->slump : nullptr, "the flow stops", "on the plate",
+                   ", calibrated on Mix 4", "plate"});
   cmd.add_flag("--inverted", inverted, "Inverted cone (100 mm opening on the plate)");
 }
 
@@ -133,13 +133,13 @@ void reportSlumpFlow(const SlumpFlowRun& run, const SceneOptions& o, const std::
   const sim::SlumpFlowParams& p = run.params;
   const sim::SlumpFlowResult& r = run.result;
   // every run, finished or interrupted, goes into the project database
-  j["run_id"] =
-      storeRun(ctx, scene, run.in.loaded, j,
-               {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
-                "wall_friction_n_s_m", "wall_friction_layer_mm", "cone_removal_height_mm",
-                "late_front_speed_mm_s", "late_time_step_max_s", "inverted", "seed", "generation",
-                "particles", "spacing_mm", "bars", "bar_diameter_mm"},
-               r.wall_time_s, run.outputs, slumpFlowStored(run));
+  j["run_id"] = storeRun(
+      ctx, scene, run.in.loaded, j,
+      {"density_kg_m3", "plastic_viscosity_pa_s", "yield_stress_pa", "yield_stress_source",
+       "wall_friction_n_s_m", "wall_friction_layer_mm", "wall_law", "cone_removal_height_mm",
+       "late_front_speed_mm_s", "late_time_step_max_s", "inverted", "seed", "generation",
+       "particles", "spacing_mm", "bars", "bar_diameter_mm"},
+      r.wall_time_s, run.outputs, slumpFlowStored(run));
   run.outputs.write(j["run_id"].get<std::string>(), o.csv, o.csv.empty() ? "" : slumpFlowCsv(r));
   if (o.json) {
     std::cout << j.dump(2) << "\n";

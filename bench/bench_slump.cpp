@@ -5,7 +5,9 @@
 //       ppetol, visctol, shift=lind2012|none, shiftA (shifting coefficient), surf, settle, noslip,
 //       seed, inverted, lift, rho, dens (PPE density relaxation per step), drate (the same per
 //       second), dmax (its largest alpha), hr, max, layer, dtmax, a3, removal (cone removal height,
-//       m), ring (J-ring bars), ringd (their diameter, m), maxstep (largest step length, m)
+//       m), ring (J-ring bars), ringd (their diameter, m), maxstep (largest step length, m),
+//       law=friction|navier|noslip|free (the plate's WallLaw), platec (the plate's friction,
+//       N s/m; the cone keeps `friction`)
 #include <omp.h>
 
 #include <cmath>
@@ -52,6 +54,13 @@ int main(int argc, char** argv) {
       p.solver.surface_threshold = std::atof(v.c_str());
     else if (k == "settle")
       p.run.settle_s = std::atof(v.c_str());
+    else if (k == "law")
+      p.wall_law = v == "noslip"   ? WallLaw::NoSlip
+                   : v == "free"   ? WallLaw::FreeSlip
+                   : v == "navier" ? WallLaw::NavierSlip
+                                   : WallLaw::Friction;
+    else if (k == "platec")
+      p.plate_friction_n_s_m = std::atof(v.c_str());
     else if (k == "noslip")
       p.plate_no_slip_fraction = std::atof(v.c_str());
     else if (k == "seed")

@@ -86,6 +86,20 @@ Particles LBoxScene::fill() const {
                        p_.particles, lattice ? s0 : p_.spacing_m, p_.seed);
 }
 
+WallContact LBoxScene::contact(double layer_m) const {
+  switch (p_.wall_law) {
+    case WallLaw::NoSlip:
+      return {1.0, 0.0, 0.0};
+    case WallLaw::FreeSlip:
+      return {0.0, 0.0, 0.0};
+    case WallLaw::NavierSlip:
+      return {0.0, p_.wall_friction_n_s_m, 0.0, true};
+    default:
+      return {p_.wall_no_slip_fraction, p_.wall_friction_n_s_m, layer_m,
+              p_.wall_friction_at_surface};
+  }
+}
+
 std::vector<std::unique_ptr<Wall>> LBoxScene::walls(const SolverParams& solver) {
   const double D = p_.leg_depth_m, W = p_.width_m;
   const int layers = wallLayersNeeded(solver);
@@ -95,12 +109,10 @@ std::vector<std::unique_ptr<Wall>> LBoxScene::walls(const SolverParams& solver) 
   auto box = std::make_unique<Wall_Box>(Vec3(0, 0, 0), Vec3(xEnd_, W, p_.leg_height_m),
                                         std::array<bool, 6>{true, true, true, true, true, false},
                                         r0_, layers, solver.domain);
-  box->setContact({p_.wall_no_slip_fraction, p_.wall_friction_n_s_m, p_.wall_friction_layer_m,
-                   p_.wall_friction_at_surface});
+  box->setContact(contact(p_.wall_friction_layer_m));
   auto gate = std::make_unique<Wall_Gate>(D, 0.0, W, p_.leg_height_m, p_.opening_height_m, r0_,
                                           layers, p_.gate_speed_m_s, 0.0);
-  gate->setContact(
-      {p_.wall_no_slip_fraction, p_.wall_friction_n_s_m, 0.0, p_.wall_friction_at_surface});
+  gate->setContact(contact(0.0));
   xBars_ = gate->downstreamX() + p_.bar_offset_m;
   gate_ = gate.get();
   walls.push_back(std::move(box));
@@ -118,8 +130,7 @@ std::vector<std::unique_ptr<Wall>> LBoxScene::walls(const SolverParams& solver) 
       bars.push_back(c);
     }
     auto w = std::make_unique<Wall_Cylinders>(std::move(bars), r0_, layers);
-    w->setContact(
-        {p_.wall_no_slip_fraction, p_.wall_friction_n_s_m, 0.0, p_.wall_friction_at_surface});
+    w->setContact(contact(0.0));
     walls.push_back(std::move(w));
   }
   return walls;

@@ -97,6 +97,9 @@ class LBoxScene final : public Scene {
   static void visitState(Archive& a, Self& s);
   Particles fill() const;
   std::vector<std::unique_ptr<Wall>> walls(const SolverParams& solver);
+  /// The box's, the gate's and the bars' contact under the scene's wall law; layer_m: the
+  /// friction layer of the friction law.
+  WallContact contact(double layer_m) const;
   double front(const Particles& P) const;
   double depthH1(const Particles& P) const;
   double depthH2(const Particles& P) const;

@@ -48,6 +48,31 @@ inline SolverParams sccMix4() {
   return s;
 }
 
+/// The law of the scene's stationary walls (slump and J-ring: the plate; L-box: the box, the
+/// gate and the bars). The cone and the J-ring's bars keep the one-spacing contact friction.
+///  - Friction: the thesis's slip with friction, F = -c v per contact particle, or spread over
+///    a friction layer (wall_friction_n_s_m, wall_friction_layer_m; WallContact);
+///  - NavierSlip: Navier's slip law at the wall surface, tau_w = k u_slip with
+///    k = wall_friction_n_s_m / r0_ref^2 (slip length eta / k; WallContact::friction_at_surface);
+///  - NoSlip: v = v_wall at the wall surface (Morris et al. 1997), no friction term;
+///  - FreeSlip: the tangential velocity is not held.
+enum class WallLaw { Friction, NavierSlip, NoSlip, FreeSlip };
+
+/// The wall law's name on the command line and in JSON: "friction", "navier-slip", "no-slip",
+/// "free-slip".
+inline const char* wallLawName(WallLaw law) {
+  switch (law) {
+    case WallLaw::NoSlip:
+      return "no-slip";
+    case WallLaw::FreeSlip:
+      return "free-slip";
+    case WallLaw::NavierSlip:
+      return "navier-slip";
+    default:
+      return "friction";
+  }
+}
+
 /// What every SCC scene takes.
 struct SceneParams {
   /// The material (density_kg_m3, plastic_viscosity_pa_s, yield_stress_pa: Bingham) and the
@@ -56,8 +81,9 @@ struct SceneParams {
   SolverParams solver = sccMix4();
   double wall_friction_n_s_m = 0.55;   ///< slip with friction on the walls (WallContact)
   double wall_friction_layer_m = 0.0;  ///< > 0: friction layer (WallContact; the scene says where)
-  int particles = 0;                   ///< fluid particles; used when spacing_m <= 0
-  double spacing_m = 0.0;              ///< > 0: the generation's spacing instead of a count
+  WallLaw wall_law = WallLaw::Friction;  ///< of the stationary walls (see WallLaw)
+  int particles = 0;                     ///< fluid particles; used when spacing_m <= 0
+  double spacing_m = 0.0;                ///< > 0: the generation's spacing instead of a count
   /// "lattice" (simple cubic) or "random" (random sequential addition, as in the thesis).
   std::string generation = "lattice";
   std::uint64_t seed = 1;  ///< of the random generation

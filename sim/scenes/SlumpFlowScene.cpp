@@ -61,7 +61,16 @@ SceneSetup SlumpFlowScene::build() {
   const int layers = wallLayersNeeded(s.solver);
   // the friction layer on the plate only: on the cone it would lift a layer of that thickness
   auto plate = std::make_unique<Wall_Plate>(0.0, r0_, layers);
-  plate->setContact({p_.plate_no_slip_fraction, p_.wall_friction_n_s_m, p_.wall_friction_layer_m});
+  const double plateFriction =
+      p_.plate_friction_n_s_m >= 0 ? p_.plate_friction_n_s_m : p_.wall_friction_n_s_m;
+  if (p_.wall_law == WallLaw::NoSlip)
+    plate->setContact({1.0, 0.0, 0.0});
+  else if (p_.wall_law == WallLaw::FreeSlip)
+    plate->setContact({0.0, 0.0, 0.0});
+  else if (p_.wall_law == WallLaw::NavierSlip)
+    plate->setContact({0.0, plateFriction, 0.0, true});
+  else
+    plate->setContact({p_.plate_no_slip_fraction, plateFriction, p_.wall_friction_layer_m});
   auto cone = std::make_unique<Wall_Cone>(r1, r2, H, r0_, layers, p_.lift_speed_m_s, 0.0);
   cone->setContact({0.0, p_.wall_friction_n_s_m});
   if (p_.cone_removal_height_m > 0) cone->setRemovalHeight(p_.cone_removal_height_m);

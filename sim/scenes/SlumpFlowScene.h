@@ -46,7 +46,9 @@ struct SlumpFlowParams : SceneParams {
     wall_friction_layer_m = 0.030;
   }
   double plate_no_slip_fraction = 0.0;  ///< 1: no-slip plate (as Roussel and Coussot assume)
-  bool inverted = false;                ///< the narrow end on the plate
+  /// The plate's friction coefficient in N s/m; < 0: wall_friction_n_s_m, as on the other walls.
+  double plate_friction_n_s_m = -1.0;
+  bool inverted = false;  ///< the narrow end on the plate
   AbramsCone cone;
   double lift_speed_m_s = 0.15;
   /// The cone is taken away when its rim is this high (2 s at 0.15 m/s, in the middle of

@@ -15,6 +15,7 @@ add_executable(sccmix_sim_tests
   test_neighbour.cpp
   test_poiseuille.cpp
   test_spread.cpp
+  test_wall_law.cpp
   test_taylor_green.cpp
   test_time_step.cpp
   test_viscous_warm_start.cpp
