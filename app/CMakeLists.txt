@@ -26,7 +26,9 @@ add_library(sccmix_app_lib STATIC
   SimulateResumeCommand.cpp
   Checkpoint.cpp
   Commands.cpp
+  TableBuild.cpp
   TablesCommand.cpp
+  TablesPlanCommand.cpp
   StrengthModelFile.cpp
   StrengthCommand.cpp
   ReportCommand.cpp

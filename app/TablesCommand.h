@@ -30,6 +30,9 @@ struct TablesCommandOptions {
 };
 
 void setupTablesCommand(CLI::App& parent, AppContext& ctx);
+/// The options of a table's grid (NAME, --family ... --checkpoint-every), as `tables build` and
+/// `tables plan` take them.
+void addTableGridOptions(CLI::App* cmd, TablesCommandOptions* o);
 void runTablesBuild(const TablesCommandOptions& o, const AppContext& ctx);
 
 /// The viscosities of "A:B:STEP" (A, A + STEP, ... up to B) or "V1,V2,..." in Pa s.

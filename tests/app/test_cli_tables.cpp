@@ -73,3 +73,50 @@ TEST(TablesBuild, AKilledBuildGoesOnInsideItsRunAndEndsWithTheSameTable) {
   EXPECT_FALSE(fs::exists(db + ".tables") && !fs::is_empty(db + ".tables"))
       << "a stored run's checkpoint was left";
 }
+
+// `tables plan|run|merge`: the tasks of a plan run one by one into their own databases and
+// merged give the serial build's table, to the bit; a missing task and a plan of another
+// engine are refused (exit 3).
+TEST(TablesPlan, TasksRunOneByOneAndMergedGiveTheSerialBuildsTable) {
+  const std::string dir = fresh("tables-plan");
+  const std::string grid = " --tests slump --viscosities 6,8 --particles 2000 --until 2.8 -q";
+  const CliResult serial =
+      runShell("$SCCMIX tables build tiny" + grid + " --json", dir + "/serial.db");
+  ASSERT_EQ(serial.exit_code, 0) << serial.err;
+  const std::string plan = shellQuote(dir + "/plan.json");
+  const CliResult planned =
+      runShell("$SCCMIX tables plan tiny" + grid + " --out " + plan, dir + "/project.db");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  for (int k = 0; k < 2; ++k) {
+    const CliResult task =
+        runShell("$SCCMIX tables run " + plan + " -q --task " + std::to_string(k),
+                 dir + "/run-" + std::to_string(k) + ".db");
+    ASSERT_EQ(task.exit_code, 0) << task.err;
+    EXPECT_TRUE(json::parse(task.out)["ran"].get<bool>());
+  }
+  const std::string runs = shellQuote(dir + "/run-0.db") + " " + shellQuote(dir + "/run-1.db");
+  const CliResult partial =
+      runShell("$SCCMIX tables merge tiny " + shellQuote(dir + "/run-0.db"), dir + "/partial.db");
+  EXPECT_EQ(partial.exit_code, 3) << partial.err;
+  EXPECT_NE(partial.err.find("tasks 1 of 2"), std::string::npos) << partial.err;
+
+  const CliResult merged = runShell("$SCCMIX tables merge tiny " + runs, dir + "/project.db");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  const CliResult shown = runShell("$SCCMIX tables show tiny", dir + "/project.db");
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  const json m = json::parse(shown.out), s = json::parse(serial.out)["table"];
+  for (const char* column : {"plastic_viscosity_pa_s", "t500_s", "density_kg_m3"})
+    EXPECT_EQ(m[column], s[column]) << column;
+  // the merged runs are the project's: a build of the same grid there runs nothing
+  const CliResult rebuilt =
+      runShell("$SCCMIX tables build tiny" + grid + " --json", dir + "/project.db");
+  ASSERT_EQ(rebuilt.exit_code, 0) << rebuilt.err;
+  EXPECT_EQ(json::parse(rebuilt.out)["ran"], 0);
+
+  // a plan whose keys this sccmix does not compute (another engine version or defaults)
+  const CliResult forged = runShell("sed -i 's/\"key\": \"[0-9a-f]*\"/\"key\": \"0\"/' " + plan +
+                                        " && $SCCMIX tables run " + plan + " --task 0",
+                                    dir + "/forged.db");
+  EXPECT_EQ(forged.exit_code, 3) << forged.err;
+  EXPECT_NE(forged.err.find("another engine version"), std::string::npos) << forged.err;
+}
