@@ -2,13 +2,14 @@
 # Installs the Debian packages sccmix needs (only those missing), then
 # configures and builds a Release tree in build/. chromium and libxml2-utils
 # (xmllint) are for the test suite's report test, which renders `sccmix report`
-# output in headless Chromium and checks that it is well-formed.
+# output in headless Chromium and checks that it is well-formed; slurm-wlm and munge for the
+# test that builds a table on a one-node Slurm cluster (tests/slurm/test_slurm.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libnlopt-cxx-dev nlohmann-json3-dev
           libcli11-dev libsqlite3-dev libgtest-dev libbenchmark-dev clang-format python3
-          chromium libxml2-utils)
+          chromium libxml2-utils slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
