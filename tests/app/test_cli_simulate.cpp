@@ -28,6 +28,20 @@ TEST(CliSimulate, TinySlumpRunHasTheIssueKeysAndIsStored) {
   EXPECT_NE(list.out.find("slump"), std::string::npos) << list.out;
 }
 
+TEST(CliSimulate, TheWallLawIsChosenAndReported) {
+  const std::string db = sccmix_test::tempDir() + "/wall-law.db";
+  for (const char* law : {"no-slip", "navier-slip", "free-slip", "friction"}) {
+    const CliResult r = runSccmixWith({"simulate", "lbox", "mix4", "--particles", "800", "--until",
+                                       "0.02", "--wall-law", law, "--json", "-q"},
+                                      db);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["wall_law"], law);
+  }
+  const CliResult bad = runSccmix({"simulate", "slump", "mix4", "--wall-law", "sticky"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--wall-law"), std::string::npos) << bad.err;
+}
+
 TEST(CliSimulate, BadFlagsAreUsageErrors) {
   EXPECT_EQ(runSccmix({"simulate", "slump", "mix4", "--particles", "10"}).exit_code, 2);
   EXPECT_EQ(
