@@ -204,7 +204,7 @@ const std::map<std::string, std::vector<std::string>>& requiredArguments() {
       {"design", {"--grade", "60"}}, {"mix-table", {}},
       {"export", {"mix4"}},          {"simulate slump", {"mix4"}},
       {"simulate jring", {"mix4"}},  {"simulate lbox", {"mix4"}},
-      {"tables build", {"t"}},
+      {"tables build", {"t"}},       {"tables plan", {"t", "--out", "plan.json"}},
   };
   return args;
 }
