@@ -1,5 +1,26 @@
 # The sccmix executable: CLI11 subcommands, files, JSON, SQLite, progress.
 # app_lib holds everything but main() so that tests can link it.
+
+# cpp-httplib (Debian's libcpp-httplib-dev) ships a pkg-config file, no CMake config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPPHTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+# The web application of `sccmix serve`, compiled into the binary (serve/EmbedFiles.cmake).
+set(SCCMIX_WEB_DIR ${CMAKE_CURRENT_SOURCE_DIR}/serve/web)
+file(GLOB SCCMIX_WEB_FILES RELATIVE ${SCCMIX_WEB_DIR} CONFIGURE_DEPENDS
+     ${SCCMIX_WEB_DIR}/*.html ${SCCMIX_WEB_DIR}/*.css ${SCCMIX_WEB_DIR}/*.js ${SCCMIX_WEB_DIR}/*.svg)
+list(SORT SCCMIX_WEB_FILES)
+list(TRANSFORM SCCMIX_WEB_FILES PREPEND ${SCCMIX_WEB_DIR}/ OUTPUT_VARIABLE SCCMIX_WEB_PATHS)
+string(REPLACE ";" "|" SCCMIX_WEB_LIST "${SCCMIX_WEB_FILES}")
+set(SCCMIX_SERVE_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/serve_assets.cpp)
+add_custom_command(
+  OUTPUT ${SCCMIX_SERVE_ASSETS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SCCMIX_SERVE_ASSETS} -DBASE_DIR=${SCCMIX_WEB_DIR}
+          "-DFILES=${SCCMIX_WEB_LIST}" -P ${CMAKE_CURRENT_SOURCE_DIR}/serve/EmbedFiles.cmake
+  DEPENDS ${SCCMIX_WEB_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/serve/EmbedFiles.cmake
+  COMMENT "Embedding the web application of sccmix serve"
+  VERBATIM)
+
 add_library(sccmix_app_lib STATIC
   AppContext.cpp
   JsonFile.cpp
@@ -34,6 +55,17 @@ add_library(sccmix_app_lib STATIC
   report/Html.cpp
   report/ReportMix.cpp
   report/ReportRun.cpp
+  ServeCommand.cpp
+  serve/Security.cpp
+  serve/ApiSupport.cpp
+  serve/ApiRecipe.cpp
+  serve/ApiDesign.cpp
+  serve/ApiSimulations.cpp
+  serve/ApiProject.cpp
+  serve/SimulationQueue.cpp
+  serve/Assets.cpp
+  serve/Server.cpp
+  ${SCCMIX_SERVE_ASSETS}
 )
 target_include_directories(sccmix_app_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sccmix_app_lib PUBLIC
@@ -42,6 +74,7 @@ target_compile_definitions(sccmix_app_lib PUBLIC
   SCCMIX_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/sccmix/data")
 target_link_libraries(sccmix_app_lib
   PUBLIC sccmix::core sccmix::sim nlohmann_json::nlohmann_json CLI11::CLI11 SQLite::SQLite3 Threads::Threads
+         PkgConfig::CPPHTTPLIB
   PRIVATE sccmix::warnings)
 
 

@@ -33,6 +33,7 @@ void setupCommands(CLI::App& cli, AppContext& ctx) {
   setupStrengthCommand(cli, ctx);
   setupReportCommand(cli, ctx);
   setupTablesCommand(cli, ctx);
+  setupServeCommand(cli, ctx);
   addNumberChecks(cli);
 }
 

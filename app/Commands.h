@@ -19,6 +19,7 @@ void setupSimulateCommand(CLI::App& parent, AppContext& ctx);    // simulate slu
 void setupStrengthCommand(CLI::App& parent, AppContext& ctx);    // strength, strength fit
 void setupReportCommand(CLI::App& parent, AppContext& ctx);      // report --html
 void setupTablesCommand(CLI::App& parent, AppContext& ctx);      // tables build|list|show|...
+void setupServeCommand(CLI::App& parent, AppContext& ctx);       // serve
 
 /// The global options and every subcommand, with the number checks of every option: main's
 /// command line, and the command line of a run that `simulate resume` continues.

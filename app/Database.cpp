@@ -191,6 +191,9 @@ Database::Database(const std::string& path, Access access) : path_(path) {
     db_ = nullptr;
     throw DatabaseError("cannot open database " + path + ": " + msg);
   }
+  // Wait for another connection's lock from the first read on (the schema version below),
+  // not only once configured: a server's threads open the database side by side.
+  sqlite3_busy_timeout(db_, 5000);
   try {
     checkSchemaVersion(access);
     if (access == Access::ReadWrite) {

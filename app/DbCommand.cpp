@@ -238,6 +238,82 @@ void setupDbCommand(CLI::App& parent, AppContext& ctx) {
   imp->callback([io, &ctx] { runDbImport(*io, ctx); });
 }
 
+ordered_json dbListRows(const Database& db, const std::string& kind) {
+  ordered_json rows = ordered_json::array();
+  if (kind == "recipe") {
+    for (const auto& r : db.listRecipes())
+      rows.push_back({{"id", "recipe:" + std::to_string(r.id)},
+                      {"name", r.name},
+                      {"source", r.source},
+                      {"created_utc", r.created_utc}});
+  } else if (kind == "design") {
+    for (const auto& d : db.listDesigns())
+      rows.push_back({{"id", "design:" + std::to_string(d.id)},
+                      {"grade", d.grade},
+                      {"objective", d.objective},
+                      {"mixes", d.recipe_ids.size()},
+                      {"created_utc", d.created_utc}});
+  } else if (kind == "run") {
+    for (const auto& r : db.listSimulationRuns())
+      rows.push_back(
+          {{"id", "run:" + std::to_string(r.id)},
+           {"scene", r.scene},
+           {"recipe_id", r.recipe_id ? "recipe:" + std::to_string(*r.recipe_id) : std::string()},
+           {"wall_time_s", r.wall_time_s},
+           {"created_utc", r.created_utc}});
+  } else if (kind == "table") {
+    const auto def = db.defaultCorrelationTable();
+    for (const auto& t : db.listCorrelationTables())
+      rows.push_back({{"id", "table:" + std::to_string(t.id)},
+                      {"name", t.name},
+                      {"default", def && def->name == t.name},
+                      {"source", t.source},
+                      {"created_utc", t.created_utc}});
+  } else if (kind == "material") {
+    for (const auto& m : db.listMaterials())
+      rows.push_back({{"id", "material:" + std::to_string(m.id)},
+                      {"name", m.name},
+                      {"kind", m.kind},
+                      {"density_kg_m3", m.density_kg_m3}});
+  }
+  return rows;
+}
+
+namespace {
+
+/// The text table of dbListRows.
+TextTable dbListTable(const ordered_json& rows, const std::string& kind) {
+  auto str = [](const ordered_json& v) { return v.get<std::string>(); };
+  std::vector<std::string> header;
+  if (kind == "recipe") header = {"id", "name", "source", "created"};
+  if (kind == "design") header = {"id", "grade", "objective", "mixes", "created"};
+  if (kind == "run") header = {"id", "scene", "recipe", "wall time s", "created"};
+  if (kind == "table") header = {"id", "name", "default", "source"};
+  if (kind == "material") header = {"id", "name", "kind", "density kg/m3"};
+  TextTable t(header);
+  for (const auto& r : rows) {
+    if (kind == "recipe") {
+      t.addRow({str(r["id"]), str(r["name"]), str(r["source"]), str(r["created_utc"])});
+    } else if (kind == "design") {
+      t.addRow({str(r["id"]), str(r["grade"]), str(r["objective"]),
+                std::to_string(r["mixes"].get<std::size_t>()), str(r["created_utc"])});
+    } else if (kind == "run") {
+      t.addRow({str(r["id"]), str(r["scene"]), str(r["recipe_id"]),
+                fixed(r["wall_time_s"].get<double>(), 2), str(r["created_utc"])});
+    } else if (kind == "table") {
+      const std::string source = str(r["source"]);
+      t.addRow({str(r["id"]), str(r["name"]), r["default"].get<bool>() ? "yes" : "",
+                source.size() > 60 ? source.substr(0, 57) + "..." : source});
+    } else if (kind == "material") {
+      t.addRow({str(r["id"]), str(r["name"]), str(r["kind"]),
+                fixed(r["density_kg_m3"].get<double>(), 0)});
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
 void runDbList(const DbCommandOptions& o, const AppContext& ctx) {
   auto db = openProjectDatabase(ctx, DbUse::Read);
   const std::string kind = o.what.empty() ? "" : singular(o.what);
@@ -262,73 +338,13 @@ void runDbList(const DbCommandOptions& o, const AppContext& ctx) {
     std::cout << t.str();
     return;
   }
-  ordered_json rows = ordered_json::array();
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> text;
-  if (kind == "recipe") {
-    header = {"id", "name", "source", "created"};
-    for (const auto& r : db->listRecipes()) {
-      rows.push_back({{"id", "recipe:" + std::to_string(r.id)},
-                      {"name", r.name},
-                      {"source", r.source},
-                      {"created_utc", r.created_utc}});
-      text.push_back({"recipe:" + std::to_string(r.id), r.name, r.source, r.created_utc});
-    }
-  } else if (kind == "design") {
-    header = {"id", "grade", "objective", "mixes", "created"};
-    for (const auto& d : db->listDesigns()) {
-      rows.push_back({{"id", "design:" + std::to_string(d.id)},
-                      {"grade", d.grade},
-                      {"objective", d.objective},
-                      {"mixes", d.recipe_ids.size()},
-                      {"created_utc", d.created_utc}});
-      text.push_back({"design:" + std::to_string(d.id), d.grade, d.objective,
-                      std::to_string(d.recipe_ids.size()), d.created_utc});
-    }
-  } else if (kind == "run") {
-    header = {"id", "scene", "recipe", "wall time s", "created"};
-    for (const auto& r : db->listSimulationRuns()) {
-      const std::string rec = r.recipe_id ? "recipe:" + std::to_string(*r.recipe_id) : "";
-      rows.push_back({{"id", "run:" + std::to_string(r.id)},
-                      {"scene", r.scene},
-                      {"recipe_id", rec},
-                      {"wall_time_s", r.wall_time_s},
-                      {"created_utc", r.created_utc}});
-      text.push_back(
-          {"run:" + std::to_string(r.id), r.scene, rec, fixed(r.wall_time_s, 2), r.created_utc});
-    }
-  } else if (kind == "table") {
-    const auto def = db->defaultCorrelationTable();
-    header = {"id", "name", "default", "source"};
-    for (const auto& t : db->listCorrelationTables()) {
-      const bool is_def = def && def->name == t.name;
-      rows.push_back({{"id", "table:" + std::to_string(t.id)},
-                      {"name", t.name},
-                      {"default", is_def},
-                      {"source", t.source},
-                      {"created_utc", t.created_utc}});
-      text.push_back({"table:" + std::to_string(t.id), t.name, is_def ? "yes" : "",
-                      t.source.size() > 60 ? t.source.substr(0, 57) + "..." : t.source});
-    }
-  } else if (kind == "material") {
-    header = {"id", "name", "kind", "density kg/m3"};
-    for (const auto& m : db->listMaterials()) {
-      rows.push_back({{"id", "material:" + std::to_string(m.id)},
-                      {"name", m.name},
-                      {"kind", m.kind},
-                      {"density_kg_m3", m.density_kg_m3}});
-      text.push_back(
-          {"material:" + std::to_string(m.id), m.name, m.kind, fixed(m.density_kg_m3, 0)});
-    }
-  }
+  const ordered_json rows = dbListRows(*db, kind);
   if (o.json) {
     j[kind + "s"] = rows;
     std::cout << j.dump(2) << "\n";
     return;
   }
-  TextTable t(header);
-  for (auto& r : text) t.addRow(r);
-  std::cout << t.str();
+  std::cout << dbListTable(rows, kind).str();
 }
 
 namespace {

@@ -50,6 +50,9 @@ nlohmann::json recipeJsonFromDb(const Database& db, const DbRef& ref,
 /// The full record a reference names, as JSON (for show and export).
 nlohmann::ordered_json recordJson(const Database& db, const DbRef& ref);
 
+/// `db list KIND --json`'s rows of one kind (recipe, design, run, table, material).
+nlohmann::ordered_json dbListRows(const Database& db, const std::string& kind);
+
 struct DbCommandOptions {
   std::string what;  ///< list: the kind; show/export: the ID; import: the file
   std::string kind;  ///< --kind

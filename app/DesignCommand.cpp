@@ -369,15 +369,33 @@ void setupDesignCommand(CLI::App& parent, AppContext& ctx) {
   cmd->callback([o, &ctx] { runDesign(*o, ctx); });
 }
 
+DesignRun runDesignSearch(const DesignCommandOptions& o, const AppContext& ctx,
+                          const Database& db) {
+  DesignRun run;
+  run.request = makeDesignRequest(o, ctx, db, &run.interpolated);
+  run.inputs = designInputsJson(o, run.request);
+  run.result = core::designMixes(run.request);
+  run.json = designResultJson(run.result, run.request, run.inputs);
+  if (run.interpolated) run.json["strength_target"] = strengthTargetJson(*run.interpolated, o);
+  return run;
+}
+
+ordered_json withDesignId(std::int64_t id, const ordered_json& j) {
+  ordered_json out;
+  out["design_id"] = "design:" + std::to_string(id);
+  for (auto& [k, v] : j.items()) out[k] = v;
+  return out;
+}
+
 void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
   if (!o.out.empty()) checkOutputDirectory(o.out, "--out");
   auto db = openProjectDatabase(ctx);
-  std::optional<core::InterpolatedGrade> ig;
-  const core::DesignRequest rq = makeDesignRequest(o, ctx, *db, &ig);
-  const ordered_json inputs = designInputsJson(o, rq);
-  const core::DesignResult r = core::designMixes(rq);
-  ordered_json j = designResultJson(r, rq, inputs);
-  if (ig) j["strength_target"] = strengthTargetJson(*ig, o);
+  DesignRun run = runDesignSearch(o, ctx, *db);
+  const core::DesignRequest& rq = run.request;
+  const std::optional<core::InterpolatedGrade>& ig = run.interpolated;
+  const ordered_json& inputs = run.inputs;
+  const core::DesignResult& r = run.result;
+  ordered_json& j = run.json;
   if (!r.feasible || r.mixes.empty()) {
     if (o.json) std::cout << j.dump(2) << "\n";
     throw core::CommandFailed(infeasibleMessage(r, rq), core::ExitCode::Infeasible);
@@ -386,9 +404,7 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
   // into place inside the database transaction, which commits last.
   Database::Transaction tx(*db);
   const std::int64_t id = storeDesign(*db, rq, inputs, j);
-  ordered_json out;
-  out["design_id"] = "design:" + std::to_string(id);
-  for (auto& [k, v] : j.items()) out[k] = v;
+  ordered_json out = withDesignId(id, j);
   if (!o.out.empty()) {
     std::error_code ec;
     fs::create_directories(o.out, ec);

@@ -87,6 +87,21 @@ std::string infeasibleMessage(const core::DesignResult& result, const core::Desi
 std::int64_t storeDesign(Database& db, const core::DesignRequest& request,
                          const nlohmann::ordered_json& inputs, nlohmann::ordered_json& result_json);
 
+/// One design search: the request, the interpolated grade (--strength-mpa, --class), the
+/// inputs, the result and its JSON (designResultJson with `strength_target`, no design_id).
+struct DesignRun {
+  core::DesignRequest request;
+  std::optional<core::InterpolatedGrade> interpolated;
+  nlohmann::ordered_json inputs;
+  core::DesignResult result;
+  nlohmann::ordered_json json;
+};
+DesignRun runDesignSearch(const DesignCommandOptions& options, const AppContext& ctx,
+                          const Database& db);
+
+/// `design --json` of a stored design: design_id first, then the keys of j.
+nlohmann::ordered_json withDesignId(std::int64_t id, const nlohmann::ordered_json& j);
+
 void setupDesignCommand(CLI::App& parent, AppContext& ctx);
 void runDesign(const DesignCommandOptions& options, const AppContext& ctx);
 

@@ -22,14 +22,11 @@ using nlohmann::ordered_json;
 
 namespace {
 
-struct GradeRun {
-  core::DesignRequest request;
-  core::DesignResult result;
-};
-
 std::string csvNumber(const std::optional<double>& v, int digits) {
   return v ? fixed(*v, digits) : std::string();
 }
+
+}  // namespace
 
 std::string mixTableCsv(const std::vector<GradeRun>& runs) {
   std::vector<std::string> constituents;
@@ -107,8 +104,6 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
   return t.csv();
 }
 
-}  // namespace
-
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx) {
   auto o = std::make_shared<MixTableCommandOptions>();
   auto* cmd = parent.add_subcommand("mix-table",
@@ -129,17 +124,17 @@ void setupMixTableCommand(CLI::App& parent, AppContext& ctx) {
   cmd->callback([o, &ctx] { runMixTable(*o, ctx); });
 }
 
-void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
-  auto db = openProjectDatabase(ctx);
-  std::vector<GradeRun> runs;
-  std::vector<std::string> failures;
+MixTableRun runMixTableSearch(const MixTableCommandOptions& o, const AppContext& ctx,
+                              const Database& db) {
+  MixTableRun mt;
+  std::vector<GradeRun>& runs = mt.grades;
   // Resolve every grade first: a typo fails before any work is done.
   for (const auto& g : o.grades) {
     DesignCommandOptions d;
     d.grade = g;
     d.count = o.count;
     d.objective = o.objective;
-    core::DesignRequest rq = makeDesignRequest(d, ctx, *db);
+    core::DesignRequest rq = makeDesignRequest(d, ctx, db);
     const bool seen = std::any_of(runs.begin(), runs.end(), [&](const GradeRun& r) {
       return r.request.grade.id == rq.grade.id;
     });
@@ -153,24 +148,37 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
   for (auto& run : runs) {
     run.result = core::designMixes(run.request);
     if (!run.result.feasible || run.result.mixes.empty())
-      failures.push_back(infeasibleMessage(run.result, run.request));
+      mt.failures.push_back(infeasibleMessage(run.result, run.request));
   }
+  return mt;
+}
+
+ordered_json mixTableJson(const MixTableRun& mt, const MixTableCommandOptions& o) {
+  const core::CorrelationTable& table = *mt.grades.front().request.correlation;
+  ordered_json j;
+  j["correlation_table"] = {{"name", table.name}, {"source", table.source}};
+  j["count"] = o.count;
+  ordered_json grades = ordered_json::array();
+  for (const auto& run : mt.grades) {
+    DesignCommandOptions d;
+    d.grade = run.request.grade.id;
+    d.count = o.count;
+    d.objective = o.objective;
+    grades.push_back(designResultJson(run.result, run.request, designInputsJson(d, run.request)));
+  }
+  j["grades"] = grades;
+  return j;
+}
+
+void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
+  auto db = openProjectDatabase(ctx);
+  const MixTableRun mt = runMixTableSearch(o, ctx, *db);
+  const std::vector<GradeRun>& runs = mt.grades;
+  const std::vector<std::string>& failures = mt.failures;
   const core::CorrelationTable& table = *runs.front().request.correlation;
 
   if (o.format == "json") {
-    ordered_json j;
-    j["correlation_table"] = {{"name", table.name}, {"source", table.source}};
-    j["count"] = o.count;
-    ordered_json grades = ordered_json::array();
-    for (const auto& run : runs) {
-      DesignCommandOptions d;
-      d.grade = run.request.grade.id;
-      d.count = o.count;
-      d.objective = o.objective;
-      grades.push_back(designResultJson(run.result, run.request, designInputsJson(d, run.request)));
-    }
-    j["grades"] = grades;
-    std::cout << j.dump(2) << "\n";
+    std::cout << mixTableJson(mt, o).dump(2) << "\n";
   } else if (o.format == "csv") {
     std::cout << mixTableCsv(runs);
   } else {

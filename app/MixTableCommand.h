@@ -13,10 +13,13 @@
 // json: {"correlation_table", "grades": [design of each grade (as `design --json`)]}.
 // A grade that is infeasible is reported and the command exits 4 at the end.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "AppContext.h"
+#include "Database.h"
+#include "core/DesignSearch.h"
 
 namespace sccmix::app {
 
@@ -26,6 +29,26 @@ struct MixTableCommandOptions {
   std::string format = "text";
   std::string objective = "closest";
 };
+
+/// One grade's design search.
+struct GradeRun {
+  core::DesignRequest request;
+  core::DesignResult result;
+};
+
+/// The grades' design searches (each grade once) and the messages of those infeasible.
+struct MixTableRun {
+  std::vector<GradeRun> grades;
+  std::vector<std::string> failures;
+};
+
+/// Resolves every grade first (a typo fails before any work is done), then designs each.
+MixTableRun runMixTableSearch(const MixTableCommandOptions& options, const AppContext& ctx,
+                              const Database& db);
+/// `--format json`: {"correlation_table", "count", "grades": [...]}.
+nlohmann::ordered_json mixTableJson(const MixTableRun& run, const MixTableCommandOptions& options);
+/// `--format csv`: one row per mix.
+std::string mixTableCsv(const std::vector<GradeRun>& runs);
 
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx);
 void runMixTable(const MixTableCommandOptions& options, const AppContext& ctx);

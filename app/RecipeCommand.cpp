@@ -24,6 +24,34 @@ void setupRecipeCommand(CLI::App& parent, AppContext& ctx) {
   show->callback([opt, &ctx] { runRecipeShow(*opt, ctx); });
 }
 
+nlohmann::ordered_json recipeShowJson(const LoadedRecipe& loaded, const core::RecipeSummary& s,
+                                      const std::optional<core::StrengthPrediction>& strength) {
+  nlohmann::ordered_json j;
+  j["recipe"] = loaded.recipe.id;
+  j["source"] = loaded.source;
+  nlohmann::ordered_json vols = nlohmann::ordered_json::array();
+  for (const auto& v : s.volumes)
+    vols.push_back(
+        {{"constituent", v.name}, {"kg_per_m3", v.mass_kg_m3}, {"volume_m3", v.volume_m3}});
+  j["constituents"] = vols;
+  j["total_volume_m3"] = s.total_volume_m3;
+  j["total_mass_kg_per_m3"] = s.total_mass_kg;
+  j["binder_kg_m3"] = s.binder_kg_m3;
+  j["cement_kg_m3"] = s.cement_kg_m3;
+  j["water_kg_m3"] = s.water_kg_m3;
+  j["superplasticiser_kg_m3"] = s.superplasticiser_kg_m3;
+  j["water_to_binder"] = s.water_to_binder;
+  j["water_to_cement"] = s.water_to_cement;
+  j["superplasticiser_to_water"] = s.superplasticiser_to_water;
+  j["paste_volume_m3"] = s.paste_volume_m3;
+  j["solids_volume_m3"] = s.solids_volume_m3;
+  j["paste_to_solids"] = s.paste_to_solids;
+  j["fresh_density_kg_m3"] = s.fresh_density_kg_m3;
+  j["warnings"] = s.warnings;
+  if (strength) j["strength"] = strengthPredictionJson(*strength);
+  return j;
+}
+
 void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
   const core::RecipeSummary s = core::computeRecipeSummary(loaded.recipe);
@@ -33,30 +61,7 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
     strength = core::predictStrength(*models, loaded.recipe);
 
   if (o.json) {
-    nlohmann::ordered_json j;
-    j["recipe"] = loaded.recipe.id;
-    j["source"] = loaded.source;
-    nlohmann::ordered_json vols = nlohmann::ordered_json::array();
-    for (const auto& v : s.volumes)
-      vols.push_back(
-          {{"constituent", v.name}, {"kg_per_m3", v.mass_kg_m3}, {"volume_m3", v.volume_m3}});
-    j["constituents"] = vols;
-    j["total_volume_m3"] = s.total_volume_m3;
-    j["total_mass_kg_per_m3"] = s.total_mass_kg;
-    j["binder_kg_m3"] = s.binder_kg_m3;
-    j["cement_kg_m3"] = s.cement_kg_m3;
-    j["water_kg_m3"] = s.water_kg_m3;
-    j["superplasticiser_kg_m3"] = s.superplasticiser_kg_m3;
-    j["water_to_binder"] = s.water_to_binder;
-    j["water_to_cement"] = s.water_to_cement;
-    j["superplasticiser_to_water"] = s.superplasticiser_to_water;
-    j["paste_volume_m3"] = s.paste_volume_m3;
-    j["solids_volume_m3"] = s.solids_volume_m3;
-    j["paste_to_solids"] = s.paste_to_solids;
-    j["fresh_density_kg_m3"] = s.fresh_density_kg_m3;
-    j["warnings"] = s.warnings;
-    if (strength) j["strength"] = strengthPredictionJson(*strength);
-    std::cout << j.dump(2) << "\n";
+    std::cout << recipeShowJson(loaded, s, strength).dump(2) << "\n";
     return;
   }
   std::cout << loaded.recipe.name << "  (" << loaded.source << ")\n\n";

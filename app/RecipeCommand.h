@@ -1,8 +1,13 @@
 #pragma once
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "AppContext.h"
+#include "RecipeFile.h"
+#include "core/Recipe.h"
+#include "core/Strength.h"
 
 namespace sccmix::app {
 
@@ -16,5 +21,8 @@ struct RecipeShowOptions {
 /// model.
 void setupRecipeCommand(CLI::App& parent, AppContext& ctx);
 void runRecipeShow(const RecipeShowOptions& options, const AppContext& ctx);
+/// `recipe show --json`: recipe, source, constituents, totals, ratios, warnings, strength.
+nlohmann::ordered_json recipeShowJson(const LoadedRecipe& loaded, const core::RecipeSummary& s,
+                                      const std::optional<core::StrengthPrediction>& strength);
 
 }  // namespace sccmix::app

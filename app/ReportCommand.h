@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "AppContext.h"
+#include "Database.h"
+#include "report/ReportSections.h"
 
 namespace sccmix::app {
 
@@ -30,6 +32,9 @@ struct ReportCommandOptions {
   std::string html;
   std::string title;
 };
+
+/// What every section reads: the context's models and the database's default correlation table.
+report::ReportContext reportContext(const AppContext& ctx, const Database& db);
 
 /// The report's HTML text (for tests; runReport writes it).
 std::string reportHtml(const ReportCommandOptions& options, const AppContext& ctx);

@@ -15,6 +15,8 @@ class TextTable {
   std::string markdown() const;
   /// CSV form (RFC 4180 quoting).
   std::string csv() const;
+  const std::vector<std::string>& header() const { return header_; }
+  const std::vector<std::vector<std::string>>& rows() const { return rows_; }
 
  private:
   std::vector<std::string> header_;

@@ -37,38 +37,48 @@ void setupViscosityCommand(CLI::App& parent, AppContext& ctx) {
   cmd->callback([opt, &ctx] { runViscosity(*opt, ctx); });
 }
 
-void runViscosity(const ViscosityCommandOptions& o, const AppContext& ctx) {
-  const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
-  printWarnings(ctx, loaded.warnings);
+core::ViscosityResult recipeViscosity(const core::Recipe& recipe, const ViscosityCommandOptions& o,
+                                      const AppContext& ctx) {
   core::ViscosityOptions vo;
   vo.suspension.max_packing = o.phi_max;
   vo.suspension.intrinsic_viscosity = o.intrinsic_viscosity;
   vo.order = o.order;
   vo.paste_viscosity_pa_s = o.paste_viscosity_pa_s;
   vo.paste_model = ctx.pasteModel();
-  const core::ViscosityResult r = core::estimateViscosity(loaded.recipe, vo);
+  return core::estimateViscosity(recipe, vo);
+}
+
+nlohmann::ordered_json viscosityJson(const core::Recipe& recipe, const core::ViscosityResult& r,
+                                     const ViscosityCommandOptions& o) {
+  nlohmann::ordered_json j;
+  j["recipe"] = recipe.id;
+  j["paste_viscosity_pa_s"] = r.paste_viscosity_pa_s;
+  j["paste_viscosity_source"] = r.paste_viscosity_source;
+  j["paste_volume_m3"] = r.paste_volume_m3;
+  j["phi_max"] = o.phi_max;
+  j["intrinsic_viscosity"] = o.intrinsic_viscosity;
+  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+  for (const auto& s : r.steps)
+    steps.push_back({{"phase", s.phase},
+                     {"volume_m3", s.volume_m3},
+                     {"phi", s.phi},
+                     {"factor", s.factor},
+                     {"model", s.model},
+                     {"viscosity_pa_s", s.viscosity_pa_s}});
+  j["steps"] = steps;
+  j["plastic_viscosity_without_fibres_pa_s"] = r.plastic_viscosity_without_fibres_pa_s;
+  j["plastic_viscosity_pa_s"] = r.plastic_viscosity_pa_s;
+  return j;
+}
+
+void runViscosity(const ViscosityCommandOptions& o, const AppContext& ctx) {
+  const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
+  printWarnings(ctx, loaded.warnings);
+  const core::ViscosityResult r = recipeViscosity(loaded.recipe, o, ctx);
   const bool modelled = r.paste_viscosity_source.rfind("model:", 0) == 0;
 
   if (o.json) {
-    nlohmann::ordered_json j;
-    j["recipe"] = loaded.recipe.id;
-    j["paste_viscosity_pa_s"] = r.paste_viscosity_pa_s;
-    j["paste_viscosity_source"] = r.paste_viscosity_source;
-    j["paste_volume_m3"] = r.paste_volume_m3;
-    j["phi_max"] = o.phi_max;
-    j["intrinsic_viscosity"] = o.intrinsic_viscosity;
-    nlohmann::ordered_json steps = nlohmann::ordered_json::array();
-    for (const auto& s : r.steps)
-      steps.push_back({{"phase", s.phase},
-                       {"volume_m3", s.volume_m3},
-                       {"phi", s.phi},
-                       {"factor", s.factor},
-                       {"model", s.model},
-                       {"viscosity_pa_s", s.viscosity_pa_s}});
-    j["steps"] = steps;
-    j["plastic_viscosity_without_fibres_pa_s"] = r.plastic_viscosity_without_fibres_pa_s;
-    j["plastic_viscosity_pa_s"] = r.plastic_viscosity_pa_s;
-    std::cout << j.dump(2) << "\n";
+    std::cout << viscosityJson(loaded.recipe, r, o).dump(2) << "\n";
     return;
   }
   std::cout << "Plastic viscosity of " << loaded.recipe.name << "\n";

@@ -1,10 +1,13 @@
 #pragma once
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "AppContext.h"
+#include "core/Recipe.h"
+#include "core/Viscosity.h"
 
 namespace sccmix::app {
 
@@ -20,6 +23,13 @@ struct ViscosityCommandOptions {
 /// `sccmix viscosity RECIPE`: the stepwise micromechanical model of the thesis's Ch. 4
 /// ([4.1]-[4.5]) (core::estimateViscosity), a row per step.
 void setupViscosityCommand(CLI::App& parent, AppContext& ctx);
+/// The model's result for a recipe with the options' paste viscosity, order, phi_m and [eta].
+core::ViscosityResult recipeViscosity(const core::Recipe& recipe,
+                                      const ViscosityCommandOptions& options,
+                                      const AppContext& ctx);
+/// `viscosity --json`: recipe, paste viscosity and source, phi_max, the steps, the results.
+nlohmann::ordered_json viscosityJson(const core::Recipe& recipe, const core::ViscosityResult& r,
+                                     const ViscosityCommandOptions& options);
 void runViscosity(const ViscosityCommandOptions& options, const AppContext& ctx);
 
 }  // namespace sccmix::app

@@ -35,3 +35,19 @@ add_dependencies(app_tests sccmix)
 # The simulations the CLI tests start wait passively at OpenMP barriers: ctest -j runs tests
 # side by side, and oversubscribed threads that spin there slow each other several times.
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# `sccmix serve`: the API over HTTP against the executable (cpp-httplib's client, as the
+# server links it), and the browser test (tests/browser: playwright-core from the npm
+# registry drives Debian's Chromium; skipped, saying why, without node).
+add_executable(serve_tests test_serve_api.cpp)
+target_link_libraries(serve_tests PRIVATE sccmix_app_lib sccmix::warnings GTest::gtest_main)
+target_compile_definitions(serve_tests PRIVATE
+  SCCMIX_EXE="$<TARGET_FILE:sccmix>"
+  SCCMIX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_dependencies(serve_tests sccmix)
+gtest_discover_tests(serve_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+add_test(NAME ServeBrowser.DesignRecipeAndSimulationInHeadlessChromium
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/browser/run.sh $<TARGET_FILE:sccmix>
+                 ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(ServeBrowser.DesignRecipeAndSimulationInHeadlessChromium PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
