@@ -45,8 +45,12 @@ Server::Server(const AppContext& app, ServerOptions options)
   // A connection holds a thread while it is kept alive: a browser opens up to 6, and a
   // user's scripts a few more.
   http_.new_task_queue = [] { return new httplib::ThreadPool(kThreads); };
+  // SO_REUSEADDR only: cpp-httplib's default adds SO_REUSEPORT, with which a second server
+  // (another sccmix serve, or another program of the user) could bind the same port and take
+  // a share of the connections.
   http_.set_socket_options([this](socket_t sock) {
-    httplib::default_socket_options(sock);
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
     socket_ = sock;
   });
   addSecurity();
@@ -91,6 +95,10 @@ void Server::addSecurity() {
                         "the request body is larger than " + std::to_string(kMaxBodyBytes) +
                             " bytes, the limit of this server");
         if (res.status == 404) return refuse(res, 404, "no page or endpoint " + req.path);
+        if (res.status == 400)
+          return refuse(res, 400,
+                        "a malformed request (a POST or DELETE carries a Content-Length: send {} "
+                        "as its body when it has nothing to say)");
         return refuse(res, res.status, "HTTP " + std::to_string(res.status));
       }));
   http_.set_exception_handler(

@@ -160,6 +160,18 @@ TEST(ServeApi, RefusesAForeignHostOrOriginAndAStateChangeWithoutTheToken) {
             std::string::npos);
 }
 
+TEST(ServeApi, APortInUseIsAFileErrorNotASharedPort) {
+  ServeProcess s;
+  ASSERT_TRUE(s.ok());
+  // a server that shared the port would run on: `timeout` ends it (exit 124)
+  const CliResult second = sccmix_test::runShell(
+      "timeout 20 \"$SCCMIX\" serve --port " + std::to_string(s.port()), s.db() + ".second");
+  EXPECT_EQ(second.exit_code, 3) << second.out << second.err;
+  EXPECT_NE(second.err.find("cannot listen on 127.0.0.1:" + std::to_string(s.port())),
+            std::string::npos)
+      << second.err;
+}
+
 TEST(ServeApi, RefusesAnOversizedBodyWith413) {
   ServeProcess s;
   ASSERT_TRUE(s.ok());
