@@ -158,21 +158,16 @@ void addItem(HtmlDocument& doc, const std::string& item, const std::string& id, 
 
 }  // namespace
 
-ReportContext reportContext(const AppContext& ctx, const Database& db) {
+std::string reportHtml(const ReportCommandOptions& o, const AppContext& ctx) {
+  if (o.items.empty()) throw core::UsageError("report: give at least one ITEM");
+  auto db = openProjectDatabase(ctx);
   ReportContext rc;
   rc.app = &ctx;
-  rc.table = correlationTableFromDb(db);
+  rc.table = correlationTableFromDb(*db);
   rc.strength = findStrengthModels(ctx);
   rc.rules = loadClassRules(ctx);
   rc.paste_model_rms = pasteModelRms(ctx);
   rc.version = std::string("sccmix ") + SCCMIX_VERSION;
-  return rc;
-}
-
-std::string reportHtml(const ReportCommandOptions& o, const AppContext& ctx) {
-  if (o.items.empty()) throw core::UsageError("report: give at least one ITEM");
-  auto db = openProjectDatabase(ctx);
-  const ReportContext rc = reportContext(ctx, *db);
   std::string items;
   for (const auto& i : o.items) items += (items.empty() ? "" : " ") + i;
   HtmlDocument doc(o.title.empty() ? "sccmix report: " + items : o.title);

@@ -22,8 +22,6 @@
 #include <vector>
 
 #include "AppContext.h"
-#include "Database.h"
-#include "report/ReportSections.h"
 
 namespace sccmix::app {
 
@@ -32,9 +30,6 @@ struct ReportCommandOptions {
   std::string html;
   std::string title;
 };
-
-/// What every section reads: the context's models and the database's default correlation table.
-report::ReportContext reportContext(const AppContext& ctx, const Database& db);
 
 /// The report's HTML text (for tests; runReport writes it).
 std::string reportHtml(const ReportCommandOptions& options, const AppContext& ctx);

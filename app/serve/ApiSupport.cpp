@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <mutex>
 
@@ -165,7 +166,8 @@ std::string renamedFlags(std::string message, const std::vector<Field>& fields,
          at = message.find(flag, at)) {
       const std::size_t end = at + flag.size();
       const bool whole =
-          end == message.size() || !(std::isalnum(message[end]) || message[end] == '-');
+          end == message.size() ||
+          !(std::isalnum(static_cast<unsigned char>(message[end])) || message[end] == '-');
       if (!whole) {
         at = end;
         continue;

@@ -112,7 +112,8 @@ SimulationJob* SimulationQueue::find(std::int64_t id) {
 
 std::optional<std::int64_t> SimulationQueue::submit(SimulationJob job) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (stopping_ || waiting_.size() >= maxQueued_) return std::nullopt;
+  // one may run and maxQueued_ wait, whether or not the worker has taken the first yet
+  if (stopping_ || waiting_.size() + (busy_ ? 1 : 0) >= maxQueued_ + 1) return std::nullopt;
   job.id = nextId_++;
   job.state = JobState::Queued;
   jobs_.push_back(std::move(job));
@@ -182,8 +183,11 @@ void SimulationQueue::work() {
       id = waiting_.front();
       waiting_.pop_front();
       find(id)->state = JobState::Running;
+      busy_ = true;
     }
     runJob(id);
+    std::lock_guard<std::mutex> lock(mutex_);
+    busy_ = false;
   }
 }
 

@@ -89,6 +89,7 @@ class SimulationQueue {
   std::deque<std::int64_t> waiting_;
   std::int64_t nextId_ = 1;
   pid_t running_ = 0;  ///< the running child, 0 when none
+  bool busy_ = false;  ///< the worker has a job (from taking it until it is over)
   bool stopping_ = false;
   std::thread worker_;
 };

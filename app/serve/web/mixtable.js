@@ -16,9 +16,9 @@ export function mixTablePage(main) {
     field({ form: 't', name: 'count', label: 'Mixes per grade', type: 'number', step: 1, value: 4, unit: 'count' }),
     field({ form: 't', name: 'objective', label: 'Objective', options: ['closest', 'min-cement', 'min-cost', 'min-co2'], value: 'closest' }),
     h('div', { class: 'actions' }, h('button', { type: 'submit' }, 'Compute'),
-      ...['csv', 'json', 'markdown'].map((f) => h('button', { type: 'button', onclick: () => {
+      ...[['csv', 'CSV'], ['json', 'JSON'], ['markdown', 'Markdown']].map(([f, label]) => h('button', { type: 'button', onclick: () => {
         download('POST', '/api/mix-table', { ...request(form), format: f }, `mix-table.${f}`).catch((e) => showError(form, e));
-      } }, `Export ${f.toUpperCase()}`)),
+      } }, `Export ${label}`)),
       h('span', { class: 'form-error', role: 'alert' })));
   const out = h('section', { id: 'mix-table-results', 'aria-live': 'polite' });
   form.addEventListener('submit', async (e) => {

@@ -179,8 +179,12 @@ export async function recipePage(main, params) {
       h('th', { class: 'num', scope: 'col' }, 'density (kg/m3)'), h('th', { class: 'num', scope: 'col' }, 'volume (m3)'), h('th', {}, ''))),
     h('tbody', {}),
     h('tfoot', {}, h('tr', {}, h('th', { scope: 'row' }, 'total'), h('td', {}), h('td', {}), h('td', { class: 'num', id: 'total-volume' }, '-'), h('td', {}))));
-  const loadForm = h('form', { class: 'toolbar', onsubmit: (e) => { e.preventDefault(); load(root, { ref: value(e.target, 'ref') }); } },
-    field({ form: 'rl', name: 'ref', label: 'Load', options: mixes.map((m) => [m.id, `${m.id}: ${m.name}`]) }),
+  const loadForm = h('form', { class: 'toolbar', onsubmit: (e) => {
+    e.preventDefault();
+    const ref = value(e.target, 'ref');
+    if (ref) load(root, { ref });
+  } },
+    field({ form: 'rl', name: 'ref', label: 'Load', options: [['', 'a reference mix…'], ...mixes.map((m) => [m.id, `${m.id}: ${m.name}`])] }),
     h('button', { type: 'submit' }, 'Load mix'),
     h('label', { for: 'f-db-ref' }, 'or database id'),
     h('input', { id: 'f-db-ref', placeholder: 'recipe:N or design:N:K', size: 18 }),
