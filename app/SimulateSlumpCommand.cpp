@@ -72,7 +72,7 @@ std::string slumpFlowCsv(const sim::SlumpFlowResult& r) {
 
 SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std::string& scene,
                                  const RingSetup& addRing, const AppContext& ctx) {
-  SlumpFlowRun run{loadSceneInputs(o.recipe, ctx), {}, {}, {}, {}};
+  SlumpFlowRun run{loadSceneInputs(o.recipe, ctx), {}, {}, {}, {}, {}};
   const SimDefaults& d = loadSimDefaults(ctx);
   sim::SlumpFlowParams& p = run.params;
   p = d.slump;
