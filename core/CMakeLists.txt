@@ -8,6 +8,11 @@ add_library(sccmix_core
   Viscosity.cpp
   Proportioning_DeebKarihaloo2013.cpp
   Correlation.cpp
+  FlowTimeSurrogate.cpp
+  Surrogate_GaussianProcess.cpp
+  Surrogate_Quadratic.cpp
+  Surrogate_Monotone1D.cpp
+  FlowTargetInversion.cpp
   Classes_EN206.cpp
   CompressiveClasses_EN206.cpp
   Strength.cpp

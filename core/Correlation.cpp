@@ -7,16 +7,44 @@
 
 namespace sccmix::core {
 
+bool isOneFamily(const CorrelationTable& t) {
+  auto constant = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [&](double d) { return d == v.front(); });
+  };
+  return constant(t.density_rows_kg_m3) && constant(t.yield_stress_rows_pa);
+}
+
+namespace {
+/// The per-row density and yield stress: one value per viscosity, finite, in range.
+void validateRowInputs(const CorrelationTable& t) {
+  auto rows = [&](const char* name, const std::vector<double>& v, bool positive) {
+    if (v.empty()) return;
+    if (v.size() != t.plastic_viscosity_pa_s.size())
+      throw InputError(name, std::to_string(v.size()) + " values",
+                       "must have one value per viscosity (" +
+                           std::to_string(t.plastic_viscosity_pa_s.size()) + ")");
+    for (size_t i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i]) || (positive ? !(v[i] > 0) : !(v[i] >= 0)))
+        throw InputError(std::string(name) + "[" + std::to_string(i) + "]", formatNumber(v[i]),
+                         positive ? "must be > 0" : "must be >= 0");
+  };
+  rows("density_kg_m3", t.density_rows_kg_m3, true);
+  rows("yield_stress_pa", t.yield_stress_rows_pa, false);
+}
+}  // namespace
+
 void validateCorrelationTable(const CorrelationTable& t) {
   const auto& x = t.plastic_viscosity_pa_s;
   if (x.size() < 2)
     throw InputError("plastic_viscosity_pa_s", std::to_string(x.size()) + " rows",
                      "a correlation table needs at least 2 rows");
+  validateRowInputs(t);
+  const bool oneFamily = isOneFamily(t);
   for (size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i]) || !(x[i] > 0))
       throw InputError("plastic_viscosity_pa_s[" + std::to_string(i) + "]", formatNumber(x[i]),
                        "must be > 0");
-    if (i > 0 && !(x[i] > x[i - 1]))
+    if (oneFamily && i > 0 && !(x[i] > x[i - 1]))
       throw InputError(
           "plastic_viscosity_pa_s[" + std::to_string(i) + "]", formatNumber(x[i]),
           "viscosities must increase strictly (previous " + formatNumber(x[i - 1]) + ")");
@@ -95,6 +123,10 @@ double interpolateMonotone(const std::vector<double>& x, const std::vector<doubl
 FlowTimePrediction predictFlowTimes(const CorrelationTable& t, double eta, Interpolation method,
                                     Extrapolation extrapolation) {
   validateCorrelationTable(t);
+  if (!isOneFamily(t))
+    throw InputError("table " + t.name, "rows of several densities or yield stresses",
+                     "monotone interpolation takes a table of one family; fit a surrogate "
+                     "(gp or quadratic) to it");
   if (!(eta > 0) || !std::isfinite(eta))
     throw InputError("plastic_viscosity_pa_s", formatNumber(eta), "must be > 0");
   FlowTimePrediction p;
@@ -117,6 +149,9 @@ FlowTimePrediction predictFlowTimes(const CorrelationTable& t, double eta, Inter
 
 double viscosityForT500(const CorrelationTable& t, double t500, Interpolation method) {
   validateCorrelationTable(t);
+  if (!isOneFamily(t))
+    throw InputError("table " + t.name, "rows of several densities or yield stresses",
+                     "needs a table of one family");
   if (t.t500_s.empty())
     throw InputError("table " + t.name + ".t500_s", "missing", "needs a t500 column");
   const auto& x = t.plastic_viscosity_pa_s;

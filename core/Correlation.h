@@ -18,7 +18,10 @@
 //     "yield_stress_pa": 200,
 //     "plastic_viscosity_pa_s": [6, 8, ...], "t500_s": [...],
 //     "lbox_t200_s": [...], "lbox_t400_s": [...], "lbox_level_off_s": [...] }
-// A column may be missing (then its prediction is absent).
+// A column may be missing (then its prediction is absent). A table of several families
+// gives "density_kg_m3" and "yield_stress_pa" as arrays, one value per row (then the
+// viscosities need not increase); the surrogates (FlowTimeSurrogate.h) fit such tables, the
+// monotone interpolation here takes one family only.
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,23 +38,40 @@ struct CorrelationTable {
   std::vector<double> t200_s;                  ///< L-box
   std::vector<double> t400_s;                  ///< L-box
   std::vector<double> level_off_s;             ///< L-box
+  /// Per row (tables of several families); empty: every row at density_kg_m3.
+  std::vector<double> density_rows_kg_m3;
+  /// Per row; empty: every row at yield_stress_pa.
+  std::vector<double> yield_stress_rows_pa;
 };
 
 enum class Interpolation { Pchip, Linear };
 enum class Extrapolation { Linear, Clamp };
 
 struct FlowTimePrediction {
-  std::string table;  ///< name of the table used
+  std::string table;  ///< name of the table used (a surrogate's: its tables joined by "+")
   double plastic_viscosity_pa_s = 0;
   std::optional<double> t500_s, t200_s, t400_s, level_off_s;
-  bool extrapolated = false;  ///< viscosity outside [min, max] of the table
+  bool extrapolated = false;  ///< an input outside the sampled range (the viscosity, here)
   double table_min_viscosity_pa_s = 0;
   double table_max_viscosity_pa_s = 0;
+  // What the surrogates (FlowTimeSurrogate.h) add:
+  std::string model = "monotone";  ///< "monotone", "gp" or "quadratic"
+  double density_kg_m3 = 0;        ///< of the query (0: not given)
+  double yield_stress_pa = 0;      ///< of the query
+  /// One standard deviation of each time, s, where the model states one.
+  std::optional<double> t500_sd_s, t200_sd_s, t400_sd_s, level_off_sd_s;
+  bool uncertainty_known = false;  ///< false: the model states no uncertainty (monotone)
+  std::vector<std::string> extrapolated_inputs;  ///< e.g. {"density_kg_m3"}
+  /// Inputs the model does not take (monotone: density and yield stress, the table's family).
+  std::vector<std::string> inputs_not_modelled;
 };
 
-/// Checks a table: >= 2 rows, increasing viscosities, columns of matching
-/// length (or empty), finite values. Throws InputError naming the column.
+/// Checks a table: >= 2 rows, increasing viscosities (within one family), columns of
+/// matching length (or empty), finite values. Throws InputError naming the column.
 void validateCorrelationTable(const CorrelationTable& table);
+
+/// True when every row has the same density and yield stress (a table of one family).
+bool isOneFamily(const CorrelationTable& table);
 
 /// Interpolates one column y(x) at xq; monotone for monotone data.
 double interpolateMonotone(const std::vector<double>& x, const std::vector<double>& y, double xq,
@@ -59,7 +79,7 @@ double interpolateMonotone(const std::vector<double>& x, const std::vector<doubl
                            Extrapolation extrapolation = Extrapolation::Linear);
 
 /// Flow times at one plastic viscosity (with fibres if the mix has any: the
-/// table is indexed by the concrete's plastic viscosity).
+/// table is indexed by the concrete's plastic viscosity). The table must be of one family.
 FlowTimePrediction predictFlowTimes(const CorrelationTable& table, double plastic_viscosity_pa_s,
                                     Interpolation method = Interpolation::Pchip,
                                     Extrapolation extrapolation = Extrapolation::Linear);

@@ -13,6 +13,7 @@
 #include "DesignProblem.h"
 #include "DesignSolver_NLopt.h"
 #include "Errors.h"
+#include "Surrogate_Monotone1D.h"
 #include "Viscosity.h"
 
 namespace sccmix::core {
@@ -133,6 +134,7 @@ class Designer {
   double aimHi_ = 0, aimLo_ = 0;
   std::vector<std::string> varNames_;
   CorrelationTable table_;
+  std::shared_ptr<const FlowTimeSurrogate> flow_;
   ClassRules classes_;
   int solves_ = 0;
 };
@@ -154,6 +156,7 @@ Designer::Designer(const DesignRequest& rq) : rq_(rq), p_(rq) {
   table_ = rq.correlation ? *rq.correlation : thesisMix4Table();
   classes_ = rq.classes ? *rq.classes : en206Classes();
   validateCorrelationTable(table_);
+  flow_ = rq.surrogate ? rq.surrogate : std::make_shared<const Surrogate_Monotone1D>(table_);
   validateClassRules(classes_);
 }
 
@@ -417,7 +420,8 @@ void Designer::describe(const std::vector<double>& x, double eta_p, const Viscos
   m.co2_kg_m3 = p_.co2(x.data());
   m.objective = toString(rq_.objective);
   m.objective_value = p_.objectiveReport(x.data());
-  m.predicted = predictFlowTimes(table_, m.plastic_viscosity_pa_s);
+  m.predicted =
+      flow_->predict(m.plastic_viscosity_pa_s, sum.fresh_density_kg_m3, rq_.yield_stress_pa);
   FreshProperties fp;
   fp.t500_s = m.predicted.t500_s;
   m.classes = classifyFresh(classes_, fp);

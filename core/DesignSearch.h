@@ -61,12 +61,14 @@
 // reachable 31.2 Pa s, 96.9 % below the target), followed by the constraints
 // active at the closest point (a bound at its limit, the paste/solids band
 // edge) that hold it back.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "Classes_EN206.h"
 #include "Correlation.h"
+#include "FlowTimeSurrogate.h"
 #include "Grades.h"
 #include "Materials.h"
 #include "PasteViscosity.h"
@@ -107,7 +109,11 @@ struct DesignRequest {
   SuspensionParameters suspension;
   std::vector<std::string> order;  ///< phases, finest first; empty: materials' phase_order
   std::optional<CorrelationTable> correlation;  ///< empty: thesisMix4Table()
-  std::optional<ClassRules> classes;            ///< empty: en206Classes()
+  /// The flow times' source (FlowTimeSurrogate.h), at each mix's plastic viscosity, fresh
+  /// density and `yield_stress_pa`; empty: the monotone interpolation of `correlation`.
+  std::shared_ptr<const FlowTimeSurrogate> surrogate;
+  double yield_stress_pa = 0;         ///< of every mix, for the surrogate
+  std::optional<ClassRules> classes;  ///< empty: en206Classes()
   /// Strength models (Strength.h): every mix gets its predicted strength by
   /// the default model (DesignedMix::strength); none: no strength is reported.
   std::optional<StrengthModels> strength;

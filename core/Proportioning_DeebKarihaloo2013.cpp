@@ -6,6 +6,7 @@
 #include <set>
 
 #include "Errors.h"
+#include "Surrogate_Monotone1D.h"
 
 namespace sccmix::core {
 
@@ -304,8 +305,12 @@ ProportioningResult Proportioning_DeebKarihaloo2013::run() const {
   res.recipe_viscosity_without_fibres_pa_s = v.plastic_viscosity_without_fibres_pa_s;
   res.recipe_viscosity_pa_s = v.plastic_viscosity_pa_s;
   // Step 10.
-  res.predicted = predictFlowTimes(in_.correlation ? *in_.correlation : thesisMix4Table(),
-                                   res.recipe_viscosity_pa_s);
+  const double density = computeRecipeSummary(res.recipe).fresh_density_kg_m3;
+  res.predicted =
+      in_.surrogate
+          ? in_.surrogate->predict(res.recipe_viscosity_pa_s, density, in_.yield_stress_pa)
+          : Surrogate_Monotone1D(in_.correlation ? *in_.correlation : thesisMix4Table())
+                .predict(res.recipe_viscosity_pa_s, density, in_.yield_stress_pa);
   return res;
 }
 

@@ -68,11 +68,13 @@
 //    share of the concrete does change (their volume fraction is divided by
 //    volume_m3 too), so the viscosity with fibres is recomputed for the
 //    scaled recipe and reported beside the trial's.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "Correlation.h"
+#include "FlowTimeSurrogate.h"
 #include "Materials.h"
 #include "PasteViscosity.h"
 #include "Recipe.h"
@@ -107,6 +109,10 @@ struct ProportioningInput {
   double fibre_density_kg_m3 = 7800;
   /// Step 10: the correlation table for the flow times; empty: thesisMix4Table().
   std::optional<CorrelationTable> correlation;
+  /// Step 10 from a surrogate (FlowTimeSurrogate.h) at the recipe's viscosity, fresh density
+  /// and `yield_stress_pa`; empty: the monotone interpolation of `correlation`.
+  std::shared_ptr<const FlowTimeSurrogate> surrogate;
+  double yield_stress_pa = 0;
   double tolerance = 0.05;  ///< step 9, relative to the target
   int max_trials = 20;
   double first_cement_step_kg = 5;  ///< step 9, trial 2 (the thesis: 500 -> 495)

@@ -7,6 +7,7 @@ add_executable(core_tests
   test_paste_viscosity.cpp
   test_proportioning.cpp
   test_correlation.cpp
+  test_surrogate.cpp
   test_classes.cpp
   test_strength.cpp
 )

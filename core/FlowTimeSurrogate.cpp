@@ -1,0 +1,186 @@
+#include "FlowTimeSurrogate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "Errors.h"
+#include "Surrogate_GaussianProcess.h"
+#include "Surrogate_Monotone1D.h"
+#include "Surrogate_Quadratic.h"
+
+namespace sccmix::core {
+
+const std::array<const char*, kFlowInputs>& flowInputNames() {
+  static const std::array<const char*, kFlowInputs> names = {"plastic_viscosity_pa_s",
+                                                             "density_kg_m3", "yield_stress_pa"};
+  return names;
+}
+
+const std::array<const char*, kFlowOutputs>& flowOutputNames() {
+  static const std::array<const char*, kFlowOutputs> names = {"t500_s", "t200_s", "t400_s",
+                                                              "level_off_s"};
+  return names;
+}
+
+std::vector<std::size_t> FlowTimeSamples::rowsOf(int output) const {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (y[i][static_cast<std::size_t>(output)]) out.push_back(i);
+  return out;
+}
+
+FlowTimeSamples samplesFromTables(const std::vector<CorrelationTable>& tables) {
+  if (tables.empty()) throw InputError("tables", "none", "a surrogate needs one table or more");
+  FlowTimeSamples s;
+  for (const CorrelationTable& t : tables) {
+    validateCorrelationTable(t);
+    s.source += (s.source.empty() ? "" : "+") + t.name;
+    if (!t.source.empty()) s.description += (s.description.empty() ? "" : "; ") + t.source;
+    const std::array<const std::vector<double>*, kFlowOutputs> cols = {&t.t500_s, &t.t200_s,
+                                                                       &t.t400_s, &t.level_off_s};
+    for (std::size_t i = 0; i < t.plastic_viscosity_pa_s.size(); ++i) {
+      const double rho = t.density_rows_kg_m3.empty() ? t.density_kg_m3 : t.density_rows_kg_m3[i];
+      const double tau =
+          t.yield_stress_rows_pa.empty() ? t.yield_stress_pa : t.yield_stress_rows_pa[i];
+      s.x.push_back({t.plastic_viscosity_pa_s[i], rho, tau});
+      std::array<std::optional<double>, kFlowOutputs> y;
+      for (int k = 0; k < kFlowOutputs; ++k)
+        if (!cols[static_cast<std::size_t>(k)]->empty()) y[k] = (*cols[k])[i];
+      s.y.push_back(y);
+    }
+  }
+  return s;
+}
+
+FlowInputRanges inputRanges(const std::vector<FlowInputs>& x) {
+  FlowInputRanges r;
+  if (x.empty()) return r;
+  r.min = r.max = x.front();
+  for (const auto& row : x)
+    for (int d = 0; d < kFlowInputs; ++d) {
+      r.min[d] = std::min(r.min[d], row[d]);
+      r.max[d] = std::max(r.max[d], row[d]);
+    }
+  for (int d = 0; d < kFlowInputs; ++d)
+    r.varies[d] = r.max[d] - r.min[d] > kFixedInputRelTol * std::max(std::abs(r.max[d]), 1.0);
+  return r;
+}
+
+std::vector<std::string> FlowInputRanges::outside(const FlowInputs& q) const {
+  std::vector<std::string> out;
+  for (int d = 0; d < kFlowInputs; ++d) {
+    const double tol = kFixedInputRelTol * std::max(std::abs(max[d]), 1.0);
+    if (q[d] < min[d] - tol || q[d] > max[d] + tol) out.push_back(flowInputNames()[d]);
+  }
+  return out;
+}
+
+std::vector<int> FlowInputRanges::varying() const {
+  std::vector<int> out;
+  for (int d = 0; d < kFlowInputs; ++d)
+    if (varies[d]) out.push_back(d);
+  return out;
+}
+
+LeaveOneOutErrors summariseErrors(const std::vector<double>& predicted,
+                                  const std::vector<double>& observed, bool closed_form) {
+  LeaveOneOutErrors e;
+  e.rows = static_cast<int>(observed.size());
+  e.closed_form = closed_form;
+  e.predicted_s = predicted;
+  if (observed.empty()) return e;
+  double ss = 0, sp = 0;
+  for (std::size_t i = 0; i < observed.size(); ++i) {
+    const double err = predicted[i] - observed[i];
+    const double pct = observed[i] > 0 ? 100 * err / observed[i] : 0.0;
+    ss += err * err;
+    sp += pct * pct;
+    e.max_abs_s = std::max(e.max_abs_s, std::abs(err));
+    e.max_abs_pct = std::max(e.max_abs_pct, std::abs(pct));
+  }
+  e.rms_s = std::sqrt(ss / static_cast<double>(observed.size()));
+  e.rms_pct = std::sqrt(sp / static_cast<double>(observed.size()));
+  return e;
+}
+
+FlowInputs FlowTimeSurrogate::checkedQuery(double eta, double rho, double tau) {
+  if (!std::isfinite(eta) || !(eta > 0))
+    throw InputError("plastic_viscosity_pa_s", formatNumber(eta), "must be > 0");
+  if (!std::isfinite(rho) || !(rho > 0))
+    throw InputError("density_kg_m3", formatNumber(rho), "must be > 0");
+  if (!std::isfinite(tau) || !(tau >= 0))
+    throw InputError("yield_stress_pa", formatNumber(tau), "must be >= 0");
+  return {eta, rho, tau};
+}
+
+FlowTimePrediction FlowTimeSurrogate::blankPrediction(const FlowInputs& q) const {
+  FlowTimePrediction p;
+  p.table = source_;
+  p.model = model();
+  p.plastic_viscosity_pa_s = q[0];
+  p.density_kg_m3 = q[1];
+  p.yield_stress_pa = q[2];
+  p.table_min_viscosity_pa_s = ranges_.min[0];
+  p.table_max_viscosity_pa_s = ranges_.max[0];
+  p.extrapolated_inputs = ranges_.outside(q);
+  p.extrapolated = !p.extrapolated_inputs.empty();
+  return p;
+}
+
+namespace {
+std::optional<double> FlowTimePrediction::*meanMember(int k) {
+  static constexpr std::optional<double> FlowTimePrediction::*m[] = {
+      &FlowTimePrediction::t500_s, &FlowTimePrediction::t200_s, &FlowTimePrediction::t400_s,
+      &FlowTimePrediction::level_off_s};
+  return m[k];
+}
+std::optional<double> FlowTimePrediction::*sdMember(int k) {
+  static constexpr std::optional<double> FlowTimePrediction::*m[] = {
+      &FlowTimePrediction::t500_sd_s, &FlowTimePrediction::t200_sd_s,
+      &FlowTimePrediction::t400_sd_s, &FlowTimePrediction::level_off_sd_s};
+  return m[k];
+}
+}  // namespace
+
+std::optional<double> predictionMean(const FlowTimePrediction& p, int k) {
+  return p.*meanMember(k);
+}
+std::optional<double> predictionSd(const FlowTimePrediction& p, int k) {
+  return p.*sdMember(k);
+}
+void setPrediction(FlowTimePrediction& p, int k, std::optional<double> mean,
+                   std::optional<double> sd) {
+  p.*meanMember(k) = mean;
+  p.*sdMember(k) = sd;
+}
+
+const std::vector<std::string>& flowTimeSurrogateModels() {
+  static const std::vector<std::string> names = {"gp", "quadratic", "monotone"};
+  return names;
+}
+
+std::string resolveSurrogateModel(const std::string& model,
+                                  const std::vector<CorrelationTable>& tables) {
+  if (model == "pchip") return "monotone";
+  if (model != "auto") return model;
+  return tables.size() == 1 && isOneFamily(tables.front()) ? "monotone" : "gp";
+}
+
+std::unique_ptr<FlowTimeSurrogate> makeFlowTimeSurrogate(
+    const std::string& name, const std::vector<CorrelationTable>& tables,
+    const SurrogateOptions& options) {
+  const std::string model = resolveSurrogateModel(name, tables);
+  if (model == "monotone") {
+    if (tables.size() != 1)
+      throw InputError("model", "monotone",
+                       "interpolates one table; " + std::to_string(tables.size()) +
+                           " given (fit gp or quadratic to several)");
+    return std::make_unique<Surrogate_Monotone1D>(tables.front());
+  }
+  if (model == "gp")
+    return std::make_unique<Surrogate_GaussianProcess>(samplesFromTables(tables), options);
+  if (model == "quadratic") return std::make_unique<Surrogate_Quadratic>(samplesFromTables(tables));
+  throw InputError("model", name, "must be gp, quadratic, monotone (pchip) or auto");
+}
+
+}  // namespace sccmix::core

@@ -1,0 +1,264 @@
+// Flow-time surrogates: the Gaussian process interpolates its rows, recovers a known smooth
+// function on held-out points, its closed-form leave-one-out equals refitting, its sd grows
+// away from the rows, and a fit is reproducible; the quadratic surface is exact on quadratic
+// data; the monotone wrapper is today's pchip; inputs sampled at one value are dropped and
+// flagged; the inverse gives the viscosity of a flow target.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/Correlation.h"
+#include "core/Errors.h"
+#include "core/FlowTargetInversion.h"
+#include "core/FlowTimeSurrogate.h"
+#include "core/Surrogate_GaussianProcess.h"
+#include "core/Surrogate_Monotone1D.h"
+#include "core/Surrogate_Quadratic.h"
+
+namespace {
+
+using namespace sccmix::core;
+
+/// t = a eta^b rho^c exp(d tau) (times in s), smooth and positive.
+double knownTime(double eta, double rho, double tau) {
+  return 0.05 * std::pow(eta, 0.8) * std::pow(rho / 2400, 1.5) * std::exp(0.02 * tau);
+}
+
+/// Curved in the viscosity and the yield stress: no power law.
+double curvedTime(double eta, double rho, double tau) {
+  return 0.2 * eta * (1 + 0.02 * (eta - 10) * (eta - 10)) * (rho / 2400) * (1 + 0.0004 * tau * tau);
+}
+
+/// A table of several families: 5 viscosities x 3 densities x 4 yield stresses.
+CorrelationTable gridTable(double (*f)(double, double, double)) {
+  CorrelationTable t;
+  t.name = "grid";
+  for (double rho : {2300.0, 2425.0, 2550.0})
+    for (double tau : {5.0, 20.0, 35.0, 50.0})
+      for (double eta : {6.0, 8.0, 10.0, 12.0, 14.0}) {
+        t.plastic_viscosity_pa_s.push_back(eta);
+        t.density_rows_kg_m3.push_back(rho);
+        t.yield_stress_rows_pa.push_back(tau);
+        t.t500_s.push_back(f(eta, rho, tau));
+      }
+  return t;
+}
+
+/// Deterministic points inside the grid's ranges.
+std::vector<FlowInputs> heldOut(int n) {
+  std::vector<FlowInputs> q;
+  for (int i = 0; i < n; ++i) {
+    const double u = std::fmod(0.6180339887 * (i + 1), 1.0),
+                 v = std::fmod(0.41421356 * (i + 1), 1.0), w = std::fmod(0.7320508 * (i + 1), 1.0);
+    q.push_back({6 + 8 * u, 2300 + 250 * v, 5 + 45 * w});
+  }
+  return q;
+}
+
+TEST(SurrogateGP, InterpolatesItsRowsWithinTheNoise) {
+  const auto gp = Surrogate_GaussianProcess(samplesFromTables({thesisMix4Table()}));
+  const CorrelationTable t = thesisMix4Table();
+  const std::array<const std::vector<double>*, 4> cols = {&t.t500_s, &t.t200_s, &t.t400_s,
+                                                          &t.level_off_s};
+  for (int k = 0; k < kFlowOutputs; ++k) {
+    double noise = 0;
+    for (const auto& [name, v] : gp.fits()[k].parameters)
+      if (name == "noise_sd_ln_t") noise = v;
+    for (std::size_t i = 0; i < t.plastic_viscosity_pa_s.size(); ++i) {
+      const auto p = gp.predict(t.plastic_viscosity_pa_s[i], t.density_kg_m3, t.yield_stress_pa);
+      const double y = (*cols[k])[i];
+      // within 3 noise sd, and the thesis's two-decimal rounding (half a unit of the last digit)
+      EXPECT_LE(std::abs(std::log(*predictionMean(p, k) / y)), 3 * noise + 0.005 / y)
+          << flowOutputNames()[k] << " row " << i;
+      EXPECT_FALSE(p.extrapolated);
+    }
+  }
+}
+
+TEST(SurrogateGP, RecoversAKnownSmoothFunctionOnHeldOutPoints) {
+  const FlowTimeSamples s = samplesFromTables({gridTable(knownTime)});
+  for (bool linear : {true, false}) {
+    SurrogateOptions o;
+    o.gp_linear_mean = linear;
+    const Surrogate_GaussianProcess gp(s, o);
+    double worst = 0;
+    for (const auto& q : heldOut(50)) {
+      const double t = knownTime(q[0], q[1], q[2]);
+      worst = std::max(worst, std::abs(*gp.predict(q[0], q[1], q[2]).t500_s / t - 1));
+    }
+    // linear mean: the function is linear in (ln eta, ln rho, tau); constant mean: the kernel
+    // carries it
+    EXPECT_LT(worst, linear ? 1e-3 : 1e-2) << "linear mean " << linear;
+  }
+}
+
+TEST(SurrogateGP, RecoversACurvedFunctionWithinItsStatedSd) {
+  const Surrogate_GaussianProcess gp(samplesFromTables({gridTable(curvedTime)}));
+  double worst = 0;
+  for (const auto& q : heldOut(50)) {
+    const auto p = gp.predict(q[0], q[1], q[2]);
+    const double t = curvedTime(q[0], q[1], q[2]);
+    worst = std::max(worst, std::abs(*p.t500_s / t - 1));
+    EXPECT_LE(std::abs(*p.t500_s - t), 3 * *p.t500_sd_s) << q[0] << " " << q[1] << " " << q[2];
+  }
+  EXPECT_LT(worst, 0.03);
+}
+
+TEST(SurrogateGP, ClosedFormLeaveOneOutEqualsRefitting) {
+  for (const auto& t : {thesisMix4Table(), gridTable(knownTime)}) {
+    const Surrogate_GaussianProcess gp(samplesFromTables({t}));
+    for (int k = 0; k < kFlowOutputs; ++k) {
+      if (!gp.fits()[k].fitted) continue;
+      const auto refit = gp.leaveOneOutByRefit(k);
+      const auto& closed = gp.fits()[k].loo.predicted_s;
+      ASSERT_EQ(refit.size(), closed.size());
+      for (std::size_t i = 0; i < refit.size(); ++i)
+        EXPECT_NEAR(closed[i] / refit[i], 1.0, 1e-7) << t.name << " output " << k << " row " << i;
+      EXPECT_TRUE(gp.fits()[k].loo.closed_form);
+    }
+  }
+}
+
+TEST(SurrogateGP, SdGrowsAwayFromTheRows) {
+  const Surrogate_GaussianProcess gp(samplesFromTables({thesisMix4Table()}));
+  auto sd = [&](double eta) { return *gp.predict(eta, 2454, 200).t500_sd_s; };
+  EXPECT_LT(sd(10), sd(11));  // a row, then between rows
+  EXPECT_LT(sd(11), sd(17));  // beyond the rows
+  EXPECT_LT(sd(17), sd(25));  // further beyond
+  EXPECT_TRUE(gp.predict(17, 2454, 200).extrapolated);
+}
+
+TEST(SurrogateGP, AFitIsReproducible) {
+  const FlowTimeSamples s = samplesFromTables({gridTable(knownTime)});
+  const Surrogate_GaussianProcess a(s), b(s);
+  for (const auto& q : heldOut(10)) {
+    const auto pa = a.predict(q[0], q[1], q[2]), pb = b.predict(q[0], q[1], q[2]);
+    EXPECT_EQ(*pa.t500_s, *pb.t500_s);
+    EXPECT_EQ(*pa.t500_sd_s, *pb.t500_sd_s);
+  }
+  EXPECT_EQ(a.hyperparameters(0)->log_length_scales, b.hyperparameters(0)->log_length_scales);
+}
+
+TEST(SurrogateGP, InputsSampledAtOneValueAreDroppedAndFlagged) {
+  const Surrogate_GaussianProcess gp(samplesFromTables({thesisMix4Table()}));
+  EXPECT_EQ(gp.hyperparameters(0)->log_length_scales.size(), 1u);  // viscosity only
+  const auto same = gp.predict(9, 2454, 200);
+  EXPECT_FALSE(same.extrapolated);
+  EXPECT_TRUE(same.extrapolated_inputs.empty());
+  const auto other = gp.predict(9, 2380, 200);
+  EXPECT_TRUE(other.extrapolated);
+  ASSERT_EQ(other.extrapolated_inputs.size(), 1u);
+  EXPECT_EQ(other.extrapolated_inputs[0], "density_kg_m3");
+  EXPECT_EQ(other.model, "gp");
+  EXPECT_EQ(other.table, "thesis_mix4");
+}
+
+TEST(SurrogateQuadratic, ExactOnQuadraticData) {
+  // ln t quadratic in (ln eta, ln rho, tau), with cross terms
+  auto f = [](double eta, double rho, double tau) {
+    const double a = std::log(eta), b = std::log(rho / 2400), c = tau / 50;
+    return std::exp(-1 + 0.9 * a + 1.2 * b + 0.3 * c + 0.1 * a * a - 2 * b * b + 0.05 * c * c +
+                    0.2 * a * b - 0.1 * a * c + 0.3 * b * c);
+  };
+  const Surrogate_Quadratic q(samplesFromTables({gridTable(f)}));
+  for (const auto& x : heldOut(20))
+    EXPECT_NEAR(*q.predict(x[0], x[1], x[2]).t500_s / f(x[0], x[1], x[2]), 1.0, 1e-9);
+  EXPECT_LT(q.fits()[0].loo.max_abs_pct, 1e-7);
+  EXPECT_LT(*q.predict(10, 2400, 20).t500_sd_s, 1e-6);  // no residual: no spread
+}
+
+TEST(SurrogateQuadratic, ClosedFormLeaveOneOutEqualsRefitting) {
+  const Surrogate_Quadratic q(samplesFromTables({gridTable(knownTime)}));
+  const auto refit = q.leaveOneOutByRefit(0);
+  const auto& closed = q.fits()[0].loo.predicted_s;
+  ASSERT_EQ(refit.size(), closed.size());
+  for (std::size_t i = 0; i < refit.size(); ++i) EXPECT_NEAR(closed[i] / refit[i], 1.0, 1e-9);
+  const Surrogate_Quadratic thesis(samplesFromTables({thesisMix4Table()}));
+  EXPECT_TRUE(thesis.fits()[3].fitted);
+  EXPECT_TRUE(thesis.predict(10, 2454, 200).t500_sd_s);
+}
+
+TEST(SurrogateMonotone1D, EqualsTodaysPchip) {
+  const CorrelationTable t = thesisMix4Table();
+  const Surrogate_Monotone1D m(t);
+  for (double eta = 3; eta <= 18; eta += 0.37) {
+    const auto p = m.predict(eta, 2380, 12);
+    const auto ref = predictFlowTimes(t, eta);
+    EXPECT_EQ(*p.t500_s, *ref.t500_s);
+    EXPECT_EQ(*p.t200_s, *ref.t200_s);
+    EXPECT_EQ(*p.t400_s, *ref.t400_s);
+    EXPECT_EQ(*p.level_off_s, *ref.level_off_s);
+    EXPECT_EQ(p.extrapolated, ref.extrapolated);
+    EXPECT_FALSE(p.uncertainty_known);
+    EXPECT_FALSE(p.t500_sd_s);
+    EXPECT_EQ(p.inputs_not_modelled.size(), 2u);  // density and yield stress: the family's
+  }
+  EXPECT_FALSE(m.fits()[0].loo.closed_form);
+  EXPECT_EQ(m.fits()[0].loo.rows, 5);
+  EXPECT_GT(m.fits()[0].loo.rms_s, 0);
+}
+
+TEST(SurrogateRegistry, PicksTheModelByName) {
+  const CorrelationTable t = thesisMix4Table();
+  EXPECT_EQ(makeFlowTimeSurrogate("gp", {t})->model(), "gp");
+  EXPECT_EQ(makeFlowTimeSurrogate("quadratic", {t})->model(), "quadratic");
+  EXPECT_EQ(makeFlowTimeSurrogate("monotone", {t})->model(), "monotone");
+  EXPECT_EQ(makeFlowTimeSurrogate("pchip", {t})->model(), "monotone");
+  EXPECT_EQ(makeFlowTimeSurrogate("auto", {t})->model(), "monotone");
+  EXPECT_EQ(makeFlowTimeSurrogate("auto", {gridTable(knownTime)})->model(), "gp");
+  EXPECT_THROW(makeFlowTimeSurrogate("kriging", {t}), InputError);
+  EXPECT_THROW(makeFlowTimeSurrogate("monotone", {gridTable(knownTime)}), InputError);
+  EXPECT_THROW(makeFlowTimeSurrogate("monotone", {t, t}), InputError);
+  EXPECT_EQ(makeFlowTimeSurrogate("gp", {t, gridTable(knownTime)})->source(), "thesis_mix4+grid");
+}
+
+TEST(SurrogateTables, PerRowInputsAreChecked) {
+  CorrelationTable t = gridTable(knownTime);
+  EXPECT_NO_THROW(validateCorrelationTable(t));
+  EXPECT_FALSE(isOneFamily(t));
+  EXPECT_THROW(predictFlowTimes(t, 10), InputError);
+  t.density_rows_kg_m3.pop_back();
+  EXPECT_THROW(validateCorrelationTable(t), InputError);
+  t = gridTable(knownTime);
+  t.yield_stress_rows_pa[3] = -1;
+  EXPECT_THROW(validateCorrelationTable(t), InputError);
+}
+
+TEST(FlowTargetInversion, MonotoneEqualsTheTablesInverse) {
+  const Surrogate_Monotone1D m(thesisMix4Table());
+  for (double t500 : {1.8, 2.2, 2.5, 2.85}) {
+    FlowTarget target;
+    target.t500_s = t500;
+    const auto r = viscosityForFlowTarget(m, target, 2454, 200);
+    EXPECT_EQ(r.plastic_viscosity_pa_s, viscosityForT500(thesisMix4Table(), t500));
+    EXPECT_FALSE(r.low_pa_s);  // no stated uncertainty
+  }
+  FlowTarget out;
+  out.t500_s = 4;
+  EXPECT_THROW(viscosityForFlowTarget(m, out, 2454, 200), InputError);
+}
+
+TEST(FlowTargetInversion, GpGivesTheViscosityAndItsRange) {
+  const Surrogate_GaussianProcess gp(samplesFromTables({gridTable(curvedTime)}));
+  FlowTarget target;
+  target.t500_s = curvedTime(9, 2400, 20);
+  const auto r = viscosityForFlowTarget(gp, target, 2400, 20);
+  EXPECT_NEAR(r.plastic_viscosity_pa_s, 9, 0.1);
+  EXPECT_NEAR(*r.predicted.t500_s, *target.t500_s, 1e-9);
+  ASSERT_TRUE(r.low_pa_s && r.high_pa_s);
+  EXPECT_LT(*r.low_pa_s, r.plastic_viscosity_pa_s);
+  EXPECT_GT(*r.high_pa_s, r.plastic_viscosity_pa_s);
+  // Two targets of one mix: the same viscosity.
+  const Surrogate_GaussianProcess thesis(samplesFromTables({thesisMix4Table()}));
+  FlowTarget two;
+  two.t500_s = 2.2;
+  two.level_off_s = 6.9;
+  EXPECT_NEAR(viscosityForFlowTarget(thesis, two, 2454, 200).plastic_viscosity_pa_s, 10, 0.3);
+  FlowTarget none;
+  EXPECT_THROW(viscosityForFlowTarget(gp, none, 2400, 20), InputError);
+  FlowTarget lbox;
+  lbox.t400_s = 0.6;  // the grid has no L-box column
+  EXPECT_THROW(viscosityForFlowTarget(gp, lbox, 2400, 20), InputError);
+}
+
+}  // namespace
