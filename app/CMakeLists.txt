@@ -14,6 +14,7 @@ add_library(sccmix_app_lib STATIC
   DbCommand.cpp
   ExportCommand.cpp
   MixOutput.cpp
+  FlowSource.cpp
   ProportionCommand.cpp
   DesignCommand.cpp
   MixTableCommand.cpp

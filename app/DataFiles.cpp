@@ -170,8 +170,15 @@ core::CorrelationTable correlationTableFromJson(const json& j, const std::string
     core::CorrelationTable t;
     t.name = str(j, "name", "table", false);
     t.source = str(j, "source", "table", false);
-    t.density_kg_m3 = num(j, "density_kg_m3", "table", 0.0);
-    t.yield_stress_pa = num(j, "yield_stress_pa", "table", 0.0);
+    // One value (a table of one family) or one per row (several families).
+    if (j.contains("density_kg_m3") && j.at("density_kg_m3").is_array())
+      t.density_rows_kg_m3 = numbers(j, "density_kg_m3", "table");
+    else
+      t.density_kg_m3 = num(j, "density_kg_m3", "table", 0.0);
+    if (j.contains("yield_stress_pa") && j.at("yield_stress_pa").is_array())
+      t.yield_stress_rows_pa = numbers(j, "yield_stress_pa", "table");
+    else
+      t.yield_stress_pa = num(j, "yield_stress_pa", "table", 0.0);
     t.plastic_viscosity_pa_s = numbers(j, "plastic_viscosity_pa_s", "table");
     t.t500_s = numbers(j, "t500_s", "table");
     // The thesis's file says lbox_t200_s; accept the short names too.

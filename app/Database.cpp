@@ -698,9 +698,9 @@ std::unique_ptr<Database> openProjectDatabase(const AppContext& ctx, DbUse use) 
     rec.name = j.value("name", std::string("thesis_mix4"));
     rec.source = j.value("source", table.string());
     rec.json = j.dump();
+    // No default table is set here: without one set by `db import --default`, predictions
+    // take data/tables/defaults.json (app/FlowSource.h).
     db->seedCorrelationTable(rec);
-    if (!db->setting("default_correlation_table"))
-      db->setSetting("default_correlation_table", rec.name);
     const fs::path mats = fs::path(ctx.dataDir()) / "materials.json";
     const nlohmann::json mj = readJsonFile(mats.string(), "material library");
     if (mj.contains("materials") && mj.at("materials").is_object())

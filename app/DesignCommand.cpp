@@ -61,7 +61,32 @@ core::InterpolatedGrade strengthGrade(const DesignCommandOptions& o, const AppCo
   }
 }
 
+/// One line on the flow target: the times, where, and the viscosity with its range.
+std::string flowTargetText(const DesignCommandOptions& o, const core::FlowTargetViscosity& t) {
+  std::string s = "Flow target";
+  if (o.target_t500_s) s += " t500 " + fixed(*o.target_t500_s, 2) + " s";
+  if (o.target_t400_s) s += " t400 " + fixed(*o.target_t400_s, 2) + " s";
+  if (o.target_level_off_s) s += " level-off " + fixed(*o.target_level_off_s, 2) + " s";
+  s += " at " + fixed(t.predicted.density_kg_m3, 0) + " kg/m3 and " +
+       fixed(t.predicted.yield_stress_pa, 1) + " Pa (" + t.predicted.model + ", " +
+       t.predicted.table + "): plastic viscosity " + fixed(t.plastic_viscosity_pa_s, 2) + " Pa s";
+  if (t.low_pa_s && t.high_pa_s)
+    s += ", one sigma " + fixed(*t.low_pa_s, 2) + "-" + fixed(*t.high_pa_s, 2) + " Pa s" +
+         (t.range_clipped ? " (clipped to the sampled viscosities)" : "");
+  else
+    s += ", uncertainty unknown (" + t.predicted.model + " states none)";
+  return s;
+}
+
 }  // namespace
+
+std::string predictionSourceText(const core::FlowTimePrediction& p) {
+  if (p.model == "monotone" && !p.uncertainty_known)
+    return "predictions from table " + p.table + " (* extrapolated beyond the table)";
+  return "predictions from " + p.model + " fitted to " + p.table +
+         " (± one sd of a new run; * extrapolated beyond the sampled viscosity, density or "
+         "yield stress)";
+}
 
 core::DesignRequest makeDesignRequest(const DesignCommandOptions& o, const AppContext& ctx,
                                       const Database& db,
@@ -96,23 +121,66 @@ core::DesignRequest makeDesignRequest(const DesignCommandOptions& o, const AppCo
   rq.air_content = o.air_pct / 100.0;
   rq.tolerance = o.tolerance_pct / 100.0;
   rq.paste_model = ctx.pasteModel();
-  rq.correlation = correlationTableFromDb(db);
+  const FlowSource& flow = loadFlowSource(o.flow, ctx, db);
+  rq.correlation = flow.tables.front();
+  rq.surrogate = flow.surrogate;
+  rq.yield_stress_pa = flow.yield_stress_pa;
   rq.classes = loadClassRules(ctx);
-  if (o.target_t500_s) {
+  if (o.target_t500_s || o.target_t400_s || o.target_level_off_s) {
     if (o.target_viscosity_pa_s)
-      throw core::UsageError("design: give --target-viscosity or --target-t500, not both");
+      throw core::UsageError(
+          "design: give --target-viscosity or a flow target (--t500, --t400, --level-off), not "
+          "both");
     if (rq.grade.fibres_volume_fraction > 0 || o.fibres_volume_fraction.value_or(0) > 0)
       throw core::UsageError(
-          "design: --target-t500 sets the viscosity without fibres; with fibres give "
+          "design: a flow target sets the viscosity without fibres; with fibres give "
           "--target-viscosity");
-    try {
-      rq.target_viscosity_pa_s = core::viscosityForT500(*rq.correlation, *o.target_t500_s);
-    } catch (const core::InputError& e) {
-      asOption(e, "target_t500_s", "--target-t500");
-    }
+    rq.target_viscosity_pa_s = flowTargetViscosity(o, rq)->plastic_viscosity_pa_s;
   }
   if (interpolated) *interpolated = ig;
   return rq;
+}
+
+std::optional<core::FlowTargetViscosity> flowTargetViscosity(const DesignCommandOptions& o,
+                                                             const core::DesignRequest& rq) {
+  core::FlowTarget target;
+  target.t500_s = o.target_t500_s;
+  target.t400_s = o.target_t400_s;
+  target.level_off_s = o.target_level_off_s;
+  if (target.empty() || !rq.surrogate) return std::nullopt;
+  if (!rq.reference_mix)
+    throw core::UsageError("design: a flow target needs the grade's reference mix (its density)");
+  const double rho = core::computeRecipeSummary(*rq.reference_mix).fresh_density_kg_m3;
+  try {
+    return core::viscosityForFlowTarget(*rq.surrogate, target, rho, rq.yield_stress_pa);
+  } catch (const core::InputError& e) {
+    if (e.field() == "target_t400_s") asOption(e, e.field(), "--t400");
+    if (e.field() == "target_level_off_s") asOption(e, e.field(), "--level-off");
+    asOption(e, "target_t500_s", "--target-t500");
+  }
+}
+
+ordered_json flowTargetJson(const DesignCommandOptions& o, const core::FlowTargetViscosity& t,
+                            const core::DesignRequest& rq) {
+  auto opt = [](const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(); };
+  ordered_json j;
+  j["t500_s"] = opt(o.target_t500_s);
+  j["t400_s"] = opt(o.target_t400_s);
+  j["level_off_s"] = opt(o.target_level_off_s);
+  j["density_kg_m3"] = t.predicted.density_kg_m3;
+  j["density_source"] = "the grade's reference mix " + rq.grade.reference_mix;
+  j["yield_stress_pa"] = t.predicted.yield_stress_pa;
+  j["source"] = rq.surrogate->source();
+  j["model"] = rq.surrogate->model();
+  j["plastic_viscosity_pa_s"] = t.plastic_viscosity_pa_s;
+  j["plastic_viscosity_low_pa_s"] = opt(t.low_pa_s);
+  j["plastic_viscosity_high_pa_s"] = opt(t.high_pa_s);
+  j["uncertainty"] = t.low_pa_s ? "viscosities where chi2 <= chi2_min + 1 (one sigma)"
+                                : "unknown: the model states no uncertainty";
+  j["range_clipped_to_table"] = t.range_clipped;
+  j["chi2"] = t.chi2;
+  j["predicted"] = predictionJson(t.predicted);
+  return j;
 }
 
 ordered_json strengthTargetJson(const core::InterpolatedGrade& g, const DesignCommandOptions& o) {
@@ -130,8 +198,10 @@ ordered_json strengthTargetJson(const core::InterpolatedGrade& g, const DesignCo
   j["superplasticiser_to_water"] = g.grade.superplasticiser_to_water;
   j["paste_to_solids"] = g.grade.paste_to_solids;
   j["target_viscosity_source"] =
-      o.target_t500_s ? "--target-t500"
-                      : (o.target_viscosity_pa_s ? "--target-viscosity" : "interpolated");
+      o.target_t400_s || o.target_level_off_s
+          ? "flow target"
+          : (o.target_t500_s ? "--target-t500"
+                             : (o.target_viscosity_pa_s ? "--target-viscosity" : "interpolated"));
   j["rule"] = g.rule;
   return j;
 }
@@ -143,6 +213,8 @@ ordered_json designInputsJson(const DesignCommandOptions& o, const core::DesignR
   if (o.strength_mpa) j["strength_mpa"] = *o.strength_mpa;
   if (!o.strength_class.empty()) j["strength_class"] = o.strength_class;
   if (o.target_t500_s) j["target_t500_s"] = *o.target_t500_s;
+  if (o.target_t400_s) j["target_t400_s"] = *o.target_t400_s;
+  if (o.target_level_off_s) j["target_level_off_s"] = *o.target_level_off_s;
   j["target_viscosity_pa_s"] =
       o.target_viscosity_pa_s ? ordered_json(*o.target_viscosity_pa_s) : ordered_json();
   j["count"] = o.count;
@@ -152,7 +224,9 @@ ordered_json designInputsJson(const DesignCommandOptions& o, const core::DesignR
   j["air_pct"] = o.air_pct;
   j["tolerance_pct"] = o.tolerance_pct;
   j["reference_mix"] = rq.grade.reference_mix;
-  j["correlation_table"] = rq.correlation ? rq.correlation->name : std::string();
+  j["correlation_table"] = rq.surrogate ? rq.surrogate->source()
+                                        : (rq.correlation ? rq.correlation->name : std::string());
+  if (rq.surrogate) j["flow_model"] = rq.surrogate->model();
   return j;
 }
 
@@ -258,20 +332,21 @@ TextTable designTable(const core::DesignResult& r) {
   row("error (%)", [](const core::DesignedMix& m) {
     return fixed(std::abs(m.error_pct) < 0.005 ? 0.0 : m.error_pct, 2);  // no "-0.00"
   });
-  auto time = [](const std::optional<double>& v, bool extrapolated) {
-    return v ? fixed(*v, 2) + (extrapolated ? "*" : "") : std::string("-");
+  auto time = [](const std::optional<double>& v, const std::optional<double>& sd,
+                 bool extrapolated) {
+    return v ? timeWithSd(v, sd, 2) + (extrapolated ? "*" : "") : std::string("-");
   };
   row("t500 (s)", [&](const core::DesignedMix& m) {
-    return time(m.predicted.t500_s, m.predicted.extrapolated);
+    return time(m.predicted.t500_s, m.predicted.t500_sd_s, m.predicted.extrapolated);
   });
   row("L-box t200 (s)", [&](const core::DesignedMix& m) {
-    return time(m.predicted.t200_s, m.predicted.extrapolated);
+    return time(m.predicted.t200_s, m.predicted.t200_sd_s, m.predicted.extrapolated);
   });
   row("L-box t400 (s)", [&](const core::DesignedMix& m) {
-    return time(m.predicted.t400_s, m.predicted.extrapolated);
+    return time(m.predicted.t400_s, m.predicted.t400_sd_s, m.predicted.extrapolated);
   });
   row("L-box level-off (s)", [&](const core::DesignedMix& m) {
-    return time(m.predicted.level_off_s, m.predicted.extrapolated);
+    return time(m.predicted.level_off_s, m.predicted.level_off_sd_s, m.predicted.extrapolated);
   });
   row("EN 206 classes", [](const core::DesignedMix& m) {
     std::string s;
@@ -344,10 +419,18 @@ void setupDesignCommand(CLI::App& parent, AppContext& ctx) {
                                "Target plastic viscosity without fibres, Pa s (default: the "
                                "grade's, interpolated for --strength-mpa and --class)")
                    ->check(checks::positive("Pa s"));
-  cmd->add_option("--target-t500", o->target_t500_s,
-                  "Target slump-flow t500, s: the viscosity the correlation table gives it")
+  cmd->add_option("--t500,--target-t500", o->target_t500_s,
+                  "Target slump-flow t500, s: the viscosity the flow-time surrogate gives it at "
+                  "the grade's density")
       ->check(checks::positive("s"))
       ->excludes(visc);
+  cmd->add_option("--t400", o->target_t400_s, "Target L-box t400, s (with or without --t500)")
+      ->check(checks::positive("s"))
+      ->excludes(visc);
+  cmd->add_option("--level-off", o->target_level_off_s, "Target L-box level-off time, s")
+      ->check(checks::positive("s"))
+      ->excludes(visc);
+  addFlowSourceOptions(*cmd, o->flow);
   cmd->add_option("--count", o->count, "Number of distinct mixes")
       ->capture_default_str()
       ->check(checks::integerRange(1, 50));
@@ -378,6 +461,10 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
   const core::DesignResult r = core::designMixes(rq);
   ordered_json j = designResultJson(r, rq, inputs);
   if (ig) j["strength_target"] = strengthTargetJson(*ig, o);
+  const std::optional<core::FlowTargetViscosity> ft = flowTargetViscosity(o, rq);
+  if (ft) j["flow_target"] = flowTargetJson(o, *ft, rq);
+  if (!o.flow.tables.empty() || rq.surrogate->model() != "monotone")
+    j["flow_source"] = flowSourceJson(loadFlowSource(o.flow, ctx, *db));
   if (!r.feasible || r.mixes.empty()) {
     if (o.json) std::cout << j.dump(2) << "\n";
     throw core::CommandFailed(infeasibleMessage(r, rq), core::ExitCode::Infeasible);
@@ -422,10 +509,10 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
             << ", target "
             << fixed(rq.target_viscosity_pa_s.value_or(rq.grade.target_viscosity_pa_s), 2)
             << " Pa s without fibres; stored as design:" << id << "\n\n";
+  if (ft) std::cout << flowTargetText(o, *ft) << "\n\n";
   std::cout << designTable(r).str();
   if (!r.mixes.empty())
-    std::cout << "\npredictions from table " << r.mixes.front().predicted.table
-              << " (* extrapolated beyond the table)\n";
+    std::cout << "\n" << predictionSourceText(r.mixes.front().predicted) << "\n";
   if (!r.mixes.empty() && r.mixes.front().strength)
     std::cout << "strengths: mean 28-day and 1 sigma by " << r.mixes.front().strength->model
               << " (data/strength_model.json); class: EN 206, f_ck = mean - "

@@ -1,6 +1,7 @@
 #pragma once
 // `sccmix design (--grade G | --strength-mpa F | --class C55/67)
-//   [--target-viscosity PA_S | --target-t500 S] [--count N] [--fibres VF]
+//   [--target-viscosity PA_S | --t500 S [--t400 S] [--level-off S]] [--count N] [--fibres VF]
+//   [--table NAME[,NAME...]] [--model auto|gp|quadratic|monotone]
 //   [--objective closest|min-cement|min-cost|min-co2] [--air PCT] [--tolerance PCT]
 //   [--json] [--out DIR]`
 //
@@ -9,6 +10,11 @@
 // (core/GradeInterpolation.h): the target mean strength f_ck + margin is a
 // constraint of the search; JSON then also has `strength_target`.
 // Every mix has `strength` (its predicted strength, core/Strength.h).
+//
+// Design by flow target: --t500 (also --target-t500), --t400, --level-off give the target
+// times; the flow-time surrogate (FlowSource.h) inverted at the grade's density (its
+// reference mix's) and the engine's yield stress gives the viscosity target and its one-sigma
+// range (core/FlowTargetInversion.h); JSON `flow_target` carries them.
 //
 // The NLopt design search (core::designMixes): N distinct mixes of exactly
 // 1 m3 (minus air) at the grade's w/b and SP/w within the tolerance of the
@@ -29,8 +35,10 @@
 
 #include "AppContext.h"
 #include "Database.h"
+#include "FlowSource.h"
 #include "TextTable.h"
 #include "core/DesignSearch.h"
+#include "core/FlowTargetInversion.h"
 #include "core/GradeInterpolation.h"
 
 namespace sccmix::app {
@@ -40,7 +48,10 @@ struct DesignCommandOptions {
   std::optional<double> strength_mpa;  ///< f_ck,cube, MPa
   std::string strength_class;          ///< EN 206, "C55/67"
   std::optional<double> target_viscosity_pa_s;
-  std::optional<double> target_t500_s;
+  std::optional<double> target_t500_s;  ///< --t500 (or --target-t500)
+  std::optional<double> target_t400_s;
+  std::optional<double> target_level_off_s;
+  FlowSourceOptions flow;
   int count = 4;
   std::optional<double> fibres_volume_fraction;
   std::string objective = "closest";
@@ -57,6 +68,17 @@ struct DesignCommandOptions {
 core::DesignRequest makeDesignRequest(
     const DesignCommandOptions& options, const AppContext& ctx, const Database& db,
     std::optional<core::InterpolatedGrade>* interpolated = nullptr);
+
+/// The viscosity of the flow target of the options (none without one): the request's
+/// surrogate inverted at its grade's density and yield stress.
+std::optional<core::FlowTargetViscosity> flowTargetViscosity(const DesignCommandOptions& options,
+                                                             const core::DesignRequest& request);
+
+/// `flow_target`: the targets, the density and yield stress, the implied viscosity and its
+/// one-sigma range, the prediction there, the source.
+nlohmann::ordered_json flowTargetJson(const DesignCommandOptions& options,
+                                      const core::FlowTargetViscosity& target,
+                                      const core::DesignRequest& request);
 
 /// `strength_target` of an interpolated design: f_ck, target mean, margin,
 /// model, neighbours, weight and the rule.
@@ -76,6 +98,9 @@ nlohmann::ordered_json designResultJson(const core::DesignResult& result,
 /// The request flags as JSON (stored with the design, and as provenance).
 nlohmann::ordered_json designInputsJson(const DesignCommandOptions& options,
                                         const core::DesignRequest& request);
+
+/// The line under a mix table that names the predictions' source and marks.
+std::string predictionSourceText(const core::FlowTimePrediction& p);
 
 /// A thesis-style typical-mix table: a row per quantity, a column per mix.
 TextTable designTable(const core::DesignResult& result);

@@ -26,6 +26,18 @@ ordered_json predictionJson(const core::FlowTimePrediction& p) {
   j["extrapolated"] = p.extrapolated;
   if (p.extrapolated)
     j["table_range_pa_s"] = {p.table_min_viscosity_pa_s, p.table_max_viscosity_pa_s};
+  // What the surrogates add (app/FlowSource.h): the model, the query, one sd per time.
+  j["model"] = p.model;
+  j["t500_sd_s"] = opt(p.t500_sd_s);
+  j["t200_sd_s"] = opt(p.t200_sd_s);
+  j["t400_sd_s"] = opt(p.t400_sd_s);
+  j["level_off_sd_s"] = opt(p.level_off_sd_s);
+  j["uncertainty_known"] = p.uncertainty_known;
+  j["plastic_viscosity_pa_s"] = p.plastic_viscosity_pa_s;
+  j["density_kg_m3"] = p.density_kg_m3;
+  j["yield_stress_pa"] = p.yield_stress_pa;
+  j["extrapolated_inputs"] = p.extrapolated_inputs;
+  j["inputs_not_modelled"] = p.inputs_not_modelled;
   return j;
 }
 

@@ -10,7 +10,10 @@
 
 namespace sccmix::app {
 
-/// {t500_s, t200_s, t400_s, level_off_s, table, extrapolated}; absent times are null.
+/// {t500_s, t200_s, t400_s, level_off_s, table, extrapolated[, table_range_pa_s], model,
+/// t500_sd_s, t200_sd_s, t400_sd_s, level_off_sd_s, uncertainty_known, plastic_viscosity_pa_s,
+/// density_kg_m3, yield_stress_pa, extrapolated_inputs, inputs_not_modelled}; absent times
+/// and sds are null.
 nlohmann::ordered_json predictionJson(const core::FlowTimePrediction& p);
 /// {"VS": "VS2", ...}: only the families whose quantity is known.
 nlohmann::ordered_json classesJson(const core::FreshClasses& c);

@@ -10,6 +10,7 @@
 #include "DataFiles.h"
 #include "Database.h"
 #include "DesignCommand.h"
+#include "FlowSource.h"
 #include "MixOutput.h"
 #include "OptionChecks.h"
 #include "TextTable.h"
@@ -62,7 +63,13 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
                         "cylinder_strength_mpa",
                         "cylinder_strength_uncertainty_mpa",
                         "strength_class",
-                        "strength_model"})
+                        "strength_model",
+                        "t500_sd_s",
+                        "t200_sd_s",
+                        "t400_sd_s",
+                        "level_off_sd_s",
+                        "flow_model",
+                        "extrapolated_inputs"})
     header.push_back(h);
   TextTable t(header);
   for (const auto& g : runs) {
@@ -101,10 +108,37 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
       row.push_back(st ? fixed(st->cylinder_strength_uncertainty_mpa, 2) : std::string());
       row.push_back(st ? st->strength_class.value_or("") : std::string());
       row.push_back(st ? st->model : std::string());
+      row.push_back(csvNumber(m.predicted.t500_sd_s, 3));
+      row.push_back(csvNumber(m.predicted.t200_sd_s, 3));
+      row.push_back(csvNumber(m.predicted.t400_sd_s, 3));
+      row.push_back(csvNumber(m.predicted.level_off_sd_s, 3));
+      row.push_back(m.predicted.model);
+      std::string ext;
+      for (const auto& e : m.predicted.extrapolated_inputs) ext += (ext.empty() ? "" : " ") + e;
+      row.push_back(ext);
       t.addRow(row);
     }
   }
   return t.csv();
+}
+
+/// The line under the tables: the source, its ranges, the marks.
+std::string flowFootnote(const FlowSource& flow) {
+  const core::FlowTimeSurrogate& s = *flow.surrogate;
+  const core::FlowInputRanges& r = s.ranges();
+  if (flow.model == "monotone")
+    return "Predicted flow times from correlation table " + s.source() +
+           " (* = extrapolated beyond its " + fixed(r.min[0], 0) + "-" + fixed(r.max[0], 0) +
+           " Pa s)" + (s.description().empty() ? "" : ": " + s.description());
+  auto range = [&](int d, int digits, const char* unit) {
+    return r.varies[d] ? fixed(r.min[d], digits) + "-" + fixed(r.max[d], digits) + unit
+                       : fixed(r.min[d], digits) + unit + " only";
+  };
+  return "Predicted flow times (± one sd of a new run) by " + flow.model + " fitted to " +
+         s.source() + " at each mix's viscosity and density and " + fixed(flow.yield_stress_pa, 1) +
+         " Pa yield stress (* = extrapolated beyond its " + range(0, 1, " Pa s") + ", " +
+         range(1, 0, " kg/m3") + ", " + range(2, 1, " Pa") + ")" +
+         (s.description().empty() ? "" : ": " + s.description());
 }
 
 }  // namespace
@@ -126,6 +160,7 @@ void setupMixTableCommand(CLI::App& parent, AppContext& ctx) {
   cmd->add_option("--objective", o->objective, "Objective of the design search")
       ->capture_default_str()
       ->check(CLI::IsMember({"closest", "min-cement", "min-cost", "min-co2"}));
+  addFlowSourceOptions(*cmd, o->flow);
   cmd->callback([o, &ctx] { runMixTable(*o, ctx); });
 }
 
@@ -139,6 +174,7 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
     d.grade = g;
     d.count = o.count;
     d.objective = o.objective;
+    d.flow = o.flow;
     core::DesignRequest rq = makeDesignRequest(d, ctx, *db);
     const bool seen = std::any_of(runs.begin(), runs.end(), [&](const GradeRun& r) {
       return r.request.grade.id == rq.grade.id;
@@ -155,11 +191,13 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
     if (!run.result.feasible || run.result.mixes.empty())
       failures.push_back(infeasibleMessage(run.result, run.request));
   }
-  const core::CorrelationTable& table = *runs.front().request.correlation;
+  const FlowSource& flow = loadFlowSource(o.flow, ctx, *db);
+  const core::FlowTimeSurrogate& surrogate = *flow.surrogate;
 
   if (o.format == "json") {
     ordered_json j;
-    j["correlation_table"] = {{"name", table.name}, {"source", table.source}};
+    j["correlation_table"] = {{"name", surrogate.source()}, {"source", surrogate.description()}};
+    if (!o.flow.tables.empty() || flow.model != "monotone") j["flow_source"] = flowSourceJson(flow);
     j["count"] = o.count;
     ordered_json grades = ordered_json::array();
     for (const auto& run : runs) {
@@ -167,6 +205,7 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
       d.grade = run.request.grade.id;
       d.count = o.count;
       d.objective = o.objective;
+      d.flow = o.flow;
       grades.push_back(designResultJson(run.result, run.request, designInputsJson(d, run.request)));
     }
     j["grades"] = grades;
@@ -192,10 +231,7 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
       const TextTable t = designTable(run.result);
       std::cout << (md ? t.markdown() : t.str()) << "\n";
     }
-    std::cout << "Predicted flow times from correlation table " << table.name
-              << " (* = extrapolated beyond its " << fixed(table.plastic_viscosity_pa_s.front(), 0)
-              << "-" << fixed(table.plastic_viscosity_pa_s.back(), 0) << " Pa s)"
-              << (table.source.empty() ? "" : ": " + table.source) << "\n";
+    std::cout << flowFootnote(flow) << "\n";
   }
   if (!failures.empty()) {
     std::string msg;

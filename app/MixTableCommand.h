@@ -1,15 +1,17 @@
 #pragma once
 // `sccmix mix-table [--grades 35,45,60,80,100] [--count 4]
-//   [--format text|csv|json|markdown] [--objective closest|...]`
+//   [--format text|csv|json|markdown] [--objective closest|...]
+//   [--table NAME[,NAME...]] [--model auto|gp|quadratic|monotone]`
 //
 // The thesis's typical-mix tables, one per grade, by the design search:
 // constituents, SP/w, w/b, w/c, viscosity without and with fibres, error %,
-// predicted t500, t200, t400, level-off time (from the database's default
-// correlation table, thesis_mix4 until the engine builds its own; every
-// prediction names its table), EN 206 classes, and the predicted cube and
-// cylinder strength with its EN 206 compressive-strength class
+// predicted t500, t200, t400, level-off time with their sd where the source
+// states one (FlowSource.h: data/tables/defaults.json, thesis_mix4 until the
+// engine's tables are shipped; every prediction names its source), EN 206 classes, and the
+// predicted cube and cylinder strength with its EN 206 compressive-strength class
 // (data/strength_model.json). README's main job.
-// csv: one row per mix (grade, mix, constituents in kg/m3, ratios, ...).
+// csv: one row per mix (grade, mix, constituents in kg/m3, ratios, ...; the
+// sds, the flow model and the extrapolated inputs last).
 // json: {"correlation_table", "grades": [design of each grade (as `design --json`)]}.
 // A grade that is infeasible is reported and the command exits 4 at the end.
 #include <CLI/CLI.hpp>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "AppContext.h"
+#include "FlowSource.h"
 
 namespace sccmix::app {
 
@@ -25,6 +28,7 @@ struct MixTableCommandOptions {
   int count = 4;
   std::string format = "text";
   std::string objective = "closest";
+  FlowSourceOptions flow;  ///< --table, --model (FlowSource.h)
 };
 
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx);

@@ -8,6 +8,7 @@
 #include "AppContext.h"
 #include "DataFiles.h"
 #include "Database.h"
+#include "FlowSource.h"
 #include "MixOutput.h"
 #include "OptionChecks.h"
 #include "TextTable.h"
@@ -156,6 +157,7 @@ void setupProportionCommand(CLI::App& parent, AppContext& ctx) {
       ->capture_default_str()
       ->check(checks::range(0.01, 50.0, "%"));
   cmd->add_flag("--json", o->json, "JSON output");
+  addFlowSourceOptions(*cmd, o->flow);
   cmd->callback([o, &ctx] { runProportion(*o, ctx); });
 }
 
@@ -263,12 +265,14 @@ void printProportionText(const ProportionCommandOptions& o, const core::Proporti
             << " m3 to 1 m3 (x " << fixed(1.0 / r.unscaled_volume_m3, 4) << "): eta_NF "
             << fixed(r.recipe_viscosity_without_fibres_pa_s, 2) << " Pa s, eta "
             << fixed(r.recipe_viscosity_pa_s, 2) << " Pa s\n";
-  auto show = [](const std::optional<double>& v) {
-    return v ? fixed(*v, 2) + " s" : std::string("-");
+  auto show = [](const std::optional<double>& v, const std::optional<double>& sd) {
+    return v ? timeWithSd(v, sd, 2) + " s" : std::string("-");
   };
-  std::cout << "predicted (table " << pred.table << (pred.extrapolated ? ", extrapolated" : "")
-            << "): t500 " << show(pred.t500_s) << ", L-box t200 " << show(pred.t200_s) << ", t400 "
-            << show(pred.t400_s) << ", level-off " << show(pred.level_off_s) << "\n";
+  std::cout << "predicted (" << (pred.model == "monotone" ? "table " : pred.model + " on ")
+            << pred.table << (pred.extrapolated ? ", extrapolated" : "") << "): t500 "
+            << show(pred.t500_s, pred.t500_sd_s) << ", L-box t200 "
+            << show(pred.t200_s, pred.t200_sd_s) << ", t400 " << show(pred.t400_s, pred.t400_sd_s)
+            << ", level-off " << show(pred.level_off_s, pred.level_off_sd_s) << "\n";
   std::string cls;
   for (const auto& [f, c] : classes.asMap()) cls += (cls.empty() ? "" : ", ") + c;
   std::cout << "EN 206 classes: " << (cls.empty() ? "-" : cls) << "\n";
@@ -280,7 +284,10 @@ void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
   core::ProportioningInput in = proportioningInput(o, ctx);
   // Step 10: flow times from the database's correlation table.
   auto db = openProjectDatabase(ctx);
-  in.correlation = correlationTableFromDb(*db);
+  const FlowSource& flow = loadFlowSource(o.flow, ctx, *db);
+  in.correlation = flow.tables.front();
+  in.surrogate = flow.surrogate;
+  in.yield_stress_pa = flow.yield_stress_pa;
   const core::ProportioningResult r = core::proportionToViscosity(in, ctx.materials());
   const double final_eta = r.recipe_viscosity_pa_s;
   const core::FlowTimePrediction& pred = r.predicted;
@@ -299,11 +306,17 @@ void runProportion(const ProportionCommandOptions& o, const AppContext& ctx) {
     printProportionJson(o, r, classes, final_recipe, target, inputs);
   else
     printProportionText(o, r, classes);
-  if (pred.extrapolated)
+  if (pred.extrapolated && pred.model == "monotone")
     printWarning(ctx, "the viscosity " + fixed(final_eta, 2) + " Pa s lies outside table " +
                           pred.table + " (" + fixed(pred.table_min_viscosity_pa_s, 1) + "-" +
                           fixed(pred.table_max_viscosity_pa_s, 1) +
                           " Pa s): flow times extrapolated");
+  else if (pred.extrapolated) {
+    std::string which;
+    for (const auto& e : pred.extrapolated_inputs) which += (which.empty() ? "" : ", ") + e;
+    printWarning(ctx, "the mix lies outside the rows of " + pred.table + " in " + which +
+                          ": flow times extrapolated");
+  }
   if (!r.converged)
     throw core::CommandFailed("proportioning did not reach " + fixed(o.target_viscosity_pa_s, 2) +
                                   " Pa s within " + fixed(o.tolerance_pct, 2) + " %: " + r.info,

@@ -7,6 +7,7 @@
 //     [--t PHASE=T,... | --t T1,T2,...] [--order PHASE,...]
 //     [--water-binder R] [--sp-water R] [--fibres VF] [--fibre-length-mm 30]
 //     [--fibre-diameter-mm 0.55] [--tolerance PCT] [--json]
+//     [--table NAME[,NAME...]] [--model auto|gp|quadratic|monotone]
 //
 // --t takes `phase=value` pairs, or plain values in the order of --order;
 // a value may be a fraction (`1/0.87`), so that the product is exactly 1.
@@ -19,7 +20,8 @@
 // JSON: u, x, phi {phase: value}, trials [{trial, cement_kg_m3, kg_per_m3,
 // volume_m3, paste_viscosity_pa_s, plastic_viscosity_without_fibres_pa_s,
 // plastic_viscosity_pa_s, error_pct, within_tolerance}], converged,
-// predicted (step 10, from the database's correlation table), classes,
+// predicted (step 10, from the flow-time source of FlowSource.h at the recipe's
+// viscosity, fresh density and the engine's yield stress, with sds where known), classes,
 // recipe (recipe v1 + provenance). Not converged: the output, then exit 4.
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -27,6 +29,7 @@
 #include <vector>
 
 #include "AppContext.h"
+#include "FlowSource.h"
 #include "core/Proportioning_DeebKarihaloo2013.h"
 
 namespace sccmix::app {
@@ -46,6 +49,7 @@ struct ProportionCommandOptions {
   double fibre_diameter_mm = 0.55;
   double tolerance_pct = 5;
   bool json = false;
+  FlowSourceOptions flow;  ///< step 10's source: --table, --model (FlowSource.h)
 };
 
 /// Parses --t entries against --order (see above). Throws core::UsageError.

@@ -1,14 +1,20 @@
 #include "RecipeCommand.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "AppContext.h"
+#include "Database.h"
+#include "DesignCommand.h"
+#include "FlowSource.h"
+#include "MixOutput.h"
 #include "RecipeFile.h"
 #include "StrengthModelFile.h"
 #include "TextTable.h"
 #include "Warnings.h"
+#include "core/Viscosity.h"
 
 namespace sccmix::app {
 
@@ -21,8 +27,36 @@ void setupRecipeCommand(CLI::App& parent, AppContext& ctx) {
   show->add_option("RECIPE", opt->recipe, "Reference mix id (mix1 ... mix8) or recipe file")
       ->required();
   show->add_flag("--json", opt->json, "JSON output");
+  addFlowSourceOptions(*show, opt->flow);
   show->callback([opt, &ctx] { runRecipeShow(*opt, ctx); });
 }
+
+namespace {
+
+/// The flow times at the recipe's plastic viscosity (core's model with the context's paste
+/// model), fresh density and the source's yield stress; none, with a warning, when the
+/// recipe's viscosity cannot be estimated. Reads the project database only if it exists.
+std::optional<core::FlowTimePrediction> recipeFlowTimes(const RecipeShowOptions& o,
+                                                        const core::Recipe& recipe,
+                                                        const core::RecipeSummary& s,
+                                                        const AppContext& ctx) {
+  double eta = 0;
+  try {
+    core::ViscosityOptions vo;
+    vo.paste_model = ctx.pasteModel();
+    eta = core::estimateViscosity(recipe, vo).plastic_viscosity_pa_s;
+  } catch (const core::InputError& e) {
+    printWarning(ctx, std::string("no predicted flow times: ") + e.what());
+    return std::nullopt;
+  }
+  const std::unique_ptr<Database> db = std::filesystem::exists(ctx.dbPath())
+                                           ? openProjectDatabase(ctx, DbUse::Read)
+                                           : std::make_unique<Database>(":memory:");
+  const FlowSource& flow = loadFlowSource(o.flow, ctx, *db);
+  return flow.surrogate->predict(eta, s.fresh_density_kg_m3, flow.yield_stress_pa);
+}
+
+}  // namespace
 
 void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
@@ -31,6 +65,7 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   std::optional<core::StrengthPrediction> strength;
   if (const core::StrengthModels* models = findStrengthModels(ctx))
     strength = core::predictStrength(*models, loaded.recipe);
+  const std::optional<core::FlowTimePrediction> flow = recipeFlowTimes(o, loaded.recipe, s, ctx);
 
   if (o.json) {
     nlohmann::ordered_json j;
@@ -56,6 +91,7 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
     j["fresh_density_kg_m3"] = s.fresh_density_kg_m3;
     j["warnings"] = s.warnings;
     if (strength) j["strength"] = strengthPredictionJson(*strength);
+    if (flow) j["predicted"] = predictionJson(*flow);
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -80,10 +116,20 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
     r.addRow({"cyl. sigma (MPa)", fixed(strength->cylinder_strength_uncertainty_mpa, 1)});
     r.addRow({"strength class", strength->strength_class.value_or("< C8/10")});
   }
+  if (flow) {
+    const bool ext = flow->extrapolated;
+    r.addRow({"eta (Pa s)", fixed(flow->plastic_viscosity_pa_s, 2)});
+    r.addRow({"t500 (s)", timeWithSd(flow->t500_s, flow->t500_sd_s, 2) + (ext ? "*" : "")});
+    r.addRow({"L-box t200 (s)", timeWithSd(flow->t200_s, flow->t200_sd_s, 2) + (ext ? "*" : "")});
+    r.addRow({"L-box t400 (s)", timeWithSd(flow->t400_s, flow->t400_sd_s, 2) + (ext ? "*" : "")});
+    r.addRow({"L-box level-off (s)",
+              timeWithSd(flow->level_off_s, flow->level_off_sd_s, 2) + (ext ? "*" : "")});
+  }
   std::cout << r.str();
   if (strength)
     std::cout << "strength: predicted mean 28-day and 1 sigma by " << strength->model
               << ", class EN 206 (sccmix strength " << o.recipe << ")\n";
+  if (flow) std::cout << predictionSourceText(*flow) << "\n";
 }
 
 }  // namespace sccmix::app

@@ -13,6 +13,7 @@ namespace {
 constexpr int kGrid = 200;           // viscosities on the sampled range for several targets
 constexpr int kBisectionSteps = 60;  // far below any printed digit
 constexpr int kGoldenSteps = 80;
+constexpr const char* kShortNames[] = {"t500", "t200", "t400", "level-off"};
 
 struct Aim {
   int output;  ///< index as flowOutputNames()
@@ -96,11 +97,11 @@ FlowTargetViscosity viscosityForFlowTarget(const FlowTimeSurrogate& s, const Flo
     const Aim a = m.aims().front();
     const double tlo = m.mean(lo, a.output), thi = m.mean(hi, a.output);
     if (!(tlo < thi) || !(a.target_s >= tlo && a.target_s <= thi))
-      throw InputError(std::string("target_") + flowOutputNames()[a.output],
-                       formatNumber(a.target_s),
-                       "outside the " + std::string(flowOutputNames()[a.output]) + " range " +
-                           formatNumber(tlo) + "-" + formatNumber(thi) + " s of " + s.source() +
-                           " (" + formatNumber(lo) + "-" + formatNumber(hi) + " Pa s)");
+      throw InputError(
+          std::string("target_") + flowOutputNames()[a.output], formatNumber(a.target_s),
+          "outside the " + std::string(kShortNames[a.output]) + " range " + formatNumber(tlo) +
+              "-" + formatNumber(thi) + " s of table " + s.source() + " (" + formatNumber(lo) +
+              "-" + formatNumber(hi) + " Pa s)");
     r.plastic_viscosity_pa_s =
         bisect([&](double e) { return m.mean(e, a.output) - a.target_s; }, lo, hi);
   } else {

@@ -67,6 +67,9 @@ Surrogate_Quadratic::Surrogate_Quadratic(const FlowTimeSamples& samples) : sampl
   if (dims_.empty())
     throw InputError("tables " + source_, "every row at the same inputs",
                      "a surrogate needs rows that differ in viscosity, density or yield stress");
+  if (!(ranges_.min[1] > 0))
+    throw InputError("tables " + source_ + ": density_kg_m3", formatNumber(ranges_.min[1]),
+                     "a surrogate needs each table's density (> 0)");
   for (int d = 0; d < kFlowInputs; ++d) {
     const bool logScale = d < 2;  // as the Gaussian process scales them
     const double a = logScale ? std::log(ranges_.min[d]) : ranges_.min[d];
