@@ -28,6 +28,7 @@ add_library(sccmix_app_lib STATIC
   Checkpoint.cpp
   Commands.cpp
   TablesCommand.cpp
+  TablesFitCommand.cpp
   StrengthModelFile.cpp
   StrengthCommand.cpp
   ReportCommand.cpp

@@ -15,6 +15,7 @@
 #include "OptionChecks.h"
 #include "SimDefaults.h"
 #include "SimulateCommon.h"
+#include "TablesFitCommand.h"
 #include "TextTable.h"
 #include "core/Errors.h"
 #include "core/Recipe.h"
@@ -385,6 +386,7 @@ void setupTablesCommand(CLI::App& parent, AppContext& ctx) {
   build->add_flag("--json", o->json, "JSON output");
   build->callback([o, &ctx] { runTablesBuild(*o, ctx); });
 
+  setupTablesFitCommand(*tables, ctx);
   tables->add_subcommand("list", "The stored tables")->callback([&ctx] { runTablesList(ctx); });
   auto name = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();

@@ -113,7 +113,7 @@ class FlowTimeSurrogate {
 struct SurrogateOptions {
   unsigned seed = 20130101;    ///< the GP's random starts
   int gp_starts = 4;           ///< GP: hyperparameter starts (the first a fixed default)
-  bool gp_linear_mean = true;  ///< GP: linear mean in the inputs (else constant)
+  bool gp_linear_mean = false;  ///< GP: linear mean in the inputs (default: constant)
   double gp_min_noise = 1e-6;  ///< GP: the noise variance's lower bound, share of the signal's
 };
 

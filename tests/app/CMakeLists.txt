@@ -18,6 +18,7 @@ add_executable(app_tests
   test_cli_robustness.cpp
   test_cli_checkpoint.cpp
   test_cli_tables.cpp
+  test_cli_surrogate.cpp
   test_fuzz_regressions.cpp
   test_strength.cpp
   test_report.cpp
