@@ -27,3 +27,8 @@ target_include_directories(bench_neighbours PRIVATE ${PROJECT_SOURCE_DIR})
 # checkpoints (sim): size per particle, time per checkpoint, overhead on the default L-box
 add_executable(bench_checkpoint bench_checkpoint.cpp)
 target_link_libraries(bench_checkpoint PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)
+
+# flow-time surrogates (core): a fit on 200 rows < 1 s, one prediction < 10 us
+add_executable(bench_surrogate bench_surrogate.cpp)
+target_link_libraries(bench_surrogate PRIVATE sccmix::core benchmark::benchmark sccmix::optimise)
+target_include_directories(bench_surrogate PRIVATE ${PROJECT_SOURCE_DIR})

@@ -29,8 +29,10 @@ constexpr double kMaxLength = 30.0, kMaxNoiseRatio = 1.0;
 constexpr double kStartLength = 0.5, kStartNoiseRatio = 1e-4;
 // The random starts: length scales in [0.1, 3], noise ratios in [1e-6, 0.1], log-uniform.
 constexpr double kRandLengthLo = 0.1, kRandLengthHi = 3.0, kRandNoiseLo = 1e-6, kRandNoiseHi = 0.1;
+// Each local search: at most 150 likelihoods; stopped when ln l and ln g move by less than
+// 1e-4 (relative) or the log likelihood by less than 1e-6 (no prediction changes in print).
 constexpr int kMaxEvaluationsPerStart = 150;
-constexpr double kXtolRel = 1e-5, kFtolAbs = 1e-9;
+constexpr double kXtolRel = 1e-4, kFtolAbs = 1e-6;
 
 /// Deterministic uniform numbers in [0, 1) (splitmix64), the same on every platform.
 class Uniform {
@@ -79,11 +81,15 @@ ArrayXXd scaledDistance(const std::vector<ArrayXXd>& d2, const VectorXd& ell) {
   return r2.sqrt();
 }
 
-/// One output's data for the likelihood.
+/// One output's data for the likelihood, and the n x n work arrays each evaluation reuses (a
+/// fresh allocation of that size per evaluation costs more than the evaluation itself).
 struct Data {
   MatrixXd Z, H;
   VectorXd y;
   std::vector<ArrayXXd> d2;
+  ArrayXXd r;
+  MatrixXd A;
+  Eigen::LLT<MatrixXd> llt;
 };
 
 /// The widest gap between the sorted distinct values of each column of Z.
@@ -99,45 +105,34 @@ std::vector<double> widestGaps(const MatrixXd& Z) {
   return out;
 }
 
-/// The profile log marginal likelihood at theta = (ln l, ln g) and, if grad, its gradient.
-double profileLikelihood(const Data& D, const double* theta, double* grad) {
+/// The profile log marginal likelihood at theta = (ln l, ln g).
+double profileLikelihood(Data& D, const double* theta) {
   const Eigen::Index n = D.Z.rows(), dims = D.Z.cols();
-  VectorXd ell(dims);
-  for (Eigen::Index d = 0; d < dims; ++d) ell[d] = std::exp(theta[d]);
-  const double g = std::exp(theta[dims]);
-  const ArrayXXd r = scaledDistance(D.d2, ell);
-  const ArrayXXd E = (-kSqrt5 * r).exp();
-  MatrixXd A = ((1 + kSqrt5 * r + (5.0 / 3.0) * r.square()) * E).matrix();
-  A.diagonal().array() += g;
-  const Eigen::LLT<MatrixXd> llt(A);
-  if (llt.info() != Eigen::Success) return -1e300;
-  const MatrixXd AiH = llt.solve(D.H);
+  D.r.setZero(n, n);
+  for (Eigen::Index d = 0; d < dims; ++d)
+    D.r += D.d2[static_cast<std::size_t>(d)] * std::exp(-2 * theta[d]);
+  D.r = D.r.sqrt();
+  D.A = ((1 + kSqrt5 * D.r + (5.0 / 3.0) * D.r.square()) * (-kSqrt5 * D.r).exp()).matrix();
+  D.A.diagonal().array() += std::exp(theta[dims]);
+  D.llt.compute(D.A);
+  if (D.llt.info() != Eigen::Success) return -1e300;
+  const MatrixXd AiH = D.llt.solve(D.H);
   const VectorXd beta = (D.H.transpose() * AiH).ldlt().solve(AiH.transpose() * D.y);
   const VectorXd res = D.y - D.H * beta;
-  const VectorXd alpha = llt.solve(res);
-  const double s2 = std::max(res.dot(alpha) / static_cast<double>(n), 1e-300);
-  const double logDet = 2 * llt.matrixLLT().diagonal().array().log().sum();
-  const double L = -0.5 * static_cast<double>(n) * (std::log(s2) + 1 + kLn2Pi) - 0.5 * logDet;
-  if (!grad) return L;
-  const MatrixXd Ainv = llt.solve(MatrixXd::Identity(n, n));
-  const ArrayXXd W = (alpha * alpha.transpose() / s2 - Ainv).array();
-  const ArrayXXd G = (5.0 / 3.0) * (1 + kSqrt5 * r) * E * W;
-  for (Eigen::Index d = 0; d < dims; ++d)
-    grad[d] = 0.5 * (G * D.d2[static_cast<std::size_t>(d)]).sum() / (ell[d] * ell[d]);
-  grad[dims] = 0.5 * g * W.matrix().trace();
-  return L;
+  const double s2 = std::max(res.dot(D.llt.solve(res)) / static_cast<double>(n), 1e-300);
+  const double logDet = 2 * D.llt.matrixLLT().diagonal().array().log().sum();
+  return -0.5 * static_cast<double>(n) * (std::log(s2) + 1 + kLn2Pi) - 0.5 * logDet;
 }
 
 struct Search {
-  const Data& data;
+  Data& data;
   double best = -std::numeric_limits<double>::infinity();
   std::vector<double> bestTheta;
 };
 
-double objective(unsigned n, const double* theta, double* grad, void* p) {
+double objective(unsigned n, const double* theta, double* /*grad: derivative-free*/, void* p) {
   auto& s = *static_cast<Search*>(p);
-  const double L = profileLikelihood(s.data, theta, grad);
-  if (grad && L <= -1e300) std::fill(grad, grad + n, 0.0);
+  const double L = profileLikelihood(s.data, theta);
   if (L > s.best) {
     s.best = L;
     s.bestTheta.assign(theta, theta + n);
@@ -146,7 +141,7 @@ double objective(unsigned n, const double* theta, double* grad, void* p) {
 }
 
 /// Maximum likelihood over (ln l, ln g) from `starts` starts; the best point seen.
-std::vector<double> maximiseLikelihood(const Data& D, const SurrogateOptions& o, int output) {
+std::vector<double> maximiseLikelihood(Data& D, const SurrogateOptions& o, int output) {
   const auto dims = static_cast<unsigned>(D.Z.cols());
   std::vector<double> lb(dims + 1), ub(dims + 1, std::log(kMaxLength));
   const std::vector<double> gaps = widestGaps(D.Z);
@@ -167,7 +162,7 @@ std::vector<double> maximiseLikelihood(const Data& D, const SurrogateOptions& o,
             : std::log(std::max(kRandNoiseLo, o.gp_min_noise)) +
                   u() * (std::log(kRandNoiseHi) - std::log(std::max(kRandNoiseLo, o.gp_min_noise)));
     for (unsigned d = 0; d <= dims; ++d) x[d] = std::clamp(x[d], lb[d], ub[d]);
-    nlopt::opt opt(nlopt::LD_LBFGS, dims + 1);
+    nlopt::opt opt(nlopt::LN_BOBYQA, dims + 1);
     opt.set_lower_bounds(lb);
     opt.set_upper_bounds(ub);
     opt.set_max_objective(objective, &s);
@@ -178,7 +173,7 @@ std::vector<double> maximiseLikelihood(const Data& D, const SurrogateOptions& o,
     try {
       opt.optimize(x, f);
     } catch (const std::exception&) {
-      // L-BFGS stops with "roundoff limited" near flat optima: the best point seen stands.
+      // NLopt may stop with "roundoff limited" near flat optima: the best point seen stands.
     }
   }
   if (s.bestTheta.empty())
@@ -195,6 +190,7 @@ struct Surrogate_GaussianProcess::Output {
   double g = 0;  ///< noise ratio
   bool linear = true;
   Eigen::LLT<MatrixXd> llt;  ///< of A = K + g I
+  MatrixXd Linv;             ///< L^-1 (A = L L^T): the sd by a triangular product, not a solve
   VectorXd alpha, beta;      ///< A^-1 (y - H beta), GLS coefficients
   MatrixXd AiH;              ///< A^-1 H
   Eigen::LLT<MatrixXd> hah;  ///< of H^T A^-1 H
@@ -215,6 +211,7 @@ struct Surrogate_GaussianProcess::Output {
     o.llt.compute(A);
     if (o.llt.info() != Eigen::Success)
       throw InputError("gp fit", "covariance", "not positive definite (duplicate rows?)");
+    o.Linv = o.llt.matrixL().solve(MatrixXd::Identity(n, n));
     const MatrixXd H = designMatrix(Z, linear);
     o.AiH = o.llt.solve(H);
     o.hah.compute(H.transpose() * o.AiH);
@@ -249,7 +246,7 @@ struct Surrogate_GaussianProcess::Output {
     const VectorXd k = kernelTo(z);
     const VectorXd hz = h(z);
     const double m = hz.dot(beta) + k.dot(alpha);
-    const VectorXd v = llt.matrixL().solve(k);
+    const VectorXd v = Linv.triangularView<Eigen::Lower>() * k;
     const VectorXd u = hz - AiH.transpose() * k;
     const double var = s2 * std::max(1 + g - v.squaredNorm() + u.dot(hah.solve(u)), g);
     return {m, std::sqrt(var)};

@@ -5,15 +5,16 @@
 //            (z = (u - min) / (max - min)); inputs that do not vary are dropped;
 //   output   y = ln t (times are positive and spread over a factor; the model is
 //            multiplicative in them);
-//   model    y(z) = h(z)^T beta + f(z) + eps,  h = (1, z) (linear mean) or (1) (constant),
+//   model    y(z) = h(z)^T beta + f(z) + eps,  h = (1) (constant mean, the default) or
+//            (1, z) (linear mean),
 //            f ~ GP(0, s2 k(z, z')), eps ~ N(0, s2 g);
 //   kernel   Matern 5/2 with one length scale l_d per input:
 //            k = (1 + sqrt5 r + 5 r^2 / 3) exp(-sqrt5 r),  r^2 = sum_d (z_d - z'_d)^2 / l_d^2;
 //   fit      beta by generalised least squares and s2 in closed form for given (l, g); (ln l,
 //            ln g) maximise the profile log marginal likelihood
 //            L = -n/2 ln s2 - 1/2 ln|A| - n/2 (1 + ln 2 pi),  A = K + g I,
-//            with its exact gradient, by NLopt's L-BFGS from several starts (the first a fixed
-//            default, the others drawn from a seeded generator);
+//            by NLopt's BOBYQA (derivative-free; Powell 2009) from several starts (the first a
+//            fixed default, the others drawn from a seeded generator);
 //   predict  mean and variance of universal kriging (mean coefficients' uncertainty included)
 //            of a new run (noise included); t = exp(mean) (the log-normal's median) and its
 //            standard deviation exp(mean + v/2) sqrt(exp(v) - 1);
