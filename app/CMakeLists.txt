@@ -17,6 +17,7 @@ add_library(sccmix_app_lib STATIC
   FlowSource.cpp
   ProportionCommand.cpp
   DesignCommand.cpp
+  DesignVerify.cpp
   MixTableCommand.cpp
   SimDefaults.cpp
   SimulateCommon.cpp

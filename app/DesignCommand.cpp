@@ -446,6 +446,15 @@ void setupDesignCommand(CLI::App& parent, AppContext& ctx) {
   cmd->add_option("--tolerance", o->tolerance_pct, "Tolerance on the viscosity, % of the target")
       ->capture_default_str()
       ->check(checks::range(0.1, 50.0, "%"));
+  cmd->add_flag("--verify", o->verify.verify,
+                "Run the engine's slump flow (and the L-box with --t400 or --level-off) on each "
+                "designed mix and print simulated against predicted times");
+  cmd->add_option("--verify-particles", o->verify.particles,
+                  "Particles of each verification run (default: the scenes')")
+      ->check(checks::integerRange(200, 5000000));
+  cmd->add_option("--verify-until", o->verify.until_s,
+                  "Each verification run to this simulated time, s (default: its end)")
+      ->check(checks::positive("s"));
   cmd->add_flag("--json", o->json, "JSON output");
   cmd->add_option("--out", o->out,
                   "Also write each mix as DIR/<grade>_mix<K>.json and DIR/design.json");
@@ -490,6 +499,11 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
     files.commit();
   }
   tx.commit();
+  std::optional<DesignVerification> verified;
+  if (o.verify.verify) {
+    verified = verifyDesign(r, id, o.target_t400_s || o.target_level_off_s, o.verify, ctx);
+    out["verification"] = verified->json;
+  }
   if (static_cast<int>(r.mixes.size()) < r.requested)
     printWarning(ctx, "found " + std::to_string(r.mixes.size()) + " distinct mixes of the " +
                           std::to_string(r.requested) + " asked for: " + r.info);
@@ -517,6 +531,7 @@ void runDesign(const DesignCommandOptions& o, const AppContext& ctx) {
     std::cout << "strengths: mean 28-day and 1 sigma by " << r.mixes.front().strength->model
               << " (data/strength_model.json); class: EN 206, f_ck = mean - "
               << fixed(r.mixes.front().strength->margin_mpa, 1) << " MPa\n";
+  if (verified) std::cout << "\n" << verified->text;
 }
 
 }  // namespace sccmix::app

@@ -14,7 +14,8 @@
 // Design by flow target: --t500 (also --target-t500), --t400, --level-off give the target
 // times; the flow-time surrogate (FlowSource.h) inverted at the grade's density (its
 // reference mix's) and the engine's yield stress gives the viscosity target and its one-sigma
-// range (core/FlowTargetInversion.h); JSON `flow_target` carries them.
+// range (core/FlowTargetInversion.h); JSON `flow_target` carries them. --verify runs the
+// engine on each designed mix (DesignVerify.h; JSON `verification`).
 //
 // The NLopt design search (core::designMixes): N distinct mixes of exactly
 // 1 m3 (minus air) at the grade's w/b and SP/w within the tolerance of the
@@ -35,6 +36,7 @@
 
 #include "AppContext.h"
 #include "Database.h"
+#include "DesignVerify.h"
 #include "FlowSource.h"
 #include "TextTable.h"
 #include "core/DesignSearch.h"
@@ -52,6 +54,7 @@ struct DesignCommandOptions {
   std::optional<double> target_t400_s;
   std::optional<double> target_level_off_s;
   FlowSourceOptions flow;
+  DesignVerifyOptions verify;  ///< --verify, --verify-particles, --verify-until
   int count = 4;
   std::optional<double> fibres_volume_fraction;
   std::string objective = "closest";

@@ -219,3 +219,25 @@ TEST(SurrogatePredictions, RecipeShowAndProportionPredictFromTheSource) {
   EXPECT_EQ(q["predicted"]["model"], "quadratic");
   EXPECT_TRUE(q["predicted"]["t500_sd_s"].is_number());
 }
+
+TEST(DesignByFlowTarget, VerifyRunsTheEngineOnEachMix) {
+  const std::string db = freshDb("verify");
+  fs::remove_all(db + ".verify");
+  const json j = runJson({"design", "--grade", "80", "--count", "1", "--t500", "2.5", "--verify",
+                          "--verify-particles", "2000", "--verify-until", "4", "-q", "--json"},
+                         db);
+  ASSERT_EQ(j["verification"].size(), 1u);
+  const json& v = j["verification"][0];
+  EXPECT_EQ(v["recipe"], j["design_id"].get<std::string>() + ":1");
+  EXPECT_TRUE(fs::exists(v["recipe_file"].get<std::string>()));
+  const json& t = v["t500_s"];
+  EXPECT_DOUBLE_EQ(t["predicted_s"].get<double>(),
+                   j["mixes"][0]["predicted"]["t500_s"].get<double>());
+  ASSERT_TRUE(t["simulated_s"].is_number()) << v.dump();
+  EXPECT_DOUBLE_EQ(t["difference_s"].get<double>(),
+                   t["simulated_s"].get<double>() - t["predicted_s"].get<double>());
+  EXPECT_TRUE(t["within_one_sd"].is_null());  // the monotone table states no sd
+  // the run is stored
+  const CliResult show = runSccmixWith({"db", "show", v["slump_run_id"].get<std::string>()}, db);
+  EXPECT_EQ(show.exit_code, 0) << show.err;
+}
