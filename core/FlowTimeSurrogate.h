@@ -111,10 +111,10 @@ class FlowTimeSurrogate {
 
 /// Settings of the fits that a caller may change (docs/tables.md gives each default's reason).
 struct SurrogateOptions {
-  unsigned seed = 20130101;    ///< the GP's random starts
-  int gp_starts = 4;           ///< GP: hyperparameter starts (the first a fixed default)
+  unsigned seed = 20130101;     ///< the GP's random starts
+  int gp_starts = 4;            ///< GP: hyperparameter starts (the first a fixed default)
   bool gp_linear_mean = false;  ///< GP: linear mean in the inputs (default: constant)
-  double gp_min_noise = 1e-6;  ///< GP: the noise variance's lower bound, share of the signal's
+  double gp_min_noise = 1e-6;   ///< GP: the noise variance's lower bound, share of the signal's
 };
 
 /// The registry: "gp", "quadratic" or "monotone" (alias "pchip"); "auto" is "monotone" for
