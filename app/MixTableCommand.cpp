@@ -10,7 +10,6 @@
 #include "DataFiles.h"
 #include "Database.h"
 #include "DesignCommand.h"
-#include "FlowSource.h"
 #include "MixOutput.h"
 #include "OptionChecks.h"
 #include "TextTable.h"
@@ -23,14 +22,30 @@ using nlohmann::ordered_json;
 
 namespace {
 
-struct GradeRun {
-  core::DesignRequest request;
-  core::DesignResult result;
-};
-
 std::string csvNumber(const std::optional<double>& v, int digits) {
   return v ? fixed(*v, digits) : std::string();
 }
+
+/// The line under the tables: the source, its ranges, the marks.
+std::string flowFootnote(const FlowSource& flow) {
+  const core::FlowTimeSurrogate& s = *flow.surrogate;
+  const core::FlowInputRanges& r = s.ranges();
+  if (flow.model == "monotone")
+    return "Predicted flow times from correlation table " + s.source() +
+           " (* = extrapolated beyond its " + fixed(r.min[0], 0) + "-" + fixed(r.max[0], 0) +
+           " Pa s)" + (s.description().empty() ? "" : ": " + s.description());
+  auto range = [&](int d, int digits, const char* unit) {
+    return r.varies[d] ? fixed(r.min[d], digits) + "-" + fixed(r.max[d], digits) + unit
+                       : fixed(r.min[d], digits) + unit + " only";
+  };
+  return "Predicted flow times (± one sd of a new run) by " + flow.model + " fitted to " +
+         s.source() + " at each mix's viscosity and density and " + fixed(flow.yield_stress_pa, 1) +
+         " Pa yield stress (* = extrapolated beyond its " + range(0, 1, " Pa s") + ", " +
+         range(1, 0, " kg/m3") + ", " + range(2, 1, " Pa") + ")" +
+         (s.description().empty() ? "" : ": " + s.description());
+}
+
+}  // namespace
 
 std::string mixTableCsv(const std::vector<GradeRun>& runs) {
   std::vector<std::string> constituents;
@@ -122,27 +137,6 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
   return t.csv();
 }
 
-/// The line under the tables: the source, its ranges, the marks.
-std::string flowFootnote(const FlowSource& flow) {
-  const core::FlowTimeSurrogate& s = *flow.surrogate;
-  const core::FlowInputRanges& r = s.ranges();
-  if (flow.model == "monotone")
-    return "Predicted flow times from correlation table " + s.source() +
-           " (* = extrapolated beyond its " + fixed(r.min[0], 0) + "-" + fixed(r.max[0], 0) +
-           " Pa s)" + (s.description().empty() ? "" : ": " + s.description());
-  auto range = [&](int d, int digits, const char* unit) {
-    return r.varies[d] ? fixed(r.min[d], digits) + "-" + fixed(r.max[d], digits) + unit
-                       : fixed(r.min[d], digits) + unit + " only";
-  };
-  return "Predicted flow times (± one sd of a new run) by " + flow.model + " fitted to " +
-         s.source() + " at each mix's viscosity and density and " + fixed(flow.yield_stress_pa, 1) +
-         " Pa yield stress (* = extrapolated beyond its " + range(0, 1, " Pa s") + ", " +
-         range(1, 0, " kg/m3") + ", " + range(2, 1, " Pa") + ")" +
-         (s.description().empty() ? "" : ": " + s.description());
-}
-
-}  // namespace
-
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx) {
   auto o = std::make_shared<MixTableCommandOptions>();
   auto* cmd = parent.add_subcommand("mix-table",
@@ -164,10 +158,10 @@ void setupMixTableCommand(CLI::App& parent, AppContext& ctx) {
   cmd->callback([o, &ctx] { runMixTable(*o, ctx); });
 }
 
-void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
-  auto db = openProjectDatabase(ctx);
-  std::vector<GradeRun> runs;
-  std::vector<std::string> failures;
+MixTableRun runMixTableSearch(const MixTableCommandOptions& o, const AppContext& ctx,
+                              const Database& db) {
+  MixTableRun mt;
+  std::vector<GradeRun>& runs = mt.grades;
   // Resolve every grade first: a typo fails before any work is done.
   for (const auto& g : o.grades) {
     DesignCommandOptions d;
@@ -175,7 +169,7 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
     d.count = o.count;
     d.objective = o.objective;
     d.flow = o.flow;
-    core::DesignRequest rq = makeDesignRequest(d, ctx, *db);
+    core::DesignRequest rq = makeDesignRequest(d, ctx, db);
     const bool seen = std::any_of(runs.begin(), runs.end(), [&](const GradeRun& r) {
       return r.request.grade.id == rq.grade.id;
     });
@@ -189,27 +183,40 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
   for (auto& run : runs) {
     run.result = core::designMixes(run.request);
     if (!run.result.feasible || run.result.mixes.empty())
-      failures.push_back(infeasibleMessage(run.result, run.request));
+      mt.failures.push_back(infeasibleMessage(run.result, run.request));
   }
-  const FlowSource& flow = loadFlowSource(o.flow, ctx, *db);
-  const core::FlowTimeSurrogate& surrogate = *flow.surrogate;
+  mt.flow = &loadFlowSource(o.flow, ctx, db);
+  return mt;
+}
+
+ordered_json mixTableJson(const MixTableRun& mt, const MixTableCommandOptions& o) {
+  const core::FlowTimeSurrogate& surrogate = *mt.flow->surrogate;
+  ordered_json j;
+  j["correlation_table"] = {{"name", surrogate.source()}, {"source", surrogate.description()}};
+  if (!o.flow.tables.empty() || mt.flow->model != "monotone")
+    j["flow_source"] = flowSourceJson(*mt.flow);
+  j["count"] = o.count;
+  ordered_json grades = ordered_json::array();
+  for (const auto& run : mt.grades) {
+    DesignCommandOptions d;
+    d.grade = run.request.grade.id;
+    d.count = o.count;
+    d.objective = o.objective;
+    d.flow = o.flow;
+    grades.push_back(designResultJson(run.result, run.request, designInputsJson(d, run.request)));
+  }
+  j["grades"] = grades;
+  return j;
+}
+
+void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
+  auto db = openProjectDatabase(ctx);
+  const MixTableRun mt = runMixTableSearch(o, ctx, *db);
+  const std::vector<GradeRun>& runs = mt.grades;
+  const std::vector<std::string>& failures = mt.failures;
 
   if (o.format == "json") {
-    ordered_json j;
-    j["correlation_table"] = {{"name", surrogate.source()}, {"source", surrogate.description()}};
-    if (!o.flow.tables.empty() || flow.model != "monotone") j["flow_source"] = flowSourceJson(flow);
-    j["count"] = o.count;
-    ordered_json grades = ordered_json::array();
-    for (const auto& run : runs) {
-      DesignCommandOptions d;
-      d.grade = run.request.grade.id;
-      d.count = o.count;
-      d.objective = o.objective;
-      d.flow = o.flow;
-      grades.push_back(designResultJson(run.result, run.request, designInputsJson(d, run.request)));
-    }
-    j["grades"] = grades;
-    std::cout << j.dump(2) << "\n";
+    std::cout << mixTableJson(mt, o).dump(2) << "\n";
   } else if (o.format == "csv") {
     std::cout << mixTableCsv(runs);
   } else {
@@ -231,7 +238,7 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
       const TextTable t = designTable(run.result);
       std::cout << (md ? t.markdown() : t.str()) << "\n";
     }
-    std::cout << flowFootnote(flow) << "\n";
+    std::cout << flowFootnote(*mt.flow) << "\n";
   }
   if (!failures.empty()) {
     std::string msg;

@@ -15,11 +15,14 @@
 // json: {"correlation_table", "grades": [design of each grade (as `design --json`)]}.
 // A grade that is infeasible is reported and the command exits 4 at the end.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "AppContext.h"
+#include "Database.h"
 #include "FlowSource.h"
+#include "core/DesignSearch.h"
 
 namespace sccmix::app {
 
@@ -30,6 +33,27 @@ struct MixTableCommandOptions {
   std::string objective = "closest";
   FlowSourceOptions flow;  ///< --table, --model (FlowSource.h)
 };
+
+/// One grade's design search.
+struct GradeRun {
+  core::DesignRequest request;
+  core::DesignResult result;
+};
+
+/// The grades' design searches (each grade once) and the messages of those infeasible.
+struct MixTableRun {
+  std::vector<GradeRun> grades;
+  std::vector<std::string> failures;
+  const FlowSource* flow = nullptr;  ///< the flow times' source (loadFlowSource's, cached)
+};
+
+/// Resolves every grade first (a typo fails before any work is done), then designs each.
+MixTableRun runMixTableSearch(const MixTableCommandOptions& options, const AppContext& ctx,
+                              const Database& db);
+/// `--format json`: {"correlation_table", ["flow_source",] "count", "grades": [...]}.
+nlohmann::ordered_json mixTableJson(const MixTableRun& run, const MixTableCommandOptions& options);
+/// `--format csv`: one row per mix.
+std::string mixTableCsv(const std::vector<GradeRun>& runs);
 
 void setupMixTableCommand(CLI::App& parent, AppContext& ctx);
 void runMixTable(const MixTableCommandOptions& options, const AppContext& ctx);

@@ -31,12 +31,35 @@ void setupRecipeCommand(CLI::App& parent, AppContext& ctx) {
   show->callback([opt, &ctx] { runRecipeShow(*opt, ctx); });
 }
 
-namespace {
+nlohmann::ordered_json recipeShowJson(const LoadedRecipe& loaded, const core::RecipeSummary& s,
+                                      const std::optional<core::StrengthPrediction>& strength) {
+  nlohmann::ordered_json j;
+  j["recipe"] = loaded.recipe.id;
+  j["source"] = loaded.source;
+  nlohmann::ordered_json vols = nlohmann::ordered_json::array();
+  for (const auto& v : s.volumes)
+    vols.push_back(
+        {{"constituent", v.name}, {"kg_per_m3", v.mass_kg_m3}, {"volume_m3", v.volume_m3}});
+  j["constituents"] = vols;
+  j["total_volume_m3"] = s.total_volume_m3;
+  j["total_mass_kg_per_m3"] = s.total_mass_kg;
+  j["binder_kg_m3"] = s.binder_kg_m3;
+  j["cement_kg_m3"] = s.cement_kg_m3;
+  j["water_kg_m3"] = s.water_kg_m3;
+  j["superplasticiser_kg_m3"] = s.superplasticiser_kg_m3;
+  j["water_to_binder"] = s.water_to_binder;
+  j["water_to_cement"] = s.water_to_cement;
+  j["superplasticiser_to_water"] = s.superplasticiser_to_water;
+  j["paste_volume_m3"] = s.paste_volume_m3;
+  j["solids_volume_m3"] = s.solids_volume_m3;
+  j["paste_to_solids"] = s.paste_to_solids;
+  j["fresh_density_kg_m3"] = s.fresh_density_kg_m3;
+  j["warnings"] = s.warnings;
+  if (strength) j["strength"] = strengthPredictionJson(*strength);
+  return j;
+}
 
-/// The flow times at the recipe's plastic viscosity (core's model with the context's paste
-/// model), fresh density and the source's yield stress; none, with a warning, when the
-/// recipe's viscosity cannot be estimated. Reads the project database only if it exists.
-std::optional<core::FlowTimePrediction> recipeFlowTimes(const RecipeShowOptions& o,
+std::optional<core::FlowTimePrediction> recipeFlowTimes(const FlowSourceOptions& flowOptions,
                                                         const core::Recipe& recipe,
                                                         const core::RecipeSummary& s,
                                                         const AppContext& ctx) {
@@ -52,11 +75,9 @@ std::optional<core::FlowTimePrediction> recipeFlowTimes(const RecipeShowOptions&
   const std::unique_ptr<Database> db = std::filesystem::exists(ctx.dbPath())
                                            ? openProjectDatabase(ctx, DbUse::Read)
                                            : std::make_unique<Database>(":memory:");
-  const FlowSource& flow = loadFlowSource(o.flow, ctx, *db);
+  const FlowSource& flow = loadFlowSource(flowOptions, ctx, *db);
   return flow.surrogate->predict(eta, s.fresh_density_kg_m3, flow.yield_stress_pa);
 }
-
-}  // namespace
 
 void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
@@ -65,32 +86,11 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   std::optional<core::StrengthPrediction> strength;
   if (const core::StrengthModels* models = findStrengthModels(ctx))
     strength = core::predictStrength(*models, loaded.recipe);
-  const std::optional<core::FlowTimePrediction> flow = recipeFlowTimes(o, loaded.recipe, s, ctx);
+  const std::optional<core::FlowTimePrediction> flow =
+      recipeFlowTimes(o.flow, loaded.recipe, s, ctx);
 
   if (o.json) {
-    nlohmann::ordered_json j;
-    j["recipe"] = loaded.recipe.id;
-    j["source"] = loaded.source;
-    nlohmann::ordered_json vols = nlohmann::ordered_json::array();
-    for (const auto& v : s.volumes)
-      vols.push_back(
-          {{"constituent", v.name}, {"kg_per_m3", v.mass_kg_m3}, {"volume_m3", v.volume_m3}});
-    j["constituents"] = vols;
-    j["total_volume_m3"] = s.total_volume_m3;
-    j["total_mass_kg_per_m3"] = s.total_mass_kg;
-    j["binder_kg_m3"] = s.binder_kg_m3;
-    j["cement_kg_m3"] = s.cement_kg_m3;
-    j["water_kg_m3"] = s.water_kg_m3;
-    j["superplasticiser_kg_m3"] = s.superplasticiser_kg_m3;
-    j["water_to_binder"] = s.water_to_binder;
-    j["water_to_cement"] = s.water_to_cement;
-    j["superplasticiser_to_water"] = s.superplasticiser_to_water;
-    j["paste_volume_m3"] = s.paste_volume_m3;
-    j["solids_volume_m3"] = s.solids_volume_m3;
-    j["paste_to_solids"] = s.paste_to_solids;
-    j["fresh_density_kg_m3"] = s.fresh_density_kg_m3;
-    j["warnings"] = s.warnings;
-    if (strength) j["strength"] = strengthPredictionJson(*strength);
+    nlohmann::ordered_json j = recipeShowJson(loaded, s, strength);
     if (flow) j["predicted"] = predictionJson(*flow);
     std::cout << j.dump(2) << "\n";
     return;

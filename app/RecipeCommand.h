@@ -1,9 +1,15 @@
 #pragma once
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "AppContext.h"
 #include "FlowSource.h"
+#include "RecipeFile.h"
+#include "core/Correlation.h"
+#include "core/Recipe.h"
+#include "core/Strength.h"
 
 namespace sccmix::app {
 
@@ -20,5 +26,15 @@ struct RecipeShowOptions {
 /// `predicted`, as design's).
 void setupRecipeCommand(CLI::App& parent, AppContext& ctx);
 void runRecipeShow(const RecipeShowOptions& options, const AppContext& ctx);
+/// `recipe show --json`: recipe, source, constituents, totals, ratios, warnings, strength.
+nlohmann::ordered_json recipeShowJson(const LoadedRecipe& loaded, const core::RecipeSummary& s,
+                                      const std::optional<core::StrengthPrediction>& strength);
+/// The flow times at the recipe's plastic viscosity (core's model with the context's paste
+/// model), fresh density and the source's yield stress; none, with a warning, when the
+/// recipe's viscosity cannot be estimated. Reads the project database only if it exists.
+std::optional<core::FlowTimePrediction> recipeFlowTimes(const FlowSourceOptions& flow,
+                                                        const core::Recipe& recipe,
+                                                        const core::RecipeSummary& s,
+                                                        const AppContext& ctx);
 
 }  // namespace sccmix::app
