@@ -1,5 +1,6 @@
 #include "FlowSource.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -66,6 +67,27 @@ std::pair<std::vector<std::string>, std::string> defaultSource(const AppContext&
   return {tables, model};
 }
 
+/// Everything of the tables a fit depends on, as text (numbers to all their digits).
+std::string tablesKey(const std::vector<core::CorrelationTable>& tables) {
+  std::string key;
+  char buf[32];
+  auto add = [&](const std::vector<double>& v) {
+    for (double d : v) {
+      std::snprintf(buf, sizeof buf, "%.17g,", d);
+      key += buf;
+    }
+    key += ";";
+  };
+  for (const auto& t : tables) {
+    key += t.name + "|" + t.source + "|";
+    add({t.density_kg_m3, t.yield_stress_pa});
+    for (const auto* v : {&t.plastic_viscosity_pa_s, &t.t500_s, &t.t200_s, &t.t400_s,
+                          &t.level_off_s, &t.density_rows_kg_m3, &t.yield_stress_rows_pa})
+      add(*v);
+  }
+  return key;
+}
+
 }  // namespace
 
 const FlowSource& loadFlowSource(const FlowSourceOptions& o, const AppContext& ctx,
@@ -83,13 +105,18 @@ const FlowSource& loadFlowSource(const FlowSourceOptions& o, const AppContext& c
     }
   }
   if (model.empty()) model = "auto";
+  // The tables are read every time (a table may have been rebuilt since, e.g. under `sccmix
+  // serve`); the fit, the costly part, is kept per model and table contents.
+  std::vector<core::CorrelationTable> tables;
+  for (const auto& n : names) tables.push_back(loadNamedTable(n, ctx, db));
   static std::map<std::string, std::unique_ptr<FlowSource>> cache;
-  std::string key = ctx.dataDir() + "|" + db.path() + "|" + model;
-  for (const auto& n : names) key += "|" + n;
+  constexpr std::size_t kMaxCached = 16;
+  if (cache.size() > kMaxCached) cache.clear();
+  const std::string key = ctx.dataDir() + "|" + model + "|" + origin + "|" + tablesKey(tables);
   auto& slot = cache[key];
   if (slot) return *slot;
   auto s = std::make_unique<FlowSource>();
-  for (const auto& n : names) s->tables.push_back(loadNamedTable(n, ctx, db));
+  s->tables = std::move(tables);
   s->model = core::resolveSurrogateModel(model, s->tables);
   try {
     s->surrogate = core::makeFlowTimeSurrogate(s->model, s->tables);

@@ -44,7 +44,8 @@ struct FlowSource {
 core::CorrelationTable loadNamedTable(const std::string& name, const AppContext& ctx,
                                       const Database& db);
 
-/// The source of the options (fitted once per process for the same tables and model).
+/// The source of the options: the tables read each call, the fit kept per process for the
+/// same model and table contents.
 const FlowSource& loadFlowSource(const FlowSourceOptions& o, const AppContext& ctx,
                                  const Database& db);
 

@@ -12,6 +12,8 @@
 #include <string>
 
 #include "CliRunner.h"
+#include "Database.h"
+#include "FlowSource.h"
 #include "core/Correlation.h"
 
 namespace fs = std::filesystem;
@@ -240,4 +242,37 @@ TEST(DesignByFlowTarget, VerifyRunsTheEngineOnEachMix) {
   // the run is stored
   const CliResult show = runSccmixWith({"db", "show", v["slump_run_id"].get<std::string>()}, db);
   EXPECT_EQ(show.exit_code, 0) << show.err;
+}
+
+TEST(SurrogatePredictions, ARebuiltTableIsReadAgainInTheSameProcess) {
+  // as under `sccmix serve`: the fit is cached, but never for tables that changed
+  sccmix::app::GlobalOptions g;
+  g.data_dir = SCCMIX_DATA_DIR;
+  g.db_path = freshDb("rebuilt");
+  const sccmix::app::AppContext ctx(g);
+  auto db = sccmix::app::openProjectDatabase(ctx);
+  auto store = [&](double scale) {
+    json t = {{"name", "t"},
+              {"density_kg_m3", 2400},
+              {"plastic_viscosity_pa_s", {6, 10, 14}},
+              {"t500_s", {1.5 * scale, 2.0 * scale, 2.8 * scale}}};
+    sccmix::app::CorrelationTableRecord rec;
+    rec.name = "t";
+    rec.source = "test";
+    rec.json = t.dump();
+    db->upsertCorrelationTable(rec);
+  };
+  sccmix::app::FlowSourceOptions o;
+  o.tables = {"t"};
+  o.model = "gp";
+  store(1.0);
+  const double a =
+      *sccmix::app::loadFlowSource(o, ctx, *db).surrogate->predict(10, 2400, 12).t500_s;
+  const double again =
+      *sccmix::app::loadFlowSource(o, ctx, *db).surrogate->predict(10, 2400, 12).t500_s;
+  EXPECT_EQ(a, again);
+  store(2.0);
+  const double b =
+      *sccmix::app::loadFlowSource(o, ctx, *db).surrogate->predict(10, 2400, 12).t500_s;
+  EXPECT_NEAR(b / a, 2.0, 0.02);
 }
