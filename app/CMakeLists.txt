@@ -35,8 +35,10 @@ add_library(sccmix_app_lib STATIC
   DbCommand.cpp
   ExportCommand.cpp
   MixOutput.cpp
+  FlowSource.cpp
   ProportionCommand.cpp
   DesignCommand.cpp
+  DesignVerify.cpp
   MixTableCommand.cpp
   SimDefaults.cpp
   SimulateCommon.cpp
@@ -49,6 +51,7 @@ add_library(sccmix_app_lib STATIC
   Commands.cpp
   TableBuild.cpp
   TablesCommand.cpp
+  TablesFitCommand.cpp
   TablesPlanCommand.cpp
   StrengthModelFile.cpp
   StrengthCommand.cpp

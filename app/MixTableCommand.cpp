@@ -26,6 +26,25 @@ std::string csvNumber(const std::optional<double>& v, int digits) {
   return v ? fixed(*v, digits) : std::string();
 }
 
+/// The line under the tables: the source, its ranges, the marks.
+std::string flowFootnote(const FlowSource& flow) {
+  const core::FlowTimeSurrogate& s = *flow.surrogate;
+  const core::FlowInputRanges& r = s.ranges();
+  if (flow.model == "monotone")
+    return "Predicted flow times from correlation table " + s.source() +
+           " (* = extrapolated beyond its " + fixed(r.min[0], 0) + "-" + fixed(r.max[0], 0) +
+           " Pa s)" + (s.description().empty() ? "" : ": " + s.description());
+  auto range = [&](int d, int digits, const char* unit) {
+    return r.varies[d] ? fixed(r.min[d], digits) + "-" + fixed(r.max[d], digits) + unit
+                       : fixed(r.min[d], digits) + unit + " only";
+  };
+  return "Predicted flow times (± one sd of a new run) by " + flow.model + " fitted to " +
+         s.source() + " at each mix's viscosity and density and " + fixed(flow.yield_stress_pa, 1) +
+         " Pa yield stress (* = extrapolated beyond its " + range(0, 1, " Pa s") + ", " +
+         range(1, 0, " kg/m3") + ", " + range(2, 1, " Pa") + ")" +
+         (s.description().empty() ? "" : ": " + s.description());
+}
+
 }  // namespace
 
 std::string mixTableCsv(const std::vector<GradeRun>& runs) {
@@ -59,7 +78,13 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
                         "cylinder_strength_mpa",
                         "cylinder_strength_uncertainty_mpa",
                         "strength_class",
-                        "strength_model"})
+                        "strength_model",
+                        "t500_sd_s",
+                        "t200_sd_s",
+                        "t400_sd_s",
+                        "level_off_sd_s",
+                        "flow_model",
+                        "extrapolated_inputs"})
     header.push_back(h);
   TextTable t(header);
   for (const auto& g : runs) {
@@ -98,6 +123,14 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
       row.push_back(st ? fixed(st->cylinder_strength_uncertainty_mpa, 2) : std::string());
       row.push_back(st ? st->strength_class.value_or("") : std::string());
       row.push_back(st ? st->model : std::string());
+      row.push_back(csvNumber(m.predicted.t500_sd_s, 3));
+      row.push_back(csvNumber(m.predicted.t200_sd_s, 3));
+      row.push_back(csvNumber(m.predicted.t400_sd_s, 3));
+      row.push_back(csvNumber(m.predicted.level_off_sd_s, 3));
+      row.push_back(m.predicted.model);
+      std::string ext;
+      for (const auto& e : m.predicted.extrapolated_inputs) ext += (ext.empty() ? "" : " ") + e;
+      row.push_back(ext);
       t.addRow(row);
     }
   }
@@ -121,6 +154,7 @@ void setupMixTableCommand(CLI::App& parent, AppContext& ctx) {
   cmd->add_option("--objective", o->objective, "Objective of the design search")
       ->capture_default_str()
       ->check(CLI::IsMember({"closest", "min-cement", "min-cost", "min-co2"}));
+  addFlowSourceOptions(*cmd, o->flow);
   cmd->callback([o, &ctx] { runMixTable(*o, ctx); });
 }
 
@@ -134,6 +168,7 @@ MixTableRun runMixTableSearch(const MixTableCommandOptions& o, const AppContext&
     d.grade = g;
     d.count = o.count;
     d.objective = o.objective;
+    d.flow = o.flow;
     core::DesignRequest rq = makeDesignRequest(d, ctx, db);
     const bool seen = std::any_of(runs.begin(), runs.end(), [&](const GradeRun& r) {
       return r.request.grade.id == rq.grade.id;
@@ -150,13 +185,16 @@ MixTableRun runMixTableSearch(const MixTableCommandOptions& o, const AppContext&
     if (!run.result.feasible || run.result.mixes.empty())
       mt.failures.push_back(infeasibleMessage(run.result, run.request));
   }
+  mt.flow = &loadFlowSource(o.flow, ctx, db);
   return mt;
 }
 
 ordered_json mixTableJson(const MixTableRun& mt, const MixTableCommandOptions& o) {
-  const core::CorrelationTable& table = *mt.grades.front().request.correlation;
+  const core::FlowTimeSurrogate& surrogate = *mt.flow->surrogate;
   ordered_json j;
-  j["correlation_table"] = {{"name", table.name}, {"source", table.source}};
+  j["correlation_table"] = {{"name", surrogate.source()}, {"source", surrogate.description()}};
+  if (!o.flow.tables.empty() || mt.flow->model != "monotone")
+    j["flow_source"] = flowSourceJson(*mt.flow);
   j["count"] = o.count;
   ordered_json grades = ordered_json::array();
   for (const auto& run : mt.grades) {
@@ -164,6 +202,7 @@ ordered_json mixTableJson(const MixTableRun& mt, const MixTableCommandOptions& o
     d.grade = run.request.grade.id;
     d.count = o.count;
     d.objective = o.objective;
+    d.flow = o.flow;
     grades.push_back(designResultJson(run.result, run.request, designInputsJson(d, run.request)));
   }
   j["grades"] = grades;
@@ -175,7 +214,6 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
   const MixTableRun mt = runMixTableSearch(o, ctx, *db);
   const std::vector<GradeRun>& runs = mt.grades;
   const std::vector<std::string>& failures = mt.failures;
-  const core::CorrelationTable& table = *runs.front().request.correlation;
 
   if (o.format == "json") {
     std::cout << mixTableJson(mt, o).dump(2) << "\n";
@@ -200,10 +238,7 @@ void runMixTable(const MixTableCommandOptions& o, const AppContext& ctx) {
       const TextTable t = designTable(run.result);
       std::cout << (md ? t.markdown() : t.str()) << "\n";
     }
-    std::cout << "Predicted flow times from correlation table " << table.name
-              << " (* = extrapolated beyond its " << fixed(table.plastic_viscosity_pa_s.front(), 0)
-              << "-" << fixed(table.plastic_viscosity_pa_s.back(), 0) << " Pa s)"
-              << (table.source.empty() ? "" : ": " + table.source) << "\n";
+    std::cout << flowFootnote(*mt.flow) << "\n";
   }
   if (!failures.empty()) {
     std::string msg;

@@ -1,14 +1,20 @@
 #include "RecipeCommand.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "AppContext.h"
+#include "Database.h"
+#include "DesignCommand.h"
+#include "FlowSource.h"
+#include "MixOutput.h"
 #include "RecipeFile.h"
 #include "StrengthModelFile.h"
 #include "TextTable.h"
 #include "Warnings.h"
+#include "core/Viscosity.h"
 
 namespace sccmix::app {
 
@@ -21,6 +27,7 @@ void setupRecipeCommand(CLI::App& parent, AppContext& ctx) {
   show->add_option("RECIPE", opt->recipe, "Reference mix id (mix1 ... mix8) or recipe file")
       ->required();
   show->add_flag("--json", opt->json, "JSON output");
+  addFlowSourceOptions(*show, opt->flow);
   show->callback([opt, &ctx] { runRecipeShow(*opt, ctx); });
 }
 
@@ -52,6 +59,26 @@ nlohmann::ordered_json recipeShowJson(const LoadedRecipe& loaded, const core::Re
   return j;
 }
 
+std::optional<core::FlowTimePrediction> recipeFlowTimes(const FlowSourceOptions& flowOptions,
+                                                        const core::Recipe& recipe,
+                                                        const core::RecipeSummary& s,
+                                                        const AppContext& ctx) {
+  double eta = 0;
+  try {
+    core::ViscosityOptions vo;
+    vo.paste_model = ctx.pasteModel();
+    eta = core::estimateViscosity(recipe, vo).plastic_viscosity_pa_s;
+  } catch (const core::InputError& e) {
+    printWarning(ctx, std::string("no predicted flow times: ") + e.what());
+    return std::nullopt;
+  }
+  const std::unique_ptr<Database> db = std::filesystem::exists(ctx.dbPath())
+                                           ? openProjectDatabase(ctx, DbUse::Read)
+                                           : std::make_unique<Database>(":memory:");
+  const FlowSource& flow = loadFlowSource(flowOptions, ctx, *db);
+  return flow.surrogate->predict(eta, s.fresh_density_kg_m3, flow.yield_stress_pa);
+}
+
 void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   const LoadedRecipe loaded = loadRecipeFile(o.recipe, ctx);
   const core::RecipeSummary s = core::computeRecipeSummary(loaded.recipe);
@@ -59,9 +86,13 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
   std::optional<core::StrengthPrediction> strength;
   if (const core::StrengthModels* models = findStrengthModels(ctx))
     strength = core::predictStrength(*models, loaded.recipe);
+  const std::optional<core::FlowTimePrediction> flow =
+      recipeFlowTimes(o.flow, loaded.recipe, s, ctx);
 
   if (o.json) {
-    std::cout << recipeShowJson(loaded, s, strength).dump(2) << "\n";
+    nlohmann::ordered_json j = recipeShowJson(loaded, s, strength);
+    if (flow) j["predicted"] = predictionJson(*flow);
+    std::cout << j.dump(2) << "\n";
     return;
   }
   std::cout << loaded.recipe.name << "  (" << loaded.source << ")\n\n";
@@ -85,10 +116,21 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
     r.addRow({"cyl. sigma (MPa)", fixed(strength->cylinder_strength_uncertainty_mpa, 1)});
     r.addRow({"strength class", strength->strength_class.value_or("< C8/10")});
   }
+  if (flow) {
+    auto time = [&](const std::optional<double>& v, const std::optional<double>& sd) {
+      return v ? timeWithSd(v, sd, 2) + (flow->extrapolated ? "*" : "") : std::string("-");
+    };
+    r.addRow({"eta (Pa s)", fixed(flow->plastic_viscosity_pa_s, 2)});
+    r.addRow({"t500 (s)", time(flow->t500_s, flow->t500_sd_s)});
+    r.addRow({"L-box t200 (s)", time(flow->t200_s, flow->t200_sd_s)});
+    r.addRow({"L-box t400 (s)", time(flow->t400_s, flow->t400_sd_s)});
+    r.addRow({"L-box level-off (s)", time(flow->level_off_s, flow->level_off_sd_s)});
+  }
   std::cout << r.str();
   if (strength)
     std::cout << "strength: predicted mean 28-day and 1 sigma by " << strength->model
               << ", class EN 206 (sccmix strength " << o.recipe << ")\n";
+  if (flow) std::cout << predictionSourceText(*flow) << "\n";
 }
 
 }  // namespace sccmix::app

@@ -16,6 +16,7 @@
 #include "SimDefaults.h"
 #include "SimulateCommon.h"
 #include "TableBuild.h"
+#include "TablesFitCommand.h"
 #include "TablesPlanCommand.h"
 #include "TextTable.h"
 #include "core/Errors.h"
@@ -202,6 +203,7 @@ void setupTablesCommand(CLI::App& parent, AppContext& ctx) {
   build->add_flag("--json", o->json, "JSON output");
   build->callback([o, &ctx] { runTablesBuild(*o, ctx); });
   setupTablesPlanCommands(*tables, ctx);
+  setupTablesFitCommand(*tables, ctx);
 
   tables->add_subcommand("list", "The stored tables")->callback([&ctx] { runTablesList(ctx); });
   auto name = std::make_shared<std::string>();
