@@ -1,6 +1,7 @@
 #include "TableBuild.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -35,15 +36,23 @@ TableFamily makeTableFamily(const TablesCommandOptions& o, const AppContext& ctx
   f.slump = d.slump;
   f.lbox = d.lbox;
   f.lbox.bars = o.bars;
-  f.density_kg_m3 = o.density_kg_m3
-                        ? *o.density_kg_m3
-                        : core::computeRecipeSummary(loadRecipe(o.family, ctx)).fresh_density_kg_m3;
-  f.yield_stress_pa = o.yield_stress_pa.value_or(f.slump.solver.yield_stress_pa);
+  if (!o.densities.empty())
+    f.densities_kg_m3 = parseGrid(o.densities, {"--densities", "a density in kg/m3 (> 0)", 0.0,
+                                                true, core::PhysicalLimits::max_density_kg_m3, 1});
+  else
+    f.densities_kg_m3 = {
+        o.density_kg_m3
+            ? *o.density_kg_m3
+            : core::computeRecipeSummary(loadRecipe(o.family, ctx)).fresh_density_kg_m3};
+  f.yield_stresses_pa =
+      o.yield_stress_pa
+          ? parseGrid(*o.yield_stress_pa, {"--yield-stress-pa", "a yield stress in Pa (>= 0)", 0.0,
+                                           false, core::PhysicalLimits::max_yield_stress_pa, 1})
+          : std::vector<double>{f.slump.solver.yield_stress_pa};
   for (sim::SceneParams* p :
        {static_cast<sim::SceneParams*>(&f.slump), static_cast<sim::SceneParams*>(&f.lbox)}) {
-    p->solver.density_kg_m3 = f.density_kg_m3;
-    p->solver.yield_stress_pa = f.yield_stress_pa;
     if (o.particles) p->particles = *o.particles;
+    if (o.spacing_mm) p->spacing_m = 1e-3 * *o.spacing_mm;
     if (o.until_s) p->run.until_s = *o.until_s;
   }
   const fs::path defaults = fs::path(ctx.dataDir()) / "sim" / "defaults.json";
@@ -59,26 +68,31 @@ std::vector<TableRun> planTableRuns(const TablesCommandOptions& o, const TableFa
       throw core::UsageError("--tests " + o.tests + ": " + t + " is not slump or lbox");
     tests.push_back(t);
   }
+  const std::vector<double> viscosities = parseViscosityGrid(o.viscosities);
   std::vector<TableRun> runs;
   for (const std::string& t : tests)
-    for (double v : parseViscosityGrid(o.viscosities)) {
-      const sim::SceneParams& p =
-          t == "slump" ? static_cast<const sim::SceneParams&>(f.slump) : f.lbox;
-      TableRun r{t, v, json::object(), ""};
-      r.key_inputs = {{"engine_version", checkpointEngineVersion()},
-                      {"scene", t},
-                      {"density_kg_m3", f.density_kg_m3},
-                      {"plastic_viscosity_pa_s", v},
-                      {"yield_stress_pa", f.yield_stress_pa},
-                      {"particles", p.particles},
-                      {"generation", p.generation},
-                      {"seed", p.seed},
-                      {"bars", t == "lbox" ? o.bars : 0},
-                      {"until_s", p.run.until_s},
-                      {"sim_defaults_fnv", fnvHex(f.defaults_text)}};
-      r.key = fnvHex(r.key_inputs.dump());
-      runs.push_back(r);
-    }
+    for (double rho : f.densities_kg_m3)
+      for (double tau : f.yield_stresses_pa)
+        for (double v : viscosities) {
+          const sim::SceneParams& p =
+              t == "slump" ? static_cast<const sim::SceneParams&>(f.slump) : f.lbox;
+          TableRun r{t, rho, tau, v, json::object(), ""};
+          r.key_inputs = {{"engine_version", checkpointEngineVersion()},
+                          {"scene", t},
+                          {"density_kg_m3", rho},
+                          {"plastic_viscosity_pa_s", v},
+                          {"yield_stress_pa", tau},
+                          {"particles", p.particles},
+                          {"generation", p.generation},
+                          {"seed", p.seed},
+                          {"bars", t == "lbox" ? o.bars : 0},
+                          {"until_s", p.run.until_s},
+                          {"sim_defaults_fnv", fnvHex(f.defaults_text)}};
+          // only where given: the keys of the runs built by particle count stay as they were
+          if (p.spacing_m > 0) r.key_inputs["spacing_mm"] = 1e3 * p.spacing_m;
+          r.key = fnvHex(r.key_inputs.dump());
+          runs.push_back(r);
+        }
   return runs;
 }
 
@@ -109,12 +123,16 @@ std::optional<json> runTableRun(const TableRun& r, const TableFamily& f, const s
   sim::RunResult common;
   if (r.scene == "slump") {
     sim::SlumpFlowParams p = f.slump;
+    p.solver.density_kg_m3 = r.density_kg_m3;
+    p.solver.yield_stress_pa = r.yield_stress_pa;
     p.solver.plastic_viscosity_pa_s = r.viscosity_pa_s;
     const sim::SlumpFlowResult res = sim::runSlumpFlow(p, progress, {}, cp);
     common = res;
     out["t500_s"] = optionalJson(res.t500_s);
   } else {
     sim::LBoxParams p = f.lbox;
+    p.solver.density_kg_m3 = r.density_kg_m3;
+    p.solver.yield_stress_pa = r.yield_stress_pa;
     p.solver.plastic_viscosity_pa_s = r.viscosity_pa_s;
     const sim::LBoxResult res = sim::runLBox(p, progress, {}, cp);
     common = res;
@@ -147,22 +165,33 @@ std::int64_t storeTableRun(Database& db, const TableRun& r, const std::string& t
 json assembleTable(const std::string& name, const TableFamily& f, const std::vector<TableRun>& runs,
                    const std::vector<json>& results, const std::vector<std::int64_t>& ids,
                    const std::vector<double>& walls) {
+  // the rows: every density, yield stress and viscosity, in the order of the first runs
+  std::vector<std::array<double, 3>> rows;
+  std::vector<std::size_t> rowOf(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::array<double, 3> row{runs[i].density_kg_m3, runs[i].yield_stress_pa,
+                                    runs[i].viscosity_pa_s};
+    const auto it = std::find(rows.begin(), rows.end(), row);
+    rowOf[i] = static_cast<std::size_t>(it - rows.begin());
+    if (it == rows.end()) rows.push_back(row);
+  }
   json t;
   t["name"] = name;
   t["source"] = "sccmix tables build, engine " + checkpointEngineVersion();
-  t["density_kg_m3"] = f.density_kg_m3;
-  t["yield_stress_pa"] = f.yield_stress_pa;
-  std::vector<double> visc;
-  for (const auto& r : runs)
-    if (std::find(visc.begin(), visc.end(), r.viscosity_pa_s) == visc.end())
-      visc.push_back(r.viscosity_pa_s);
-  t["plastic_viscosity_pa_s"] = visc;
+  const bool oneFamily = f.densities_kg_m3.size() == 1 && f.yield_stresses_pa.size() == 1;
+  for (int c = 0; c < 3; ++c) {
+    static const char* const kColumns[] = {"density_kg_m3", "yield_stress_pa",
+                                           "plastic_viscosity_pa_s"};
+    json column = json::array();
+    for (const auto& row : rows) column.push_back(row[static_cast<std::size_t>(c)]);
+    t[kColumns[c]] = oneFamily && c < 2 ? column[0] : column;
+  }
   json provenance = json::array();
   for (std::size_t i = 0; i < runs.size(); ++i) {
     for (const auto& [k, v] : results[i].items()) {
       if (k == "steps") continue;
-      if (!t.contains(k)) t[k] = json::array();
-      t[k].push_back(v);
+      if (!t.contains(k)) t[k] = json(std::vector<json>(rows.size(), nullptr));
+      t[k][rowOf[i]] = v;
     }
     provenance.push_back({{"run_id", "run:" + std::to_string(ids[i])},
                           {"scene", runs[i].scene},

@@ -22,14 +22,16 @@ namespace sccmix::app {
 /// One run of a build: a scene at one plastic viscosity.
 struct TableRun {
   std::string scene;  ///< "slump" or "lbox"
+  double density_kg_m3 = 0, yield_stress_pa = 0;
   double viscosity_pa_s = 0;
   nlohmann::json key_inputs;  ///< everything its result depends on
   std::string key;            ///< hash of key_inputs
 };
 
-/// The family's material and the scenes' parameters, as every run of the build takes them.
+/// The families' materials (every density with every yield stress) and the scenes'
+/// parameters, as every run of the build takes them.
 struct TableFamily {
-  double density_kg_m3 = 0, yield_stress_pa = 0;
+  std::vector<double> densities_kg_m3, yield_stresses_pa;
   sim::SlumpFlowParams slump;
   sim::LBoxParams lbox;
   std::string defaults_text;  ///< data/sim/defaults.json as read (part of every key)
@@ -40,7 +42,8 @@ std::string fnvHex(const std::string& text);
 
 TableFamily makeTableFamily(const TablesCommandOptions& o, const AppContext& ctx);
 
-/// The runs of the grid, tests (in --tests order) by viscosities (increasing).
+/// The runs of the grid: tests (in --tests order) by densities by yield stresses by viscosities
+/// (each increasing).
 std::vector<TableRun> planTableRuns(const TablesCommandOptions& o, const TableFamily& f);
 
 /// The stored run of this key in db, if any.
@@ -59,7 +62,9 @@ std::int64_t storeTableRun(Database& db, const TableRun& r, const std::string& t
                            const nlohmann::json& result, long steps, double wall_s,
                            const nlohmann::json& extra = nlohmann::json::object());
 
-/// The table of the finished runs: one column per scene's times, rows by viscosity.
+/// The table of the finished runs: one column per scene's times, a row per density, yield
+/// stress and viscosity. One family gives density_kg_m3 and yield_stress_pa as numbers,
+/// several as arrays of one value per row (docs/tables.md).
 nlohmann::json assembleTable(const std::string& name, const TableFamily& f,
                              const std::vector<TableRun>& runs,
                              const std::vector<nlohmann::json>& results,

@@ -30,14 +30,14 @@ namespace fs = std::filesystem;
 namespace sim = sccmix::sim;
 using nlohmann::json;
 
-std::vector<double> parseViscosityGrid(const std::string& text) {
-  auto number = [&text](const std::string& s) {
+std::vector<double> parseGrid(const std::string& text, const GridSpec& spec) {
+  const std::string field = spec.flag + " " + text;
+  auto number = [&](const std::string& s) {
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v) || !(v > 0) ||
-        v > core::PhysicalLimits::max_paste_viscosity_pa_s * 100)
-      throw core::UsageError("--viscosities " + text + ": " + s +
-                             " is not a plastic viscosity in Pa s (> 0)");
+    if (s.empty() || *end != '\0' || !std::isfinite(v) || v < spec.min ||
+        (spec.min_exclusive && !(v > spec.min)) || v > spec.max)
+      throw core::UsageError(field + ": " + s + " is not " + spec.what);
     return v;
   };
   std::vector<double> out;
@@ -45,20 +45,41 @@ std::vector<double> parseViscosityGrid(const std::string& text) {
     std::vector<std::string> parts;
     std::stringstream ss(text);
     for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-    if (parts.size() != 3) throw core::UsageError("--viscosities " + text + ": give A:B:STEP");
+    if (parts.size() != 3) throw core::UsageError(field + ": give A:B:STEP");
     const double a = number(parts[0]), b = number(parts[1]), step = number(parts[2]);
-    if (b < a) throw core::UsageError("--viscosities " + text + ": B must be >= A");
+    if (b < a) throw core::UsageError(field + ": B must be >= A");
+    if (!(step > 0)) throw core::UsageError(field + ": STEP must be > 0");
+    // a build runs every value: far fewer than this, but a typo must not allocate for ever
+    constexpr double kMaxGridValues = 10000;
+    if ((b - a) / step + 1 > kMaxGridValues)
+      throw core::UsageError(field + ": more than " + core::formatNumber(kMaxGridValues) +
+                             " values");
     constexpr double kRounding = 1e-9;  // B itself belongs to the grid up to rounding
-    for (int k = 0; a + k * step <= b * (1 + kRounding); ++k) out.push_back(a + k * step);
+    for (int k = 0; a + k * step <= b + kRounding * std::max(1.0, std::abs(b)); ++k)
+      out.push_back(a + k * step);
   } else {
     std::stringstream ss(text);
     for (std::string p; std::getline(ss, p, ',');) out.push_back(number(p));
   }
   for (std::size_t i = 1; i < out.size(); ++i)
-    if (!(out[i] > out[i - 1]))
-      throw core::UsageError("--viscosities " + text + ": the viscosities must increase");
-  if (out.size() < 2)
-    throw core::UsageError("--viscosities " + text + ": a table needs two or more");
+    if (!(out[i] > out[i - 1])) throw core::UsageError(field + ": the values must increase");
+  if (out.size() < spec.min_count)
+    throw core::UsageError(field + ": give " + std::to_string(spec.min_count) + " or more");
+  return out;
+}
+
+std::vector<double> parseViscosityGrid(const std::string& text) {
+  return parseGrid(text, {"--viscosities", "a plastic viscosity in Pa s (> 0)", 0.0, true,
+                          core::PhysicalLimits::max_paste_viscosity_pa_s * 100, 2});
+}
+
+std::string gridText(const std::vector<double>& values) {
+  std::string out;
+  char buf[32];
+  for (double v : values) {
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    out += (out.empty() ? "" : ",") + std::string(buf);
+  }
   return out;
 }
 
@@ -167,20 +188,29 @@ void addTableGridOptions(CLI::App* build, TablesCommandOptions* o) {
   build->add_option("NAME", o->name, "The table's name")->required();
   build->add_option("--family", o->family, "Recipe whose fresh density the family takes")
       ->capture_default_str();
-  build->add_option("--density-kg-m3", o->density_kg_m3, "The family's density (kg/m3)")
-      ->check(checks::positive("kg/m3", core::PhysicalLimits::max_density_kg_m3));
+  auto* rho = build->add_option("--density-kg-m3", o->density_kg_m3, "The family's density (kg/m3)")
+                  ->check(checks::positive("kg/m3", core::PhysicalLimits::max_density_kg_m3));
   build
-      ->add_option("--yield-stress-pa", o->yield_stress_pa,
-                   "The family's yield stress in Pa (default: the scenes')")
-      ->check(checks::nonNegative("Pa"));
+      ->add_option("--densities", o->densities,
+                   "Densities in kg/m3, A:B:STEP or D1,D2,...: one family per density and "
+                   "yield stress (instead of --family, --density-kg-m3)")
+      ->excludes(rho);
+  build->add_option("--yield-stress-pa", o->yield_stress_pa,
+                    "Yield stress in Pa, or several (A:B:STEP or T1,T2,...; default: the "
+                    "scenes')");
   build->add_option("--viscosities", o->viscosities, "A:B:STEP or V1,V2,... in Pa s")
       ->capture_default_str();
   build->add_option("--tests", o->tests, "slump, lbox or slump,lbox")->capture_default_str();
   build->add_option("--bars", o->bars, "L-box bars (2 or 3)")
       ->check(CLI::IsMember({2, 3}))
       ->capture_default_str();
-  build->add_option("--particles", o->particles, "Particles per run (default: the scenes')")
-      ->check(checks::integerRange(200, 5000000));
+  auto* np =
+      build->add_option("--particles", o->particles, "Particles per run (default: the scenes')")
+          ->check(checks::integerRange(200, 5000000));
+  build
+      ->add_option("--spacing-mm", o->spacing_mm, "Particle spacing in mm (instead of --particles)")
+      ->check(checks::positive("mm"))
+      ->excludes(np);
   build
       ->add_option("--until", o->until_s,
                    "Every run to this simulated time in s (default: to its end criterion)")

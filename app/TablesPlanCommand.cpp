@@ -27,13 +27,14 @@ constexpr const char* kPlanFormat = "sccmix.table-plan/1";
 /// The options that decide the runs, as a plan (and every task's stored run) keeps them.
 json optionsJson(const TablesCommandOptions& o, const TableFamily& f) {
   json j = {{"name", o.name},
-            {"density_kg_m3", f.density_kg_m3},
-            {"yield_stress_pa", f.yield_stress_pa},
+            {"densities_kg_m3", gridText(f.densities_kg_m3)},
+            {"yield_stresses_pa", gridText(f.yield_stresses_pa)},
             {"viscosities", o.viscosities},
             {"tests", o.tests},
             {"bars", o.bars},
             {"checkpoint_every_s", o.checkpoint_every_s}};
   j["particles"] = o.particles ? json(*o.particles) : json(nullptr);
+  j["spacing_mm"] = o.spacing_mm ? json(*o.spacing_mm) : json(nullptr);
   j["until_s"] = o.until_s ? json(*o.until_s) : json(nullptr);
   return j;
 }
@@ -42,13 +43,14 @@ TablesCommandOptions optionsFromJson(const json& j, const std::string& source) {
   TablesCommandOptions o;
   try {
     o.name = j.at("name").get<std::string>();
-    o.density_kg_m3 = j.at("density_kg_m3").get<double>();
-    o.yield_stress_pa = j.at("yield_stress_pa").get<double>();
+    o.densities = j.at("densities_kg_m3").get<std::string>();
+    o.yield_stress_pa = j.at("yield_stresses_pa").get<std::string>();
     o.viscosities = j.at("viscosities").get<std::string>();
     o.tests = j.at("tests").get<std::string>();
     o.bars = j.at("bars").get<int>();
     o.checkpoint_every_s = j.at("checkpoint_every_s").get<double>();
     if (!j.at("particles").is_null()) o.particles = j.at("particles").get<int>();
+    if (!j.at("spacing_mm").is_null()) o.spacing_mm = j.at("spacing_mm").get<double>();
     if (!j.at("until_s").is_null()) o.until_s = j.at("until_s").get<double>();
   } catch (const json::exception& e) {
     throw core::FileError(source + ": not a table plan's options (" + e.what() + ")");

@@ -71,6 +71,9 @@ struct PhysicalLimits {
   /// Fibre length/diameter: steel fibres for concrete (EN 14889-1) lie
   /// within 20-100; beyond 200 the slender-rod law [4.5] is not for concrete.
   static constexpr double max_fibre_aspect_ratio = 200;
+  /// Yield stress of a fresh concrete: above the Abrams cone's hydrostatic stress
+  /// rho g H (about 7 kPa at 2400 kg/m3, 300 mm) nothing flows out of the cone.
+  static constexpr double max_yield_stress_pa = 1e4;
 };
 
 struct ConstituentVolume {

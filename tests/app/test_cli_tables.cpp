@@ -8,6 +8,7 @@
 #include <string>
 
 #include "CliRunner.h"
+#include "TableBuild.h"
 #include "TablesCommand.h"
 #include "core/Errors.h"
 
@@ -119,4 +120,76 @@ TEST(TablesPlan, TasksRunOneByOneAndMergedGiveTheSerialBuildsTable) {
                                     dir + "/forged.db");
   EXPECT_EQ(forged.exit_code, 3) << forged.err;
   EXPECT_NE(forged.err.find("another engine version"), std::string::npos) << forged.err;
+}
+
+// A grid of families: every density with every yield stress, a row each per viscosity, the
+// density and yield stress as arrays of one value per row; one family keeps them as numbers.
+TEST(TablesGrid, RowsOfSeveralFamiliesCarryTheirDensityAndYieldStress) {
+  sccmix::app::TableFamily f;
+  f.densities_kg_m3 = {2300, 2500};
+  f.yield_stresses_pa = {12};
+  std::vector<sccmix::app::TableRun> runs;
+  std::vector<json> results;
+  for (const char* scene : {"slump", "lbox"})
+    for (double rho : f.densities_kg_m3)
+      for (double eta : {8.0, 12.0}) {
+        runs.push_back({scene, rho, 12.0, eta, json::object(), "k"});
+        // a made-up time that tells the row: density / 1000 + viscosity / 100
+        const double t = rho / 1000 + eta / 100;
+        results.push_back(std::string(scene) == "slump"
+                              ? json{{"t500_s", t}, {"steps", 7}}
+                              : json{{"lbox_t200_s", t}, {"lbox_t400_s", 2 * t}});
+      }
+  const std::vector<std::int64_t> ids(runs.size(), 1);
+  const std::vector<double> walls(runs.size(), 0.0);
+  const json t = sccmix::app::assembleTable("grid", f, runs, results, ids, walls);
+  EXPECT_EQ(t["density_kg_m3"], json({2300.0, 2300.0, 2500.0, 2500.0}));
+  EXPECT_EQ(t["yield_stress_pa"], json({12.0, 12.0, 12.0, 12.0}));
+  EXPECT_EQ(t["plastic_viscosity_pa_s"], json({8.0, 12.0, 8.0, 12.0}));
+  ASSERT_EQ(t["t500_s"].size(), 4u);
+  ASSERT_EQ(t["lbox_t400_s"].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double expected = t["density_kg_m3"][i].get<double>() / 1000 +
+                            t["plastic_viscosity_pa_s"][i].get<double>() / 100;
+    EXPECT_EQ(t["t500_s"][i], expected) << i;
+    EXPECT_EQ(t["lbox_t400_s"][i], 2 * expected) << i;
+  }
+  EXPECT_FALSE(t.contains("steps"));
+
+  f.densities_kg_m3 = {2300};
+  runs.resize(2);
+  results.resize(2);
+  const json one = sccmix::app::assembleTable("one", f, runs, results, {1, 1}, {0.0, 0.0});
+  EXPECT_EQ(one["density_kg_m3"], 2300.0);
+  EXPECT_EQ(one["yield_stress_pa"], 12.0);
+  EXPECT_EQ(one["plastic_viscosity_pa_s"], json({8.0, 12.0}));
+}
+
+// The grid's flags through the plan (no run): densities by yield stresses by viscosities,
+// spacing instead of particles in the keys, and bad values refused naming the flag.
+TEST(TablesGrid, PlanOfAGridAndItsBadValues) {
+  const std::string dir = fresh("tables-grid");
+  const std::string plan = shellQuote(dir + "/plan.json");
+  const CliResult r = runShell(
+      "$SCCMIX tables plan g --densities 2300:2500:100 --yield-stress-pa 5,20 --viscosities 8,12 "
+      "--tests slump --spacing-mm 12 --out " +
+          plan + " && cat " + plan,
+      dir + "/p.db");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json p = json::parse(r.out.substr(r.out.find('{')));
+  ASSERT_EQ(p["tasks"].size(), 12u);  // 3 densities x 2 yield stresses x 2 viscosities
+  EXPECT_EQ(p["options"]["densities_kg_m3"], "2300,2400,2500");
+  EXPECT_EQ(p["options"]["spacing_mm"], 12.0);
+  for (const auto& [args, flag] : std::vector<std::pair<std::string, std::string>>{
+           {"--densities 2300,nan", "--densities"},
+           {"--densities 2400,2300", "--densities"},
+           {"--yield-stress-pa -1", "--yield-stress-pa"},
+           {"--yield-stress-pa 5:1e9:5", "--yield-stress-pa"},
+           {"--densities 2300 --density-kg-m3 2400", "--densities"},
+           {"--particles 2000 --spacing-mm 10", "--spacing-mm"}}) {
+    const CliResult bad =
+        runShell("$SCCMIX tables plan g " + args + " --out " + plan, dir + "/p.db");
+    EXPECT_EQ(bad.exit_code, 2) << args << ": " << bad.err;
+    EXPECT_NE(bad.err.find(flag), std::string::npos) << args << ": " << bad.err;
+  }
 }
