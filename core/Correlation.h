@@ -91,7 +91,7 @@ FlowTimePrediction predictFlowTimes(const CorrelationTable& table, double plasti
 double viscosityForT500(const CorrelationTable& table, double t500_s,
                         Interpolation method = Interpolation::Pchip);
 
-/// The thesis's Mix 4 table (mixes.json -> thesis_correlation_mix4), built in,
+/// The thesis's Mix 4 table (Tables 7.1/7.2, Mix 4 rows), built in,
 /// for tests and as the default where no other table is given;
 /// the same numbers are in data/tables/thesis_mix4.json.
 CorrelationTable thesisMix4Table();

@@ -1,4 +1,4 @@
-// Strength grades: data/grades.json against the thesis (mixes.json values
+// Strength grades: data/grades.json against the thesis (the thesis's values
 // copied here as oracles), and findGrade's names.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Recipes of the thesis built in code (densities as in data/mixes.json), so
+// Recipes of the thesis built in code (densities as in data/materials.json), so
 // that core tests need no files.
 #include <string>
 #include <utility>
