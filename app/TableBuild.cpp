@@ -104,6 +104,15 @@ std::optional<SimulationRunRecord> storedTableRun(const Database& db, const std:
   return std::nullopt;
 }
 
+namespace {
+/// The run's material in the scene's parameters.
+void setMaterial(const TableRun& r, sim::SceneParams& p) {
+  p.solver.density_kg_m3 = r.density_kg_m3;
+  p.solver.yield_stress_pa = r.yield_stress_pa;
+  p.solver.plastic_viscosity_pa_s = r.viscosity_pa_s;
+}
+}  // namespace
+
 std::optional<json> runTableRun(const TableRun& r, const TableFamily& f, const std::string& dir,
                                 double every_s, const sim::ProgressCallback& progress,
                                 double& wall_s, long& steps) {
@@ -123,17 +132,13 @@ std::optional<json> runTableRun(const TableRun& r, const TableFamily& f, const s
   sim::RunResult common;
   if (r.scene == "slump") {
     sim::SlumpFlowParams p = f.slump;
-    p.solver.density_kg_m3 = r.density_kg_m3;
-    p.solver.yield_stress_pa = r.yield_stress_pa;
-    p.solver.plastic_viscosity_pa_s = r.viscosity_pa_s;
+    setMaterial(r, p);
     const sim::SlumpFlowResult res = sim::runSlumpFlow(p, progress, {}, cp);
     common = res;
     out["t500_s"] = optionalJson(res.t500_s);
   } else {
     sim::LBoxParams p = f.lbox;
-    p.solver.density_kg_m3 = r.density_kg_m3;
-    p.solver.yield_stress_pa = r.yield_stress_pa;
-    p.solver.plastic_viscosity_pa_s = r.viscosity_pa_s;
+    setMaterial(r, p);
     const sim::LBoxResult res = sim::runLBox(p, progress, {}, cp);
     common = res;
     out["lbox_t200_s"] = optionalJson(res.t200_s);

@@ -8,6 +8,7 @@
 #include <nlopt.hpp>
 
 #include "Errors.h"
+#include "LeaveOneOut.h"
 
 namespace sccmix::core {
 
@@ -394,13 +395,7 @@ std::vector<double> Surrogate_GaussianProcess::leaveOneOutByRefit(int k) const {
   if (!o) return out;
   const Eigen::Index n = o->y.size();
   for (Eigen::Index i = 0; i < n; ++i) {
-    MatrixXd Z(n - 1, o->Z.cols());
-    VectorXd y(n - 1);
-    for (Eigen::Index j = 0, r = 0; j < n; ++j)
-      if (j != i) {
-        Z.row(r) = o->Z.row(j);
-        y[r++] = o->y[j];
-      }
+    const auto [Z, y] = withoutRow(o->Z, o->y, i);
     const Output without = Output::at(Z, y, o->linear, o->ell, o->g);
     out.push_back(std::exp(without.mean(o->Z.row(i).transpose())));
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "Errors.h"
+#include "LeaveOneOut.h"
 
 namespace sccmix::core {
 
@@ -132,13 +133,7 @@ std::vector<double> Surrogate_Quadratic::leaveOneOutByRefit(int k) const {
   if (!o) return out;
   const Eigen::Index n = o->H.rows();
   for (Eigen::Index i = 0; i < n; ++i) {
-    MatrixXd H(n - 1, o->H.cols());
-    VectorXd y(n - 1);
-    for (Eigen::Index j = 0, r = 0; j < n; ++j)
-      if (j != i) {
-        H.row(r) = o->H.row(j);
-        y[r++] = o->y[j];
-      }
+    const auto [H, y] = withoutRow(o->H, o->y, i);
     const VectorXd b = (H.transpose() * H).ldlt().solve(H.transpose() * y);
     out.push_back(std::exp(o->H.row(i).dot(b)));
   }
