@@ -66,6 +66,17 @@ FlowInputRanges inputRanges(const std::vector<FlowInputs>& x) {
   return r;
 }
 
+FlowInputRanges regressionInputRanges(const FlowTimeSamples& samples) {
+  const FlowInputRanges ranges = inputRanges(samples.x);
+  if (ranges.varying().empty())
+    throw InputError("tables " + samples.source, "every row at the same inputs",
+                     "a surrogate needs rows that differ in viscosity, density or yield stress");
+  if (!(ranges.min[1] > 0))
+    throw InputError("tables " + samples.source + ": density_kg_m3", formatNumber(ranges.min[1]),
+                     "a surrogate needs each table's density (> 0)");
+  return ranges;
+}
+
 std::vector<std::string> FlowInputRanges::outside(const FlowInputs& q) const {
   std::vector<std::string> out;
   for (int d = 0; d < kFlowInputs; ++d) {

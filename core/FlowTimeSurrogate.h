@@ -60,6 +60,9 @@ struct FlowInputRanges {
 /// An input varies when its range exceeds this share of its magnitude.
 inline constexpr double kFixedInputRelTol = 1e-6;
 FlowInputRanges inputRanges(const std::vector<FlowInputs>& x);
+/// The samples' input ranges, checked for a regression surrogate: some input varies, every
+/// density is > 0 (it is read on a log scale). Throws InputError naming the tables.
+FlowInputRanges regressionInputRanges(const FlowTimeSamples& samples);
 
 /// Leave-one-out errors of one output over its rows: predicted (without the row) minus the
 /// row's time.

@@ -315,14 +315,8 @@ void Surrogate_GaussianProcess::setUp(const FlowTimeSamples& samples) {
   samples_ = samples;
   source_ = samples.source;
   description_ = samples.description;
-  ranges_ = inputRanges(samples.x);
+  ranges_ = regressionInputRanges(samples);
   dims_ = ranges_.varying();
-  if (dims_.empty())
-    throw InputError("tables " + source_, "every row at the same inputs",
-                     "a surrogate needs rows that differ in viscosity, density or yield stress");
-  if (!(ranges_.min[1] > 0))
-    throw InputError("tables " + source_ + ": density_kg_m3", formatNumber(ranges_.min[1]),
-                     "a surrogate needs each table's density (> 0)");
   for (int d = 0; d < kFlowInputs; ++d) {
     // viscosity and density on a log scale (times follow powers of them), yield stress linear
     const bool logScale = d < 2;

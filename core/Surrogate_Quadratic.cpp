@@ -63,14 +63,8 @@ struct Surrogate_Quadratic::Output {
 Surrogate_Quadratic::Surrogate_Quadratic(const FlowTimeSamples& samples) : samples_(samples) {
   source_ = samples.source;
   description_ = samples.description;
-  ranges_ = inputRanges(samples.x);
+  ranges_ = regressionInputRanges(samples);
   dims_ = ranges_.varying();
-  if (dims_.empty())
-    throw InputError("tables " + source_, "every row at the same inputs",
-                     "a surrogate needs rows that differ in viscosity, density or yield stress");
-  if (!(ranges_.min[1] > 0))
-    throw InputError("tables " + source_ + ": density_kg_m3", formatNumber(ranges_.min[1]),
-                     "a surrogate needs each table's density (> 0)");
   for (int d = 0; d < kFlowInputs; ++d) {
     const bool logScale = d < 2;  // as the Gaussian process scales them
     const double a = logScale ? std::log(ranges_.min[d]) : ranges_.min[d];
