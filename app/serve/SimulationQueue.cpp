@@ -191,6 +191,59 @@ void SimulationQueue::work() {
   }
 }
 
+void SimulationQueue::readRun(std::int64_t id, int outFd, int errFd, std::string& stdoutText,
+                              std::string& lastMessage) {
+  std::string stderrText;
+  std::size_t lineStart = 0;
+  bool outOpen = true, errOpen = true;
+  while (outOpen || errOpen) {
+    pollfd fds[2] = {{outFd, POLLIN, 0}, {errFd, POLLIN, 0}};
+    if (::poll(fds, 2, 1000) < 0 && errno != EINTR) break;
+    if (outOpen && (fds[0].revents & (POLLIN | POLLHUP | POLLERR)))
+      outOpen = drain(outFd, stdoutText);
+    if (errOpen && (fds[1].revents & (POLLIN | POLLHUP | POLLERR))) {
+      errOpen = drain(errFd, stderrText);
+      for (std::size_t nl; (nl = stderrText.find('\n', lineStart)) != std::string::npos;
+           lineStart = nl + 1) {
+        const std::string line = stderrText.substr(lineStart, nl - lineStart);
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!parseProgress(line, *find(id)) && !line.empty()) lastMessage = line;
+      }
+    }
+  }
+  ::close(outFd);
+  ::close(errFd);
+}
+
+void SimulationQueue::recordEnd(std::int64_t id, int code, const std::string& stdoutText,
+                                std::string lastMessage) {
+  nlohmann::ordered_json result = nlohmann::ordered_json::parse(stdoutText, nullptr, false);
+  if (result.is_discarded()) result = nullptr;
+  std::lock_guard<std::mutex> lock(mutex_);
+  SimulationJob* j = find(id);
+  j->exit_code = code;
+  j->result = result;
+  if (result.is_object() && result.contains("run_id") && result["run_id"].is_string())
+    j->run_id = result["run_id"].get<std::string>();
+  if (result.is_object() && result.contains("simulated_time_s"))
+    j->time_s = result.value("simulated_time_s", j->time_s);
+  if (result.is_object() && result.contains("wall_time_s"))
+    j->wall_time_s = result.value("wall_time_s", j->wall_time_s);
+  const std::string prefix = "sccmix: ";
+  if (lastMessage.rfind(prefix, 0) == 0) lastMessage = lastMessage.substr(prefix.size());
+  if (code == 0) {
+    j->state = JobState::Done;
+  } else if (code == 130 || code == 143) {
+    j->state = JobState::Cancelled;
+    j->error = lastMessage;
+  } else {
+    j->state = JobState::Failed;
+    j->error =
+        lastMessage.empty() ? "the run ended with exit code " + std::to_string(code) : lastMessage;
+  }
+  running_ = 0;
+}
+
 void SimulationQueue::runJob(std::int64_t id) {
   SimulationJob copy;
   {
@@ -270,58 +323,16 @@ void SimulationQueue::runJob(std::int64_t id) {
                   rc < 0 ? "the server stopped" : "cannot start " + exe_);
   }
 
-  std::string stdoutText, stderrText, lastMessage;
-  std::size_t lineStart = 0;
-  bool outOpen = true, errOpen = true;
-  while (outOpen || errOpen) {
-    pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
-    if (::poll(fds, 2, 1000) < 0 && errno != EINTR) break;
-    if (outOpen && (fds[0].revents & (POLLIN | POLLHUP | POLLERR)))
-      outOpen = drain(out[0], stdoutText);
-    if (errOpen && (fds[1].revents & (POLLIN | POLLHUP | POLLERR))) {
-      errOpen = drain(err[0], stderrText);
-      for (std::size_t nl; (nl = stderrText.find('\n', lineStart)) != std::string::npos;
-           lineStart = nl + 1) {
-        const std::string line = stderrText.substr(lineStart, nl - lineStart);
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (!parseProgress(line, *find(id)) && !line.empty()) lastMessage = line;
-      }
-    }
-  }
-  ::close(out[0]);
-  ::close(err[0]);
+  std::string stdoutText, lastMessage;
+  readRun(id, out[0], err[0], stdoutText, lastMessage);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   std::error_code ec;
   std::filesystem::remove(recipePath, ec);
 
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  nlohmann::ordered_json result = nlohmann::ordered_json::parse(stdoutText, nullptr, false);
-  if (result.is_discarded()) result = nullptr;
-  std::lock_guard<std::mutex> lock(mutex_);
-  SimulationJob* j = find(id);
-  j->exit_code = code;
-  j->result = result;
-  if (result.is_object() && result.contains("run_id") && result["run_id"].is_string())
-    j->run_id = result["run_id"].get<std::string>();
-  if (result.is_object() && result.contains("simulated_time_s"))
-    j->time_s = result.value("simulated_time_s", j->time_s);
-  if (result.is_object() && result.contains("wall_time_s"))
-    j->wall_time_s = result.value("wall_time_s", j->wall_time_s);
-  const std::string prefix = "sccmix: ";
-  if (lastMessage.rfind(prefix, 0) == 0) lastMessage = lastMessage.substr(prefix.size());
-  if (code == 0) {
-    j->state = JobState::Done;
-  } else if (code == 130 || code == 143) {
-    j->state = JobState::Cancelled;
-    j->error = lastMessage;
-  } else {
-    j->state = JobState::Failed;
-    j->error =
-        lastMessage.empty() ? "the run ended with exit code " + std::to_string(code) : lastMessage;
-  }
-  running_ = 0;
+  recordEnd(id, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), stdoutText,
+            lastMessage);
 }
 
 }  // namespace sccmix::app::serve

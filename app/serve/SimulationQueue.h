@@ -77,6 +77,12 @@ class SimulationQueue {
  private:
   void work();
   void runJob(std::int64_t id);
+  /// Reads the run's output until both pipes close: its stdout whole, its stderr as progress
+  /// lines (into the job) and the last other line (an error message).
+  void readRun(std::int64_t id, int outFd, int errFd, std::string& stdoutText,
+               std::string& lastMessage);
+  /// The job's result, state and message from the run's exit code and output.
+  void recordEnd(std::int64_t id, int code, const std::string& stdoutText, std::string lastMessage);
   SimulationJob* find(std::int64_t id);
 
   std::string exe_;
