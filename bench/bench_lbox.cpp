@@ -141,11 +141,11 @@ int main(int argc, char** argv) {
       queue.assign(1, static_cast<int>(a));
       seen[a] = 1;
       for (std::size_t q = 0; q < queue.size() && queue.size() < 5000; ++q) {
-        const Pair* pr = d.nl.begin(queue[q]);
+        const int* jn = d.nl.index(queue[q]);
         for (int j = 0; j < d.nl.countFluid[static_cast<std::size_t>(queue[q])]; ++j)
-          if (!seen[static_cast<std::size_t>(pr[j].j)]) {
-            seen[static_cast<std::size_t>(pr[j].j)] = 1;
-            queue.push_back(pr[j].j);
+          if (!seen[static_cast<std::size_t>(jn[j])]) {
+            seen[static_cast<std::size_t>(jn[j])] = 1;
+            queue.push_back(jn[j]);
           }
       }
       return static_cast<long>(queue.size());

@@ -24,10 +24,8 @@ constexpr double kMinRelativePivot = 1e-12;
 
 bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n,
                                          const std::vector<std::uint8_t>& dirichlet,
-                                         const std::vector<double>& diag,
-                                         const std::vector<int>& rowStart,
-                                         const std::vector<int>& col, const std::vector<float>& w,
-                                         double cell_m) {
+                                         const std::vector<double>& diag, const NeighbourLists& nl,
+                                         double wScale, double cell_m) {
   active_ = false;
   const std::size_t N = static_cast<std::size_t>(n);
   agg_.assign(N, -1);
@@ -70,16 +68,18 @@ bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n,
     if (I < 0) continue;
     const auto& qi = coords[static_cast<std::size_t>(I)];
     band[static_cast<std::size_t>(I) * kBand + kBandCentre] += diag[a];
-    for (int e = rowStart[a]; e < rowStart[a + 1]; ++e) {
-      const int J = agg_[static_cast<std::size_t>(col[static_cast<std::size_t>(e)])];
-      if (J < 0) continue;
+    const std::size_t e0 = nl.start[a];
+    const std::size_t e1 = e0 + static_cast<std::size_t>(nl.countFluid[a]);
+    for (std::size_t e = e0; e < e1; ++e) {
+      const int J = agg_[static_cast<std::size_t>(nl.j[e])];
+      if (J < 0 || nl.F[e] == 0.0f) continue;
       const auto& qj = coords[static_cast<std::size_t>(J)];
       const int dx = qj[0] - qi[0], dy = qj[1] - qi[1], dz = qj[2] - qi[2];
       if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1)
         return false;  // beyond the adjacent cells
       band[static_cast<std::size_t>(I) * kBand +
            static_cast<std::size_t>((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1))] -=
-          static_cast<double>(w[static_cast<std::size_t>(e)]);
+          wScale * static_cast<double>(nl.F[e]);
     }
   }
   // the band to a sparse matrix: the neighbour cell of each offset through the cell index

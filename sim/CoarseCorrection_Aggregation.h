@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/NeighbourGrid.h"
 #include "sim/Types.h"
 
 namespace sccmix::sim {
@@ -27,14 +28,15 @@ class CoarseCorrection_Aggregation {
   static constexpr bool kEnabled = true;
 
   /// Aggregates the unknowns (dirichlet[a] == 0) of the system whose rows a have the diagonal
-  /// diag[a] and the off-diagonal entries -w[e] in the columns col[e], e in
-  /// [rowStart[a], rowStart[a+1]), into cells of cell_m, and factorises the Galerkin coarse
+  /// diag[a] and the off-diagonal entries -wScale nl.F[e] in the columns nl.j[e], e the fluid
+  /// entries of row a of the neighbour lists nl, into cells of cell_m, and factorises the
+  /// Galerkin coarse
   /// matrix. false (and no coarse correction) if that is not possible: a coupling beyond the
   /// adjacent cells (cells smaller than the coupling range, or a periodic wrap), or a
   /// singular coarse matrix.
   bool setup(const std::vector<Vec3>& x, int n, const std::vector<std::uint8_t>& dirichlet,
-             const std::vector<double>& diag, const std::vector<int>& rowStart,
-             const std::vector<int>& col, const std::vector<float>& w, double cell_m);
+             const std::vector<double>& diag, const NeighbourLists& nl, double wScale,
+             double cell_m);
   /// e_c = A_c^-1 P^T r (summed in row order: deterministic).
   void solveCoarse(const std::vector<double>& r);
   /// z_a += (P e_c)_a for the rows [r0, r1).

@@ -65,15 +65,15 @@ void Correction_BonetLok1999::computeBoth(const NeighbourLists& nl, int n, doubl
 #pragma omp parallel for schedule(dynamic, kPairChunk)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
-    const Pair* p = nl.begin(a);
-    const int nf = nl.countFluid[ia], m = nl.count[ia];
+    const NeighbourRow row = nl.row(a);
+    const int nf = row.fluid(), m = row.size();
     Sums u{V * w0, Vec3::Zero(), Vec3::Zero(), Mat3::Zero()};
     Sums f = u;
     for (int k = 0; k < m; ++k) {
       if (k == nf) f = u;
-      const Vec3 g = p[k].grad();
-      const Vec3 r = p[k].r();
-      const double W = p[k].W;
+      const Vec3 r = row.r(k);
+      const Vec3 g = row.grad(r, k);
+      const double W = row.W(k);
       u.S += V * W;
       u.gS += V * g;
       u.G.noalias() += (V * g) * r.transpose();
@@ -94,20 +94,19 @@ void Correction_BonetLok1999::compute(const NeighbourLists& nl, int n, double vo
   const double V = volume_m3;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
-    const Pair* p = nl.begin(a);
-    const int m = fluidOnly ? nl.countFluid[static_cast<std::size_t>(a)]
-                            : nl.count[static_cast<std::size_t>(a)];
+    const NeighbourRow row = nl.row(a);
+    const int m = fluidOnly ? row.fluid() : row.size();
     double S = V * w0;
     Vec3 gS = Vec3::Zero();
     Mat3 G = Mat3::Zero();
     Vec3 w1 = Vec3::Zero();
     for (int k = 0; k < m; ++k) {
-      const Vec3 g = p[k].grad();
-      const Vec3 r = p[k].r();
-      S += V * p[k].W;
+      const Vec3 r = row.r(k);
+      const Vec3 g = row.grad(r, k);
+      S += V * row.W(k);
       gS += V * g;
       G += V * g * r.transpose();
-      w1 += V * static_cast<double>(p[k].W) * r;
+      w1 += V * row.W(k) * r;
     }
     const Vec3 gamma = gS / S;
     const Mat3 M = (G - gamma * w1.transpose()) / S;

@@ -12,19 +12,13 @@ namespace {
 constexpr double kOriginMargin_m = 1e-9;
 /// Most cells of a grid (a guard against a runaway particle spreading the grid).
 constexpr long kMaxCells = 200'000'000L;
-/// Neighbours per particle that the lists hold at first; more: the search is redone with
-/// the largest count plus kStrideMargin.
-constexpr int kInitialStride = 96;
-constexpr int kStrideMargin = 16;
 /// Cells per dynamically scheduled chunk of the search.
 constexpr int kCellChunk = 64;
-/// Wall neighbours a thread's buffer holds before it grows.
-constexpr std::size_t kWallBufferReserve = 64;
 /// Relative slack of the float pre-test r^2 < support^2: no pair within the support is
 /// lost to float rounding (the exact test in double follows).
 constexpr float kSupportSlack = 1.0001f;
-/// eta^2 = kLaplacianEta h^2 in the denominator r^2 + eta^2 of Pair::F (Morris et al. 1997:
-/// keeps it finite as r -> 0).
+/// eta^2 = kLaplacianEta h^2 in the denominator r^2 + eta^2 of NeighbourLists::F (Morris et al.
+/// 1997: keeps it finite as r -> 0).
 constexpr double kLaplacianEta = 0.01;
 /// Half period of an axis that is not periodic (beyond any distance: no wrap).
 constexpr float kNoWrap = 1e30f;
@@ -35,8 +29,8 @@ constexpr float kNoWrap = 1e30f;
 struct NeighbourGrid::Candidates {
   const Kernel_CubicSpline* kernel = nullptr;
   double support = 0;             ///< kernel support, m
-  float support2f = 0;            ///< support^2 with kSupportSlack, float
   double eta2 = 0;                ///< kLaplacianEta h^2, m^2
+  float support2f = 0;            ///< support^2 with kSupportSlack, float
   int nFluid = 0;                 ///< points with a smaller index are fluid, the others wall
   Vec3 ref = Vec3::Zero();        ///< the cell's first particle: origin of the relative positions
   std::vector<float> cx, cy, cz;  ///< positions relative to ref, float
@@ -44,8 +38,6 @@ struct NeighbourGrid::Candidates {
   std::vector<Vec3> cpos;         ///< positions relative to ref
   std::vector<float> r2c;         ///< squared distance of each candidate to the query point
   std::vector<int> hits;          ///< candidates within the support
-  std::vector<Pair> wallBuf;      ///< wall pairs of the query point (stored after the fluid)
-  Pair scratch{};  ///< target of the pairs beyond the stride (counted, then the search redone)
 };
 
 void NeighbourGrid::cellCoords(const Vec3& x, int c[3]) const {
@@ -204,101 +196,119 @@ int NeighbourGrid::supportTest(const Vec3& da, Candidates& c) const {
   return nh;
 }
 
-int NeighbourGrid::storePairs(int a, const Vec3& da, int nh, int stride, Pair* dst, Candidates& c,
-                              int& nf) const {
-  const Kernel_CubicSpline& kernel = *c.kernel;
-  nf = 0;
-  c.wallBuf.clear();
-  for (int h = 0; h < nh; ++h) {
-    const int q = c.hits[static_cast<std::size_t>(h)];
-    const int b = c.cidx[static_cast<std::size_t>(q)];
-    if (b == a) continue;
-    Vec3 d = c.cpos[static_cast<std::size_t>(q)] - da;
-    if (anyPeriodic_) {
-      for (int k = 0; k < 3; ++k) {
-        if (!domain_.periodic[k]) continue;
-        const double L = domain_.hi[k] - domain_.lo[k];
-        if (d[k] > 0.5 * L)
-          d[k] -= L;
-        else if (d[k] < -0.5 * L)
-          d[k] += L;
-      }
+bool NeighbourGrid::exactNeighbour(int a, const Vec3& da, int h, const Candidates& c, Vec3& d,
+                                   double& r2) const {
+  const int q = c.hits[static_cast<std::size_t>(h)];
+  if (c.cidx[static_cast<std::size_t>(q)] == a) return false;
+  d = c.cpos[static_cast<std::size_t>(q)] - da;
+  if (anyPeriodic_) {
+    for (int k = 0; k < 3; ++k) {
+      if (!domain_.periodic[k]) continue;
+      const double L = domain_.hi[k] - domain_.lo[k];
+      if (d[k] > 0.5 * L)
+        d[k] -= L;
+      else if (d[k] < -0.5 * L)
+        d[k] += L;
     }
-    const double r2 = d.squaredNorm();
-    if (r2 >= c.support * c.support) continue;
-    const double r = std::sqrt(r2);
-    const double dw = kernel.dWdr(r);
-    // fields written in place: a Pair assembled on the stack and copied stalls on store
-    // forwarding
-    Pair* pr = &c.scratch;
-    if (b < c.nFluid) {
-      if (nf < stride) pr = dst + nf;
-      ++nf;
-    } else {
-      c.wallBuf.emplace_back();
-      pr = &c.wallBuf.back();
-    }
-    pr->j = b;
-    pr->W = static_cast<float>(kernel.W(r));
-    // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
-    const double g = r > 0 ? -dw / r : 0.0;
-    pr->G = static_cast<float>(g);
-    pr->rx = static_cast<float>(d[0]);
-    pr->ry = static_cast<float>(d[1]);
-    pr->rz = static_cast<float>(d[2]);
-    // r_ab . grad_a W_ab = r dW/dr
-    pr->F = static_cast<float>(r * dw / (r2 + c.eta2));
   }
-  // the order is deterministic: cells and their contents are scanned in a fixed order
-  const int total = nf + static_cast<int>(c.wallBuf.size());
-  if (total <= stride)
-    for (std::size_t k = 0; k < c.wallBuf.size(); ++k) dst[nf + static_cast<int>(k)] = c.wallBuf[k];
-  return total;
+  r2 = d.squaredNorm();
+  return r2 < c.support * c.support;
 }
 
-void NeighbourGrid::findNeighbours(const std::vector<Vec3>& /*x (sorted copy kept by build)*/,
-                                   int nQuery, int nFluid, const Kernel_CubicSpline& kernel,
-                                   NeighbourLists& out) const {
-  if (out.stride == 0) out.stride = kInitialStride;
-  out.count.assign(static_cast<std::size_t>(nQuery), 0);
-  out.countFluid.assign(static_cast<std::size_t>(nQuery), 0);
+void NeighbourGrid::countPairs(int a, const Vec3& da, int nh, const Candidates& c, int& nf,
+                               int& nw) const {
+  nf = nw = 0;
+  Vec3 d;
+  double r2 = 0;
+  for (int h = 0; h < nh; ++h) {
+    if (!exactNeighbour(a, da, h, c, d, r2)) continue;
+    if (c.cidx[static_cast<std::size_t>(c.hits[static_cast<std::size_t>(h)])] < c.nFluid)
+      ++nf;
+    else
+      ++nw;
+  }
+}
+
+void NeighbourGrid::storePairs(int a, const Vec3& da, int nh, int nf, int* jdst, Pair* dst,
+                               float* fdst, const Candidates& c) const {
+  const Kernel_CubicSpline& kernel = *c.kernel;
+  int kf = 0, kw = nf;
+  Vec3 d;
+  double r2 = 0;
+  for (int h = 0; h < nh; ++h) {
+    if (!exactNeighbour(a, da, h, c, d, r2)) continue;
+    const int b = c.cidx[static_cast<std::size_t>(c.hits[static_cast<std::size_t>(h)])];
+    const int k = b < c.nFluid ? kf++ : kw++;
+    const double r = std::sqrt(r2);
+    const double dw = kernel.dWdr(r);
+    jdst[k] = b;
+    Pair& pr = dst[k];
+    pr.W = static_cast<float>(kernel.W(r));
+    // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
+    pr.G = static_cast<float>(r > 0 ? -dw / r : 0.0);
+    // r_ab . grad_a W_ab = r dW/dr
+    fdst[k] = static_cast<float>(r * dw / (r2 + c.eta2));
+  }
+  // the order is deterministic: cells and their contents are scanned in a fixed order
+}
+
+template <class Visit>
+void NeighbourGrid::forEachQuery(int nQuery, int nFluid, const Kernel_CubicSpline& kernel,
+                                 Visit&& visit) const {
   const long ncell = static_cast<long>(dims_[0]) * dims_[1] * dims_[2];
-  for (;;) {
-    out.pairs.resize(static_cast<std::size_t>(nQuery) * static_cast<std::size_t>(out.stride));
-    int overflow = 0;
-#pragma omp parallel reduction(max : overflow)
-    {
-      Candidates c;
-      c.kernel = &kernel;
-      c.support = kernel.support();
-      c.support2f = static_cast<float>(c.support * c.support) * kSupportSlack;
-      c.eta2 = kLaplacianEta * kernel.h() * kernel.h();
-      c.nFluid = nFluid;
-      c.wallBuf.reserve(kWallBufferReserve);
+#pragma omp parallel
+  {
+    Candidates c;
+    c.kernel = &kernel;
+    c.support = kernel.support();
+    c.eta2 = kLaplacianEta * kernel.h() * kernel.h();
+    c.support2f = static_cast<float>(c.support * c.support) * kSupportSlack;
+    c.nFluid = nFluid;
 #pragma omp for schedule(dynamic, kCellChunk)
-      for (long cell = 0; cell < ncell; ++cell) {
-        if (!holdsQuery(cell, nQuery)) continue;
-        gatherCandidates(cell, c);
-        const int s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
-        for (int s = cellStart_[static_cast<std::size_t>(cell)]; s < s1; ++s) {
-          const int a = sorted_[static_cast<std::size_t>(s)];
-          if (a >= nQuery) continue;
-          Vec3 da = sortedX_[static_cast<std::size_t>(s)] - c.ref;
-          if (anyPeriodic_) da = domain_.minimumImage(da);
-          const int nh = supportTest(da, c);
-          Pair* dst =
-              out.pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(out.stride);
-          int nf = 0;
-          const int total = storePairs(a, da, nh, out.stride, dst, c, nf);
-          if (total > out.stride) overflow = std::max(overflow, total);
-          out.count[static_cast<std::size_t>(a)] = total;
-          out.countFluid[static_cast<std::size_t>(a)] = nf;
-        }
+    for (long cell = 0; cell < ncell; ++cell) {
+      if (!holdsQuery(cell, nQuery)) continue;
+      gatherCandidates(cell, c);
+      const int s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
+      for (int s = cellStart_[static_cast<std::size_t>(cell)]; s < s1; ++s) {
+        const int a = sorted_[static_cast<std::size_t>(s)];
+        if (a >= nQuery) continue;
+        Vec3 da = sortedX_[static_cast<std::size_t>(s)] - c.ref;
+        if (anyPeriodic_) da = domain_.minimumImage(da);
+        const int nh = supportTest(da, c);
+        visit(a, da, nh, c);
       }
     }
-    if (overflow == 0) break;
-    out.stride = overflow + kStrideMargin;
   }
+}
+
+void NeighbourGrid::findNeighbours(const std::vector<Vec3>& x, int nQuery, int nFluid,
+                                   const Kernel_CubicSpline& kernel, NeighbourLists& out) const {
+  const std::size_t n = static_cast<std::size_t>(nQuery);
+  out.x = x.data();
+  out.domain = domain_;
+  out.periodic = anyPeriodic_;
+  out.count.assign(n, 0);
+  out.countFluid.assign(n, 0);
+  // two passes: the counts (the rows' lengths), then the pairs into rows of exactly that
+  // length (no padding, no second search on an overflow)
+  forEachQuery(nQuery, nFluid, kernel, [&](int a, const Vec3& da, int nh, const Candidates& c) {
+    int nf = 0, nw = 0;
+    countPairs(a, da, nh, c, nf, nw);
+    out.count[static_cast<std::size_t>(a)] = nf + nw;
+    out.countFluid[static_cast<std::size_t>(a)] = nf;
+  });
+  out.start.resize(n + 1);
+  out.start[0] = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    out.start[a + 1] = out.start[a] + static_cast<std::size_t>(out.count[a]);
+  out.j.resize(out.start[n]);
+  out.pairs.resize(out.start[n]);
+  out.F.resize(out.start[n]);
+  forEachQuery(nQuery, nFluid, kernel, [&](int a, const Vec3& da, int nh, const Candidates& c) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    storePairs(a, da, nh, out.countFluid[ia], out.j.data() + out.start[ia],
+               out.pairs.data() + out.start[ia], out.F.data() + out.start[ia], c);
+  });
 }
 
 std::vector<std::vector<int>> bruteForceNeighbours(const std::vector<Vec3>& x, int nQuery,

@@ -12,40 +12,71 @@
 
 namespace sccmix::sim {
 
-/// One neighbour b of particle a, with everything the operators need, computed once
-/// per step and reused by every operator.
-/// 28 bytes: every operator streams these lists, so the gradient is stored as one scalar
-/// (grad_a W_ab = G r_ab, parallel to r_ab) rather than as a second vector.
+/// The kernel values of one neighbour b of particle a, computed once per step and reused by
+/// every operator. 8 bytes: every operator streams these lists. The gradient is one scalar
+/// (grad_a W_ab = G r_ab, parallel to r_ab); the offset r_ab comes from the positions
+/// (NeighbourRow). The index of b and the Laplacian weight F are kept in arrays of their own
+/// (NeighbourLists::j, NeighbourLists::F), which the solvers' matrices read as their column
+/// indices and their off-diagonal entries.
 struct Pair {
-  int j;             ///< index of b in the combined (fluid, then wall) array
-  float W;           ///< W(r_ab)
-  float F;           ///< (r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2)  (<= 0), for Laplacians
-  float G;           ///< -W'(r) / r: grad_a W_ab = G r_ab
-  float rx, ry, rz;  ///< r_ab = x_b - x_a (minimum image)
-  Vec3 r() const { return Vec3(rx, ry, rz); }
-  /// grad_a W_ab = (x_a - x_b) W'(r) / r
-  Vec3 grad() const {
-    return Vec3(static_cast<double>(G) * rx, static_cast<double>(G) * ry,
-                static_cast<double>(G) * rz);
-  }
+  float W;  ///< W(r_ab)
+  float G;  ///< -W'(r) / r: grad_a W_ab = G r_ab
 };
 
-/// Neighbour lists of the query particles (the fluid): fixed stride per particle,
-/// fluid neighbours first (countFluid[a] of them), then wall neighbours, count[a] in all.
+/// The neighbours of one particle a: entry k is neighbour j(k), fluid for k < fluid().
+class NeighbourRow {
+ public:
+  NeighbourRow(const Pair* p, const int* j, const float* F, int count, int countFluid,
+               const Vec3* x, const Vec3& xa, const Domain* periodic)
+      : p_(p), j_(j), F_(F), n_(count), nf_(countFluid), x_(x), xa_(xa), periodic_(periodic) {}
+  int size() const { return n_; }
+  int fluid() const { return nf_; }
+  int j(int k) const { return j_[k]; }
+  double W(int k) const { return p_[k].W; }
+  /// r_ab = x_b - x_a (minimum image)
+  Vec3 r(int k) const {
+    const Vec3 d = x_[j_[k]] - xa_;
+    return periodic_ ? periodic_->minimumImage(d) : d;
+  }
+  /// grad_a W_ab = (x_a - x_b) W'(r) / r, from r_ab
+  Vec3 grad(const Vec3& r, int k) const { return static_cast<double>(p_[k].G) * r; }
+  Vec3 grad(int k) const { return grad(r(k), k); }
+  /// (r_ab . grad_a W_ab) / (r_ab^2 + eta^2) (<= 0), the weight of the Laplacians
+  /// (Morris et al. 1997; eta^2 = 0.01 h^2).
+  double F(int k) const { return F_[k]; }
+
+ private:
+  const Pair* p_;
+  const int* j_;
+  const float* F_;
+  int n_, nf_;
+  const Vec3* x_;
+  Vec3 xa_;
+  const Domain* periodic_;
+};
+
+/// Neighbour lists of the query particles (the fluid) in compressed rows: the neighbours of a
+/// are entries [start[a], start[a + 1]), fluid neighbours first (countFluid[a] of them), then
+/// wall neighbours, count[a] in all. The positions of the search stay the lists' positions
+/// (x, by index; they must outlive the lists' use).
 struct NeighbourLists {
-  int stride = 0;
+  std::vector<std::size_t> start;  ///< size n + 1
   std::vector<int> count;
   std::vector<int> countFluid;
-  std::vector<Pair> pairs;
+  std::vector<int> j;       ///< index of b in the combined (fluid, then wall) array
+  std::vector<Pair> pairs;  ///< kernel values of each entry
+  std::vector<float> F;     ///< Laplacian weight of each entry (NeighbourRow::F), 1/m^5
+  const Vec3* x = nullptr;  ///< positions of the search (fluid, then wall)
+  Domain domain;            ///< its periodic axes
+  bool periodic = false;    ///< whether any axis is periodic
 
-  const Pair* begin(int a) const {
-    return pairs.data() + static_cast<std::size_t>(a) * static_cast<std::size_t>(stride);
+  NeighbourRow row(int a) const {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    return NeighbourRow(pairs.data() + start[ia], j.data() + start[ia], F.data() + start[ia],
+                        count[ia], countFluid[ia], x, x[ia], periodic ? &domain : nullptr);
   }
-  std::size_t totalPairs() const {
-    std::size_t n = 0;
-    for (int c : count) n += static_cast<std::size_t>(c);
-    return n;
-  }
+  const int* index(int a) const { return j.data() + start[static_cast<std::size_t>(a)]; }
+  std::size_t totalPairs() const { return start.empty() ? 0 : start.back(); }
 };
 
 /// Uniform cell grid (cell size >= kernel support), counting sort of the particles by
@@ -56,7 +87,8 @@ class NeighbourGrid {
   void build(const std::vector<Vec3>& x, double cell_m, const Domain& domain);
 
   /// Neighbours (within the kernel support, self excluded) of points [0, nQuery) among
-  /// all points; points with index < nFluid are fluid, the rest wall.
+  /// all points; points with index < nFluid are fluid, the rest wall. x: the points of the
+  /// last build(), which the lists keep pointing to for their offsets.
   void findNeighbours(const std::vector<Vec3>& x, int nQuery, int nFluid,
                       const Kernel_CubicSpline& kernel, NeighbourLists& out) const;
 
@@ -79,10 +111,19 @@ class NeighbourGrid {
   /// squared distances to all candidates, then the candidates within the support (a float
   /// pre-test with slack) compacted into c.hits, in candidate order. Returns their number.
   int supportTest(const Vec3& da, Candidates& c) const;
-  /// Pairs of query particle a with the first nh hits, fluid neighbours to dst[0, nf), wall
-  /// neighbours after them (if all fit in the stride). Returns the number of neighbours.
-  int storePairs(int a, const Vec3& da, int nh, int stride, Pair* dst, Candidates& c,
-                 int& nf) const;
+  /// The exact test of hit h of query particle a (at da): whether it is a neighbour, with
+  /// r_ab in d and r_ab^2 in r2.
+  bool exactNeighbour(int a, const Vec3& da, int h, const Candidates& c, Vec3& d, double& r2) const;
+  /// Counts the neighbours of a among its first nh hits: fluid in nf, wall in nw.
+  void countPairs(int a, const Vec3& da, int nh, const Candidates& c, int& nf, int& nw) const;
+  /// Stores the pairs of a among its first nh hits: fluid neighbours to [0, nf), wall
+  /// neighbours after them.
+  void storePairs(int a, const Vec3& da, int nh, int nf, int* jdst, Pair* dst, float* fdst,
+                  const Candidates& c) const;
+  /// Calls visit(a, da, nh, c) for every query particle a < nQuery after its support test,
+  /// cell by cell in parallel (each particle once, by one thread).
+  template <class Visit>
+  void forEachQuery(int nQuery, int nFluid, const Kernel_CubicSpline& kernel, Visit&& visit) const;
   Domain domain_;
   Vec3 origin_ = Vec3::Zero();
   double cell_[3] = {1, 1, 1};

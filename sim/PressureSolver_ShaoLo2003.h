@@ -58,11 +58,11 @@ struct PressureSettings {
 ///   P_w = P_a + dP_aw,  dP_aw = -(rho/dt) ((v*_a - v_w) . n_w) ((x_a - x_w) . n_w),
 /// so that dP/dn = (rho/dt)(v* - v_w) . n and the corrected velocity has no normal
 /// component relative to the wall. For a resting column dP_aw = rho g depth_w.
-inline double wallPressureJump(const StepData& d, int a, const Vec3& vStarA, const Pair& pr) {
-  const std::size_t w = static_cast<std::size_t>(pr.j - d.nF);
+inline double wallPressureJump(const StepData& d, int a, const Vec3& vStarA, int j,
+                               const Vec3& r_ab) {
+  const std::size_t w = static_cast<std::size_t>(j - d.nF);
   const Vec3& n = d.dummies.n[w];
-  const double dn = -(static_cast<double>(pr.rx) * n[0] + static_cast<double>(pr.ry) * n[1] +
-                      static_cast<double>(pr.rz) * n[2]);
+  const double dn = -r_ab.dot(n);
   // Next to the free surface the condition is unilateral: the wall pushes (no penetration)
   // but does not pull a particle that moves away from it, so fluid may separate from a
   // wall where there is a free surface to separate into (a two-sided condition there
@@ -85,17 +85,13 @@ class PressureSolver_ShaoLo2003 {
   PressureSettings settings;
 
  private:
-  /// Per row a: div v*, the diagonal, the right-hand side, the Dirichlet flag, the warm
-  /// start x_ (from p) and the number of off-diagonal entries (in rowStart_[a + 1]).
+  /// Per row a: div v*, the diagonal, the right-hand side, the Dirichlet flag and the warm
+  /// start x_ (from p).
   void assembleRows(const StepData& d, const std::vector<Vec3>& vStar, const std::vector<double>& p,
                     double alpha);
-  /// The row starts and the off-diagonal entries (col_, w_) of the unknowns.
-  void fillCouplings(const StepData& d);
 
   ConjugateGradient cg_;
   CoarseCorrection_Aggregation coarse_;
-  std::vector<float> w_;
-  std::vector<int> col_, rowStart_;
   std::vector<double> diag_, rhs_, div_, x_;
   std::vector<std::uint8_t> dirichlet_;
 };

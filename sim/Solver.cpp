@@ -67,19 +67,19 @@ struct FluidPairSums {
 FluidPairSums fluidPairSums(const StepData& d, const Particles& P, int a) {
   const std::size_t ia = static_cast<std::size_t>(a);
   const double V = P.volume_m3;
-  const Pair* p = d.nl.begin(a);
+  const NeighbourRow row = d.nl.row(a);
   FluidPairSums s;
   s.near = d.surface[ia];
   const double pa = P.p[ia];
-  for (int k = 0; k < d.nl.countFluid[ia]; ++k) {
-    const std::size_t jb = static_cast<std::size_t>(p[k].j);
-    const Vec3 g = p[k].grad();
+  for (int k = 0; k < row.fluid(); ++k) {
+    const std::size_t jb = static_cast<std::size_t>(row.j(k));
+    const Vec3 g = row.grad(k);
     const Vec3 dv = P.v[jb] - P.v[ia];
     s.B += V * dv * g.transpose();
-    s.c0 += V * static_cast<double>(p[k].W) * dv;
+    s.c0 += V * row.W(k) * dv;
     const double dp = P.p[jb] - pa;
     s.A1 += V * dp * g;
-    s.A0 += V * dp * static_cast<double>(p[k].W);
+    s.A0 += V * dp * row.W(k);
     s.near |= d.surface[jb];
   }
   return s;
@@ -451,19 +451,20 @@ Vec3 Solver::pressureCorrection(int a, bool& limited) const {
   const double rho = params_.density_kg_m3;
   const double dt = dt_;
   const double r0 = params_.spacing_m;
-  const Pair* p = d_.nl.begin(a);
+  const NeighbourRow row = d_.nl.row(a);
   Vec3 A1 = Vec3::Zero();
   double A0 = 0;
   const double pa = dP_[ia];
-  const int nf = d_.nl.countFluid[ia];
+  const int nf = row.fluid();
   // free-surface particles: fluid neighbours only (walls act on them kinematically)
   const bool surf = d_.surface[ia] != 0;
-  const int nk = surf ? nf : d_.nl.count[ia];
+  const int nk = surf ? nf : row.size();
   for (int k = 0; k < nk; ++k) {
-    const double dp = k < nf ? dP_[static_cast<std::size_t>(p[k].j)] - pa
-                             : wallPressureJump(d_, a, vStar_[ia], p[k]);
-    A1 += V * dp * p[k].grad();
-    A0 += V * dp * static_cast<double>(p[k].W);
+    const Vec3 r = row.r(k);
+    const double dp = k < nf ? dP_[static_cast<std::size_t>(row.j(k))] - pa
+                             : wallPressureJump(d_, a, vStar_[ia], row.j(k), r);
+    A1 += V * dp * row.grad(r, k);
+    A0 += V * dp * row.W(k);
   }
   const Vec3 gradP = Correction_BonetLok1999::gradient(surf ? d_.corrFluid : d_.corrAll, a, A1, A0);
   Vec3 dv = -dt / rho * gradP;

@@ -25,14 +25,15 @@ constexpr double kMaxExtrapolation = 1.5;
 /// whatever the resolution and the layer.
 inline void wallTerms(const StepData& d, int a, double etaA, double refSpacing, Mat3& D,
                       Vec3& rhs) {
-  const Pair* p = d.nl.begin(a);
-  const int nf = d.nl.countFluid[static_cast<std::size_t>(a)];
-  const int n = d.nl.count[static_cast<std::size_t>(a)];
+  const NeighbourRow row = d.nl.row(a);
+  const int nf = row.fluid();
+  const int n = row.size();
   const double V = d.volume_m3;
   const auto& walls = *d.walls;
   for (int k = nf; k < n; ++k) {
-    const std::size_t w = static_cast<std::size_t>(p[k].j - d.nF);
-    const double kaw = V * 2.0 * etaA * (-static_cast<double>(p[k].F));
+    const std::size_t w = static_cast<std::size_t>(row.j(k) - d.nF);
+    const Vec3 r = row.r(k);
+    const double kaw = V * 2.0 * etaA * (-row.F(k));
     const double beta =
         walls[static_cast<std::size_t>(d.dummies.wall[w])]->contact().no_slip_fraction;
     const Vec3& nw = d.dummies.n[w];
@@ -42,10 +43,7 @@ inline void wallTerms(const StepData& d, int a, double etaA, double refSpacing, 
     // condition holds at the wall surface, not at the dummies.
     const int wi = d.dummies.wall[w];
     const double da = std::max(d.distanceToWall(a, wi), kMinWallDistanceSpacings * d.spacing_m);
-    const double dw = std::max(
-        0.0, -(static_cast<double>(p[k].rx) * nw[0] + static_cast<double>(p[k].ry) * nw[1] +
-               static_cast<double>(p[k].rz) * nw[2]) -
-                 da);
+    const double dw = std::max(0.0, -r.dot(nw) - da);
     const double f = std::min(kMaxExtrapolation, 1.0 + dw / da);
     D += (kaw * f) * M;
     rhs += (kaw * f) * (M * walls[static_cast<std::size_t>(wi)]->velocity());

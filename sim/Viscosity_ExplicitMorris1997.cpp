@@ -23,11 +23,11 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
 #pragma omp parallel for schedule(static) reduction(max : maxDiag)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
-    const Pair* p = d.nl.begin(a);
+    const NeighbourRow row = d.nl.row(a);
     double s = 0;
     for (int k = 0; k < d.nl.count[ia]; ++k) {
-      const double eb = k < d.nl.countFluid[ia] ? eta[static_cast<std::size_t>(p[k].j)] : eta[ia];
-      s += V * 2.0 * std::sqrt(eta[ia] * eb) * (-static_cast<double>(p[k].F));
+      const double eb = k < row.fluid() ? eta[static_cast<std::size_t>(row.j(k))] : eta[ia];
+      s += V * 2.0 * std::sqrt(eta[ia] * eb) * (-row.F(k));
     }
     Mat3 D = Mat3::Zero();
     Vec3 r = Vec3::Zero();
@@ -44,12 +44,11 @@ void Viscosity_ExplicitMorris1997::predict(const StepData& d, const std::vector<
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
       const std::size_t ia = static_cast<std::size_t>(a);
-      const Pair* p = d.nl.begin(a);
+      const NeighbourRow row = d.nl.row(a);
       Vec3 f = Vec3::Zero();
       for (int k = 0; k < d.nl.countFluid[ia]; ++k) {
-        const std::size_t b = static_cast<std::size_t>(p[k].j);
-        f += V * 2.0 * std::sqrt(eta[ia] * eta[b]) * (-static_cast<double>(p[k].F)) *
-             (v_[b] - v_[ia]);
+        const std::size_t b = static_cast<std::size_t>(row.j(k));
+        f += V * 2.0 * std::sqrt(eta[ia] * eta[b]) * (-row.F(k)) * (v_[b] - v_[ia]);
       }
       Mat3 D = Mat3::Zero();
       Vec3 r = Vec3::Zero();

@@ -54,13 +54,12 @@ void Viscosity_ImplicitMorris1997::assemble(const StepData& d, const std::vector
       d.viscousAccelGuess && d.viscousAccelGuess->size() == static_cast<std::size_t>(n)
           ? d.viscousAccelGuess
           : nullptr;
-  rowStart_.resize(static_cast<std::size_t>(n) + 1);
-  rowStart_[0] = 0;
+  nl_ = &d.nl;
+  kScale_ = -2.0 * V;
+  sqrtEta_.resize(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
-    rowStart_[static_cast<std::size_t>(a) + 1] =
-        rowStart_[static_cast<std::size_t>(a)] + d.nl.countFluid[static_cast<std::size_t>(a)];
-  k_.resize(static_cast<std::size_t>(rowStart_[static_cast<std::size_t>(n)]));
-  col_.resize(k_.size());
+    sqrtEta_[static_cast<std::size_t>(a)] = std::sqrt(eta[static_cast<std::size_t>(a)]);
   D_.resize(static_cast<std::size_t>(n));
   Dinv_.resize(static_cast<std::size_t>(n));
   rhs_.resize(3 * static_cast<std::size_t>(n));
@@ -70,21 +69,15 @@ void Viscosity_ImplicitMorris1997::assemble(const StepData& d, const std::vector
 #pragma omp parallel for schedule(dynamic, kPairChunk)
   for (int a = 0; a < n; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
-    const Pair* p = d.nl.begin(a);
-    float* ka = k_.data() + rowStart_[ia];
-    int* ca = col_.data() + rowStart_[ia];
+    const NeighbourRow row = d.nl.row(a);
     const int nf = d.nl.countFluid[ia];
     Mat3 D = rhoDt * Mat3::Identity();
     const Vec3 acc = d.accel.empty() ? d.gravity : Vec3(d.gravity + d.accel[ia]);
     Vec3 rhs = rhoDt * vIn[ia] + d.density_kg_m3 * acc;
+    // the diagonal: sum_b k_ab, summed as the operator sums its rows
     double sum = 0;
-    for (int k = 0; k < nf; ++k) {
-      const double eb = eta[static_cast<std::size_t>(p[k].j)];
-      const double kab = V * (2.0 * std::sqrt(eta[ia] * eb)) * (-static_cast<double>(p[k].F));
-      ka[k] = static_cast<float>(kab);
-      ca[k] = p[k].j;
-      sum += kab;
-    }
+    for (int k = 0; k < nf; ++k) sum += row.F(k) * sqrtEta_[static_cast<std::size_t>(row.j(k))];
+    sum *= kScale_ * sqrtEta_[ia];
     D.diagonal().array() += sum;
     detail::wallTerms(d, a, eta[ia], refSpacing, D, rhs);
     D_[ia] = D;
@@ -105,22 +98,24 @@ void Viscosity_ImplicitMorris1997::applyRows(const std::vector<double>& x, std::
                                              int r0, int r1) const {
   for (int a = r0; a < r1; ++a) {
     const std::size_t ia = static_cast<std::size_t>(a);
-    const float* ka = k_.data() + rowStart_[ia];
-    const int* ca = col_.data() + rowStart_[ia];
-    const int nf = rowStart_[ia + 1] - rowStart_[ia];
+    const float* F = nl_->F.data() + nl_->start[ia];
+    const int* ca = nl_->index(a);
+    const int nf = nl_->countFluid[ia];
     const Vec3 xa(x[3 * ia], x[3 * ia + 1], x[3 * ia + 2]);
     Vec3 s = D_[ia] * xa;
+    // sum_b k_ab x_b = kScale sqrt(eta_a) sum_b F_ab sqrt(eta_b) x_b
     double s0 = 0, s1 = 0, s2 = 0;
     for (int k = 0; k < nf; ++k) {
-      const std::size_t jb = 3 * static_cast<std::size_t>(ca[k]);
-      const double kab = ka[k];
-      s0 += kab * x[jb];
-      s1 += kab * x[jb + 1];
-      s2 += kab * x[jb + 2];
+      const std::size_t b = static_cast<std::size_t>(ca[k]);
+      const double f = static_cast<double>(F[k]) * sqrtEta_[b];
+      s0 += f * x[3 * b];
+      s1 += f * x[3 * b + 1];
+      s2 += f * x[3 * b + 2];
     }
-    y[3 * ia] = s[0] - s0;
-    y[3 * ia + 1] = s[1] - s1;
-    y[3 * ia + 2] = s[2] - s2;
+    const double c = kScale_ * sqrtEta_[ia];
+    y[3 * ia] = s[0] - c * s0;
+    y[3 * ia + 1] = s[1] - c * s1;
+    y[3 * ia + 2] = s[2] - c * s2;
   }
 }
 

@@ -41,7 +41,8 @@ class Viscosity_ImplicitMorris1997 : public ViscositySolver {
                std::vector<Vec3>& vOut) override;
 
  private:
-  /// The system: off-diagonal k_ab (k_, col_), diagonal blocks D_ and their inverses, the
+  /// The system: off-diagonal k_ab = -2 V F_ab sqrt(eta_a) sqrt(eta_b) (from the neighbour
+  /// lists' weights and columns, and sqrtEta_), diagonal blocks D_ and their inverses, the
   /// right-hand side, the start x_ and the naive start v_n + (g + accel) dt.
   void assemble(const StepData& d, const std::vector<double>& eta, const std::vector<Vec3>& vIn);
   /// y = A x for the rows [r0, r1).
@@ -52,8 +53,9 @@ class Viscosity_ImplicitMorris1997 : public ViscositySolver {
   double naiveResidualNorm(int n);
 
   ConjugateGradient cg_;
-  std::vector<float> k_;
-  std::vector<int> col_, rowStart_;
+  const NeighbourLists* nl_ = nullptr;  ///< the lists of the last assemble
+  double kScale_ = 0;                   ///< -2 V, m^3
+  std::vector<double> sqrtEta_;         ///< sqrt(eta) of each particle, sqrt(Pa s)
   std::vector<Mat3> D_, Dinv_;
   std::vector<double> rhs_, x_;
   std::vector<double> xNaive_, yNaive_, blockSums_;  // the naive start and its residual

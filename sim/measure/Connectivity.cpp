@@ -27,12 +27,12 @@ std::vector<std::uint8_t> reachableFrom(const std::vector<Vec3>& x, double link_
   while (!front.empty()) {
     const int a = front.back();
     front.pop_back();
-    const Pair* p = nl.begin(a);
+    const int* jn = nl.index(a);
     for (int k = 0; k < nl.count[static_cast<std::size_t>(a)]; ++k) {
-      const std::size_t b = static_cast<std::size_t>(p[k].j);
+      const std::size_t b = static_cast<std::size_t>(jn[k]);
       if (reached[b] || !allowed[b]) continue;
       reached[b] = 1;
-      front.push_back(p[k].j);
+      front.push_back(jn[k]);
     }
   }
   return reached;

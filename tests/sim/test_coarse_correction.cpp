@@ -60,6 +60,21 @@ struct Lattice {
           rowStart.push_back(static_cast<int>(col.size()));
         }
   }
+  /// The rows as neighbour lists (every entry a fluid entry), the coarse level's input.
+  NeighbourLists lists() const {
+    NeighbourLists nl;
+    for (int a = 0; a < n; ++a) {
+      nl.start.push_back(static_cast<std::size_t>(rowStart[static_cast<std::size_t>(a)]));
+      const int m =
+          rowStart[static_cast<std::size_t>(a) + 1] - rowStart[static_cast<std::size_t>(a)];
+      nl.count.push_back(m);
+      nl.countFluid.push_back(m);
+    }
+    nl.start.push_back(col.size());
+    nl.j = col;
+    nl.F = w;  // with a weight scale of 1
+    return nl;
+  }
   template <class Coarse>
   int solve(std::vector<double>& sol, Coarse& coarse) const {
     auto apply = [&](const std::vector<double>& v, std::vector<double>& y, int r0, int r1) {
@@ -93,7 +108,7 @@ struct Lattice {
 TEST(CoarseCorrection, SameSolutionAsJacobiInFewerIterationsOnATallColumn) {
   const Lattice L(8, 8, 80, false);  // 80 layers under the free surface
   CoarseCorrection_Aggregation coarse;
-  ASSERT_TRUE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, kCell));
+  ASSERT_TRUE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.lists(), 1.0, kCell));
   EXPECT_EQ(coarse.coarseSize(), 2 * 2 * 20);  // cells of 4 spacings holding unknowns
   std::vector<double> xJ, x2;
   NoCoarseCorrection none;
@@ -113,6 +128,6 @@ TEST(CoarseCorrection, SameSolutionAsJacobiInFewerIterationsOnATallColumn) {
 TEST(CoarseCorrection, NoCoarseLevelAcrossAPeriodicWrap) {
   const Lattice L(16, 4, 8, true);
   CoarseCorrection_Aggregation coarse;
-  EXPECT_FALSE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.rowStart, L.col, L.w, kCell));
+  EXPECT_FALSE(coarse.setup(L.x, L.n, L.dirichlet, L.diag, L.lists(), 1.0, kCell));
   EXPECT_FALSE(coarse.active());
 }

@@ -108,13 +108,14 @@ TEST(BonetLok, CorrectedGradientExactForLinearFieldOnRandomParticles) {
   const Vec3 c(1.5, -2.0, 0.7);
   double maxErr = 0, maxRaw = 0, maxEdge = 0;
   for (int a = 0; a < n; ++a) {
-    const Pair* p = nl.begin(a);
+    const NeighbourRow row = nl.row(a);
     Vec3 A1 = Vec3::Zero();
     double A0 = 0;
-    for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q) {
-      const double df = c.dot(x[static_cast<std::size_t>(p[q].j)] - x[static_cast<std::size_t>(a)]);
-      A1 += V * df * p[q].grad();
-      A0 += V * df * p[q].W;
+    for (int q = 0; q < row.size(); ++q) {
+      const double df =
+          c.dot(x[static_cast<std::size_t>(row.j(q))] - x[static_cast<std::size_t>(a)]);
+      A1 += V * df * row.grad(q);
+      A0 += V * df * row.W(q);
     }
     if (nl.count[static_cast<std::size_t>(a)] < kMinNeighbours) continue;
     const double err = (Correction_BonetLok1999::gradient(all, a, A1, A0) - c).norm() / c.norm();
@@ -156,13 +157,13 @@ TEST(BonetLok, ThinSheetGradientStaysBounded) {
   for (std::size_t i = 0; i < x.size(); ++i) f[i] = c.dot(x[i]) + 0.05 * s * U(rng) / 0.05;
   double maxZ = 0, maxInPlane = 0;
   for (int a = 0; a < n; ++a) {
-    const Pair* p = nl.begin(a);
+    const NeighbourRow row = nl.row(a);
     Vec3 A1 = Vec3::Zero();
     double A0 = 0;
-    for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q) {
-      const double df = f[static_cast<std::size_t>(p[q].j)] - f[static_cast<std::size_t>(a)];
-      A1 += V * df * p[q].grad();
-      A0 += V * df * p[q].W;
+    for (int q = 0; q < row.size(); ++q) {
+      const double df = f[static_cast<std::size_t>(row.j(q))] - f[static_cast<std::size_t>(a)];
+      A1 += V * df * row.grad(q);
+      A0 += V * df * row.W(q);
     }
     const Vec3 g = Correction_BonetLok1999::gradient(all, a, A1, A0);
     maxZ = std::max(maxZ, std::abs(g.z()));

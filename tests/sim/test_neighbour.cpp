@@ -24,23 +24,29 @@ void compare(const Domain& dom, std::uint64_t seed) {
   NeighbourGrid grid;
   grid.build(x, k.support(), dom);
   NeighbourLists nl;
-  nl.stride = 8;  // forces the overflow/regrow path
   grid.findNeighbours(x, nQuery, nFluid, k, nl);
+  ASSERT_EQ(nl.start.size(), static_cast<std::size_t>(nQuery) + 1);
+  EXPECT_EQ(nl.pairs.size(), nl.totalPairs());  // rows of exactly their length
+  EXPECT_EQ(nl.j.size(), nl.totalPairs());
   const auto ref = bruteForceNeighbours(x, nQuery, k.support(), dom);
   std::size_t total = 0;
   for (int a = 0; a < nQuery; ++a) {
     std::vector<int> got;
-    const Pair* p = nl.begin(a);
+    const NeighbourRow row = nl.row(a);
+    const int* jn = nl.index(a);
+    EXPECT_EQ(nl.start[static_cast<std::size_t>(a) + 1] - nl.start[static_cast<std::size_t>(a)],
+              static_cast<std::size_t>(nl.count[static_cast<std::size_t>(a)]));
     for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q) {
-      got.push_back(p[q].j);
+      got.push_back(jn[q]);
       if (q < nl.countFluid[static_cast<std::size_t>(a)]) {
-        EXPECT_LT(p[q].j, nFluid);
+        EXPECT_LT(jn[q], nFluid);
       } else {
-        EXPECT_GE(p[q].j, nFluid);
+        EXPECT_GE(jn[q], nFluid);
       }
       const Vec3 d =
-          dom.minimumImage(x[static_cast<std::size_t>(p[q].j)] - x[static_cast<std::size_t>(a)]);
-      EXPECT_NEAR(p[q].rx, d.x(), kDisplacementTolerance_m);
+          dom.minimumImage(x[static_cast<std::size_t>(jn[q])] - x[static_cast<std::size_t>(a)]);
+      EXPECT_NEAR(row.r(q).x(), d.x(), kDisplacementTolerance_m);
+      EXPECT_NEAR(row.r(q).z(), d.z(), kDisplacementTolerance_m);
     }
     std::sort(got.begin(), got.end());
     EXPECT_EQ(got, ref[static_cast<std::size_t>(a)]) << "particle " << a;
