@@ -5,6 +5,7 @@
 
 #include "JsonFile.h"
 #include "core/Errors.h"
+#include "sim/EngineRevision.h"
 
 #ifndef SCCMIX_VERSION
 #define SCCMIX_VERSION "0.0.0"
@@ -39,7 +40,8 @@ std::string hex16(std::uint64_t v) {
 }  // namespace
 
 std::string checkpointEngineVersion() {
-  return SCCMIX_VERSION;
+  // the release and the engine's revision (semantic-versioning build metadata)
+  return std::string(SCCMIX_VERSION) + "+engine." + std::to_string(sim::kEngineRevision);
 }
 
 void writeCheckpoint(const std::string& dir, const CheckpointHeader& h, const std::string& state) {

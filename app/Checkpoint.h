@@ -3,7 +3,7 @@
 // temporary file, flushed to disk, renamed over the previous one, which stays until the new
 // one is complete). It holds one line of JSON (the header), the run's state, and a trailer
 // line with the FNV-1a 64 checksum of both:
-//   {"format": "sccmix.checkpoint/1", "engine_version": "0.1.0", "scene": "slump",
+//   {"format": "sccmix.checkpoint/1", "engine_version": "0.1.0+engine.2", "scene": "slump",
 //    "command_line": [...], "recipe": {...}, "run_id": 7, "time_s": 1.2, "steps": 480,
 //    "state_bytes": 1234567}
 //   <state_bytes bytes of state>
@@ -34,7 +34,8 @@ struct Checkpoint {
   std::string state;
 };
 
-/// The engine version a checkpoint must match: sccmix's version.
+/// The engine version a checkpoint (and a table run) must match: sccmix's version and the
+/// engine's revision (sim/EngineRevision.h), e.g. "0.1.0+engine.2".
 std::string checkpointEngineVersion();
 
 /// Writes DIR/checkpoint.sccmix atomically (DIR is created if missing).

@@ -374,6 +374,15 @@ nlohmann::ordered_json timingJson(const sim::SolverStats& st, int particles) {
   t["pressure_iterations_per_step"] = static_cast<double>(st.pressure_iterations) / steps;
   t["viscosity_iterations_per_step"] = static_cast<double>(st.viscosity_iterations) / steps;
   t["particle_steps_per_s"] = st.total_s > 0 ? particles * steps / st.total_s : 0.0;
+  nlohmann::ordered_json phases = nlohmann::ordered_json::object();
+  for (int i = 0; i < sim::SolverStats::kPhaseCount; ++i)
+    phases[sim::SolverStats::phaseName(i)] = st.phase_s[static_cast<std::size_t>(i)];
+  t["phases_s"] = phases;
+  // how many steps each rule of the time step [5.31] set (the step after each one)
+  nlohmann::ordered_json limits = nlohmann::ordered_json::object();
+  for (int i = 0; i < sim::SolverStats::kRuleCount; ++i)
+    limits[sim::SolverStats::ruleName(i)] = st.dt_limits[static_cast<std::size_t>(i)];
+  t["time_step_limits"] = limits;
   return t;
 }
 

@@ -99,6 +99,12 @@ const char* SolverStats::phaseName(int phase) {
   return phase >= 0 && phase < kPhaseCount ? kNames[phase] : "unknown";
 }
 
+const char* SolverStats::ruleName(int rule) {
+  static const char* const kNames[kRuleCount] = {"cfl",     "step_length", "thin_part",
+                                                 "viscous", "body_force",  "cap"};
+  return rule >= 0 && rule < kRuleCount ? kNames[rule] : "unknown";
+}
+
 double latticeKernelSum(const Kernel_CubicSpline& kernel, double spacing_m) {
   const int R = static_cast<int>(std::ceil(kernel.support() / spacing_m)) + 1;
   const double V = spacing_m * spacing_m * spacing_m;
@@ -211,7 +217,7 @@ std::size_t Solver::removeParticles(const std::vector<std::uint8_t>& remove) {
   return before - P_.size();
 }
 
-double Solver::computeDt() const {
+double Solver::computeDt(int* rule) const {
   // Thin parts (fewer than isolated_neighbours fluid neighbours: droplets, e.g. dropping off
   // the rising cone, strands and sheets a few spacings thick) lie on the free surface, where
   // P = 0: no pressure couples them, only gravity and the implicit viscous terms, which hold at
@@ -233,15 +239,24 @@ double Solver::computeDt() const {
   for (const auto& w : walls_) vmax = std::max(vmax, w->velocity().norm());
   const double r0 = params_.spacing_m;
   double dt = params_.dt_max_s;
-  if (vmax > 0) dt = std::min(dt, params_.a1 * r0 / vmax);
+  int by = SolverStats::kCap;
+  auto limit = [&](double candidate, int r) {
+    if (candidate < dt) {
+      dt = candidate;
+      by = r;
+    }
+  };
+  if (vmax > 0) limit(params_.a1 * r0 / vmax, SolverStats::kCfl);
   if (vmax > 0 && params_.max_step_length_m > 0)
-    dt = std::min(dt, params_.max_step_length_m / vmax);
-  if (vIso > 0) dt = std::min(dt, params_.a1_isolated * r0 / vIso);
+    limit(params_.max_step_length_m / vmax, SolverStats::kStepLength);
+  if (vIso > 0) limit(params_.a1_isolated * r0 / vIso, SolverStats::kThinPart);
   if (params_.a2 > 0)
-    dt =
-        std::min(dt, params_.a2 * r0 * r0 * params_.density_kg_m3 / params_.plastic_viscosity_pa_s);
+    limit(params_.a2 * r0 * r0 * params_.density_kg_m3 / params_.plastic_viscosity_pa_s,
+          SolverStats::kViscous);
   const double g = params_.gravity_m_s2.norm();
-  if (g > 0 && params_.a3 > 0) dt = std::min(dt, params_.a3 * std::sqrt(kernel_.h() / g));
+  if (g > 0 && params_.a3 > 0)
+    limit(params_.a3 * std::sqrt(kernel_.h() / g), SolverStats::kBodyForce);
+  if (rule) *rule = by;
   return dt;
 }
 
@@ -540,7 +555,9 @@ int Solver::advect(std::size_t ia, double clampDist_m) {
 // Time step [5.31] of the next step.
 void Solver::timeStep() {
   ++stats_.steps;
-  dt_ = computeDt();
+  int rule = SolverStats::kCap;
+  dt_ = computeDt(&rule);
+  ++stats_.dt_limits[static_cast<std::size_t>(rule)];
 }
 
 void Solver::recordSolverStats() {

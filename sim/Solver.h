@@ -107,6 +107,19 @@ struct SolverStats {
   };
   /// Name of a phase ("walls and neighbours", ...), for reports.
   static const char* phaseName(int phase);
+  /// The rules of the time step [5.31], in the order computeDt applies them: the index of
+  /// dt_limits.
+  enum TimeStepRule : int {
+    kCfl,         ///< a1 r0 / v_max
+    kStepLength,  ///< max_step_length_m / v_max
+    kThinPart,    ///< a1_isolated r0 / v_max of the thin parts
+    kViscous,     ///< a2 r0^2 rho / eta
+    kBodyForce,   ///< a3 sqrt(h / |g|)
+    kCap,         ///< dt_max_s
+    kRuleCount
+  };
+  /// Name of a rule ("cfl", "step_length", ...), for reports and JSON keys.
+  static const char* ruleName(int rule);
 
   long steps = 0;
   /// Wall time, s: neighbour_s = kWallsAndNeighbours; correction_s = kCorrectionsAndFreeSurface
@@ -124,6 +137,7 @@ struct SolverStats {
   double mean_neighbours = 0;    ///< of the last step
   std::size_t surface_particles = 0;
   std::array<double, kPhaseCount> phase_s{};  ///< wall time of each phase, s
+  std::array<long, kRuleCount> dt_limits{};   ///< steps whose time step each rule set
 };
 
 class Solver {
@@ -194,7 +208,8 @@ class Solver {
   void recordSolverStats();
 
   void reorder();
-  double computeDt() const;
+  /// The time step [5.31]; rule (if not null): the rule that set it (SolverStats::TimeStepRule).
+  double computeDt(int* rule = nullptr) const;
   /// saveState's and loadState's one list of the state (Archive: StateWriter or StateReader).
   template <class Archive, class Self>
   static void visitState(Archive& a, Self& s);

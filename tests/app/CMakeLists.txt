@@ -23,7 +23,8 @@ add_executable(app_tests
   test_strength.cpp
   test_report.cpp
 )
-target_link_libraries(app_tests PRIVATE sccmix_app_lib sccmix::warnings GTest::gtest_main)
+target_link_libraries(app_tests PRIVATE sccmix_app_lib sccmix::warnings sccmix::test_code
+  GTest::gtest_main)
 # gtest and nlohmann-json, which every test file includes, parsed once (build time)
 target_precompile_headers(app_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <string> <vector>)
 # the reference mixes of the core tests (TestMixes.h)
@@ -43,7 +44,8 @@ gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_W
 # server links it), and the browser test (tests/browser: playwright-core from the npm
 # registry drives Debian's Chromium; skipped, saying why, without node).
 add_executable(serve_tests test_serve_api.cpp)
-target_link_libraries(serve_tests PRIVATE sccmix_app_lib sccmix::warnings GTest::gtest_main)
+target_link_libraries(serve_tests PRIVATE sccmix_app_lib sccmix::warnings sccmix::test_code
+  GTest::gtest_main)
 target_precompile_headers(serve_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 target_compile_definitions(serve_tests PRIVATE
   SCCMIX_EXE="$<TARGET_FILE:sccmix>"

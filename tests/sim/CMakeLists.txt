@@ -20,7 +20,8 @@ add_executable(sccmix_sim_tests
   test_time_step.cpp
   test_viscous_warm_start.cpp
 )
-target_link_libraries(sccmix_sim_tests PRIVATE sccmix::sim GTest::gtest_main sccmix::warnings sccmix::optimise)
+target_link_libraries(sccmix_sim_tests PRIVATE sccmix::sim GTest::gtest_main sccmix::warnings
+  sccmix::test_code)
 target_precompile_headers(sccmix_sim_tests PRIVATE <gtest/gtest.h> <Eigen/Core> <vector>)
 include(GoogleTest)
 # One OpenMP thread per test: ctest -j runs tests side by side, and the CG
