@@ -50,6 +50,7 @@ add_library(sccmix_app_lib STATIC
   Checkpoint.cpp
   Commands.cpp
   TableBuild.cpp
+  TableBuildJobs.cpp
   TablesCommand.cpp
   TablesFitCommand.cpp
   TablesPlanCommand.cpp

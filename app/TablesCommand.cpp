@@ -1,6 +1,5 @@
 #include "TablesCommand.h"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,6 +15,7 @@
 #include "SimDefaults.h"
 #include "SimulateCommon.h"
 #include "TableBuild.h"
+#include "TableBuildJobs.h"
 #include "TablesFitCommand.h"
 #include "TablesPlanCommand.h"
 #include "TextTable.h"
@@ -85,18 +85,28 @@ std::string gridText(const std::vector<double>& values) {
 
 namespace {
 
-sim::ProgressCallback buildProgress(const AppContext& ctx, std::size_t k, std::size_t n,
-                                    const TableRun& r, const std::string& eta) {
-  auto last = std::make_shared<double>(-1.0);
-  const bool quiet = ctx.options().quiet;
-  return [=](const sim::RunProgress& g) {
-    if (!quiet && g.time_s - *last >= 0.5) {
-      *last = g.time_s;
-      std::fprintf(stderr, "run %zu/%zu (%s, %.4g Pa s): t %.2f s, %.0f mm, build ETA %s\n", k + 1,
-                   n, r.scene.c_str(), r.viscosity_pa_s, g.time_s, 1e3 * g.length_m, eta.c_str());
-    }
-    return stopSignal() == 0;
-  };
+/// "3", "3 and 5", "3, 5 and 6": the runs (0-based plan indices) 1-based.
+std::string runList(const std::vector<std::size_t>& runs) {
+  std::string out;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == runs.size() ? " and " : ", ") + std::to_string(runs[i] + 1);
+  return out;
+}
+
+/// The error of a build stopped by a signal with `stored` of `total` runs stored.
+core::CommandFailed stoppedBuild(std::size_t stored, std::size_t total,
+                                 const std::vector<std::size_t>& stopped) {
+  const bool term = stopSignal() == SIGTERM;
+  const bool many = stopped.size() > 1;
+  std::string message = std::string(term ? "terminated (SIGTERM)" : "interrupted") + ": " +
+                        std::to_string(stored) + " of " + std::to_string(total) +
+                        " runs are stored";
+  if (!stopped.empty())
+    message += std::string("; run") + (many ? "s " : " ") + runList(stopped) +
+               (many ? " go on from their checkpoints" : " goes on from its checkpoint") +
+               " when the build is run again";
+  return core::CommandFailed(
+      message, core::ExitCode(term ? core::ExitCode::Terminated : core::ExitCode::Interrupted));
 }
 
 }  // namespace
@@ -105,48 +115,26 @@ void runTablesBuild(const TablesCommandOptions& o, const AppContext& ctx) {
   const TableFamily f = makeTableFamily(o, ctx);
   const std::vector<TableRun> runs = planTableRuns(o, f);
   auto db = openProjectDatabase(ctx);
-  const std::string checkpoints = ctx.dbPath() + ".tables";
-  std::vector<json> results(runs.size());
-  std::vector<std::int64_t> ids(runs.size(), 0);
-  std::vector<double> walls(runs.size(), 0);
-  int ran = 0, reused = 0, resumed = 0;
-  double wallThisBuild = 0;
-  StopSignals signals;
+  TableBuildRuns built{std::vector<json>(runs.size()), std::vector<std::int64_t>(runs.size(), 0),
+                       std::vector<double>(runs.size(), 0)};
+  std::vector<std::size_t> pending;
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const TableRun& r = runs[k];
-    if (const auto s = storedTableRun(*db, r.key)) {
-      results[k] = json::parse(s->results_json);
-      ids[k] = s->id;
-      walls[k] = s->wall_time_s;
-      ++reused;
-      continue;
+    if (const auto s = storedTableRun(*db, runs[k].key)) {
+      built.results[k] = json::parse(s->results_json);
+      built.ids[k] = s->id;
+      built.walls[k] = s->wall_time_s;
+    } else {
+      pending.push_back(k);
     }
-    const std::string dir = (fs::path(checkpoints) / r.key).string();
-    resumed += fs::exists(fs::path(dir) / kCheckpointFile) ? 1 : 0;
-    const std::string eta =
-        ran > 0
-            ? core::formatNumber(wallThisBuild / ran * static_cast<double>(runs.size() - k)) + " s"
-            : "—";
-    long steps = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto out = runTableRun(r, f, dir, o.checkpoint_every_s,
-                                 buildProgress(ctx, k, runs.size(), r, eta), walls[k], steps);
-    wallThisBuild += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!out) {
-      const bool term = stopSignal() == SIGTERM;
-      throw core::CommandFailed(
-          std::string(term ? "terminated (SIGTERM)" : "interrupted") + ": " + std::to_string(k) +
-              " of " + std::to_string(runs.size()) + " runs are stored; run " +
-              std::to_string(k + 1) + " goes on from its checkpoint when the build is run again",
-          core::ExitCode(term ? core::ExitCode::Terminated : core::ExitCode::Interrupted));
-    }
-    ids[k] = storeTableRun(*db, r, o.name, *out, steps, walls[k]);
-    results[k] = *out;
-    ++ran;
-    std::error_code ec;
-    fs::remove_all(dir, ec);  // the run is stored: its checkpoint is no longer needed
   }
-  const json table = assembleTable(o.name, f, runs, results, ids, walls);
+  const std::size_t reused = runs.size() - pending.size();
+  StopSignals signals;
+  const TableBuildOutcome done = runPendingTableRuns(o, ctx, f, runs, pending, reused, *db, built);
+  const std::size_t stored = reused + static_cast<std::size_t>(done.ran);
+  if (stopSignal() != 0 && stored < runs.size())
+    throw stoppedBuild(stored, runs.size(), done.stopped);
+  const int ran = done.ran, resumed = done.resumed;
+  const json table = assembleTable(o.name, f, runs, built.results, built.ids, built.walls);
   const std::int64_t id = storeTable(*db, table);
   json out = {{"table_id", "table:" + std::to_string(id)},
               {"name", o.name},
@@ -154,6 +142,9 @@ void runTablesBuild(const TablesCommandOptions& o, const AppContext& ctx) {
               {"ran", ran},
               {"reused", reused},
               {"resumed_from_checkpoint", resumed},
+              {"jobs", o.jobs},
+              {"workers", done.workers},
+              {"threads_per_worker", done.threads_per_worker},
               {"table", table}};
   if (o.json) {
     std::cout << out.dump(2) << "\n";
@@ -230,6 +221,12 @@ void setupTablesCommand(CLI::App& parent, AppContext& ctx) {
   auto* build = tables->add_subcommand(
       "build", "Run the engine over a grid of plastic viscosities and store the table");
   addTableGridOptions(build, o.get());
+  build
+      ->add_option("--jobs", o->jobs,
+                   "Runs at once, each with its share of the OpenMP threads (omp_get_max_threads() "
+                   "/ N, at least 1)")
+      ->check(checks::integerRange(1, kMaxTableJobs))
+      ->capture_default_str();
   build->add_flag("--json", o->json, "JSON output");
   build->callback([o, &ctx] { runTablesBuild(*o, ctx); });
   setupTablesPlanCommands(*tables, ctx);

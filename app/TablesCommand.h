@@ -28,6 +28,7 @@ struct TablesCommandOptions {
   std::optional<double> spacing_mm;  ///< instead of particles
   std::optional<double> until_s;     ///< every run to this simulated time (default: its end)
   double checkpoint_every_s = 1.0;
+  int jobs = 1;  ///< `tables build`: runs at once, each with its share of the OpenMP threads
   bool json = false;
 };
 

@@ -2,13 +2,19 @@
 // and built with its first run killed by SIGKILL after its first checkpoint, then built
 // again: the killed run goes on from its checkpoint and the table is the same, to the bit.
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "CliRunner.h"
 #include "TableBuild.h"
+#include "TableBuildJobs.h"
 #include "TablesCommand.h"
 #include "core/Errors.h"
 
@@ -192,4 +198,130 @@ TEST(TablesGrid, PlanOfAGridAndItsBadValues) {
     EXPECT_EQ(bad.exit_code, 2) << args << ": " << bad.err;
     EXPECT_NE(bad.err.find(flag), std::string::npos) << args << ": " << bad.err;
   }
+}
+
+// `tables build --jobs N`: each worker's OpenMP teams have its share of the threads (set in
+// the worker's own thread: a new thread starts from the process's initial thread count, not
+// from the caller's), the workers run at once, and a worker's error reaches the caller.
+TEST(TablesJobs, EachWorkerRunsTeamsOfItsShareOfTheThreads) {
+  const int before = omp_get_max_threads();
+  // two splits: a worker that kept the initial count would match at most one of them
+  for (const auto& [total, workers] : std::vector<std::pair<int, int>>{{8, 2}, {9, 3}, {3, 4}}) {
+    omp_set_num_threads(total);
+    EXPECT_EQ(sccmix::app::threadsPerWorker(workers), std::max(1, total / workers));
+    std::vector<int> team(static_cast<std::size_t>(workers), 0);
+    std::atomic<int> arrived{0};
+    std::atomic<bool> together{true};
+    sccmix::app::runOnWorkers(workers, [&](int w) {
+      int size = 0;
+#pragma omp parallel
+      {
+#pragma omp single
+        size = omp_get_num_threads();
+      }
+      team[static_cast<std::size_t>(w)] = size;
+      // every worker waits for the others: run one after another, they never all arrive
+      ++arrived;
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      while (arrived.load() < workers && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (arrived.load() < workers) together = false;
+    });
+    for (int w = 0; w < workers; ++w)
+      EXPECT_EQ(team[static_cast<std::size_t>(w)], std::max(1, total / workers))
+          << total << " threads, " << workers << " workers, worker " << w;
+    EXPECT_TRUE(together) << workers << " workers did not run at once";
+    EXPECT_EQ(omp_get_max_threads(), total) << "the caller's thread count changed";
+  }
+  EXPECT_THROW(sccmix::app::runOnWorkers(3,
+                                         [](int w) {
+                                           if (w == 1) throw std::runtime_error("worker 1 failed");
+                                         }),
+               std::runtime_error);
+  omp_set_num_threads(before);
+}
+
+namespace {
+
+/// The exported table without what differs from build to build of the same runs: each run's
+/// wall time, and its id (the order in which runs are stored). Its key stays.
+std::string tableOfTheRuns(const std::string& db) {
+  const CliResult shown = runShell("$SCCMIX tables export jobs", db);
+  EXPECT_EQ(shown.exit_code, 0) << shown.err;
+  json t = json::parse(shown.out, nullptr, false);
+  if (!t.is_object()) return "not a table: " + shown.out;
+  for (json& run : t["provenance"]["runs"]) {
+    run.erase("wall_time_s");
+    run.erase("run_id");
+  }
+  return t.dump(2);
+}
+
+std::size_t storedRuns(const std::string& db) {
+  const CliResult listed = runShell("$SCCMIX db list runs --json", db);
+  EXPECT_EQ(listed.exit_code, 0) << listed.err;
+  const json l = json::parse(listed.out, nullptr, false);
+  return l.is_object() && l["runs"].is_array() ? l["runs"].size() : 0;
+}
+
+}  // namespace
+
+// Two jobs give the one job's table (every column and the runs' keys and inputs, to the bit);
+// a build stopped by SIGINT while its workers run keeps its finished runs, and the build run
+// again with two jobs reruns none of them and ends with the same table.
+TEST(TablesJobs, TwoJobsGiveOneJobsTableAndAStoppedBuildRerunsNothingStored) {
+  const std::string dir = fresh("tables-jobs");
+  const std::string grid =
+      " --tests slump --viscosities 5,6,7 --particles 2000 --until 1.8 --checkpoint-every 0.2";
+  const CliResult one = runShell("$SCCMIX tables build jobs" + grid + " -q --json", dir + "/1.db");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const CliResult two =
+      runShell("$SCCMIX tables build jobs" + grid + " -q --json --jobs 2", dir + "/2.db");
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const json t = json::parse(two.out);
+  EXPECT_EQ(t["ran"], 3);
+  EXPECT_EQ(t["workers"], 2);
+  EXPECT_EQ(json::parse(one.out)["workers"], 1);
+  const std::string reference = tableOfTheRuns(dir + "/1.db");
+  EXPECT_EQ(tableOfTheRuns(dir + "/2.db"), reference);
+  ASSERT_EQ(t["table"]["t500_s"].size(), 3u);
+
+  // stopped once a first run is stored: two workers ran runs 1 and 2, one of them then took
+  // run 3, which the signal stops
+  const std::string db = dir + "/stopped.db", log = shellQuote(dir + "/stopped.err");
+  const CliResult stopped =
+      runShell("$SCCMIX tables build jobs" + grid + " --jobs 2 > /dev/null 2> " + log +
+                   " & pid=$!; while ! grep -q 'stored as run:' " + log +
+                   " 2>/dev/null && kill -0 $pid 2>/dev/null; do sleep 0.02; done; kill -INT $pid; "
+                   "wait $pid; status=$?; cat " +
+                   log + " >&2; exit $status",
+               db);
+  ASSERT_EQ(stopped.exit_code, 130) << "the build ended before the signal: " << stopped.err;
+  const std::size_t kept = storedRuns(db);
+  EXPECT_GE(kept, 1u);
+  EXPECT_LT(kept, 3u);
+  EXPECT_NE(stopped.err.find(std::to_string(kept) + " of 3 runs are stored"), std::string::npos)
+      << stopped.err;
+  const CliResult resumed =
+      runShell("$SCCMIX tables build jobs" + grid + " -q --json --jobs 2", db);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const json r = json::parse(resumed.out);
+  EXPECT_EQ(r["reused"], kept);
+  EXPECT_EQ(r["ran"], 3 - kept);
+  EXPECT_EQ(storedRuns(db), 3u) << "a stored run was run again";
+  EXPECT_EQ(tableOfTheRuns(db), reference);
+}
+
+TEST(TablesJobs, BadJobsValuesExitTwoNamingTheFlag) {
+  const std::string dir = fresh("tables-jobs-bad");
+  for (const char* bad : {"0", "65", "-1", "abc", "2.5", "nan"}) {
+    const CliResult r = runShell(std::string("$SCCMIX tables build bad --tests slump --jobs ") +
+                                     bad + " --viscosities 6,8 --particles 2000 --until 0.1",
+                                 dir + "/bad.db");
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--jobs"), std::string::npos) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find(bad), std::string::npos) << bad << ": " << r.err;
+  }
+  const CliResult range = runShell("$SCCMIX tables build bad --jobs 65", dir + "/bad.db");
+  EXPECT_NE(range.err.find("[1, 64]"), std::string::npos) << range.err;
 }
