@@ -1,12 +1,16 @@
 // Flow-time surrogates (core): a fit on 200 rows (target < 1 s, all four outputs) and one
 // prediction (target < 10 us, the four times with their sds), for the Gaussian process, the
-// quadratic surface and the monotone table.
+// quadratic surface and the monotone table; and the Gaussian process's two prediction loops
+// for four outputs of 200 rows at each vector width this processor runs.
 //   build/bench/bench_surrogate --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Dense>
 #include <cmath>
+#include <vector>
 
 #include "core/FlowTimeSurrogate.h"
+#include "core/GaussianProcessKernels.h"
 #include "core/Surrogate_GaussianProcess.h"
 #include "core/Surrogate_Monotone1D.h"
 #include "core/Surrogate_Quadratic.h"
@@ -88,6 +92,34 @@ void BM_PredictGaussianProcessThesis(benchmark::State& st) {
   predictLoop(st, Surrogate_GaussianProcess(samplesFromTables({thesisMix4Table()})));
 }
 BENCHMARK(BM_PredictGaussianProcessThesis)->Unit(benchmark::kMicrosecond);
+
+/// Four outputs' kernel vectors (3 inputs) and |L^-1 k|^2 on 200 rows at the width given.
+void BM_GpKernels200FourOutputs(benchmark::State& st) {
+  const auto simd = static_cast<GpSimd>(st.range(0));
+  if (!runsGpSimd(simd)) {
+    st.SkipWithError("this processor does not run this width");
+    return;
+  }
+  st.SetLabel(gpSimdName(simd));
+  constexpr Eigen::Index n = 200;
+  const Eigen::MatrixXd Zw = Eigen::MatrixXd::Random(n, 3).array() + 1;
+  std::vector<LowerTriangularPanels> panels;
+  for (int k = 0; k < kFlowOutputs; ++k) panels.emplace_back(Eigen::MatrixXd::Random(n, n));
+  std::vector<double> kernel(n);
+  double zw[3] = {0.4, 1.1, 0.7};
+  for (auto _ : st) {
+    for (const LowerTriangularPanels& p : panels) {
+      matern52Vector(Zw.data(), n, 3, zw, kernel.data(), simd);
+      benchmark::DoNotOptimize(p.squaredNormOfProduct(kernel.data(), simd));
+    }
+    zw[0] = zw[0] < 1.9 ? zw[0] + 0.001 : 0.4;
+  }
+}
+BENCHMARK(BM_GpKernels200FourOutputs)
+    ->Arg(static_cast<int>(GpSimd::Width2))
+    ->Arg(static_cast<int>(GpSimd::Avx2))
+    ->Arg(static_cast<int>(GpSimd::Avx512))
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

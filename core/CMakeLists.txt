@@ -10,6 +10,7 @@ add_library(sccmix_core
   Correlation.cpp
   FlowTimeSurrogate.cpp
   Surrogate_GaussianProcess.cpp
+  GaussianProcessKernels.cpp
   Surrogate_Quadratic.cpp
   Surrogate_Monotone1D.cpp
   FlowTargetInversion.cpp
@@ -31,3 +32,14 @@ target_compile_features(sccmix_core PUBLIC cxx_std_17)
 target_link_libraries(sccmix_core
   PUBLIC Eigen3::Eigen NLopt::nlopt
   PRIVATE sccmix::warnings sccmix::optimise)
+# The Gaussian process's prediction loops also in AVX2 and AVX-512, each in a file of its own
+# compiled for that instruction set and chosen at run time (GaussianProcessKernels.h).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_sources(sccmix_core PRIVATE GaussianProcessKernels_Avx2.cpp
+                                     GaussianProcessKernels_Avx512.cpp)
+  set_source_files_properties(GaussianProcessKernels_Avx2.cpp PROPERTIES
+                              COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(GaussianProcessKernels_Avx512.cpp PROPERTIES
+                              COMPILE_OPTIONS "-mavx512f;-mfma")
+  target_compile_definitions(sccmix_core PRIVATE SCCMIX_GP_WIDE_KERNELS)
+endif()

@@ -8,6 +8,7 @@
 #include <nlopt.hpp>
 
 #include "Errors.h"
+#include "GaussianProcessKernels.h"
 #include "LeaveOneOut.h"
 
 namespace sccmix::core {
@@ -190,12 +191,14 @@ struct Surrogate_GaussianProcess::Output {
   VectorXd ell;  ///< length scales
   double g = 0;  ///< noise ratio
   bool linear = true;
-  Eigen::LLT<MatrixXd> llt;  ///< of A = K + g I
-  MatrixXd Linv;             ///< L^-1 (A = L L^T): the sd by a triangular product, not a solve
-  VectorXd alpha, beta;      ///< A^-1 (y - H beta), GLS coefficients
-  MatrixXd AiH;              ///< A^-1 H
-  Eigen::LLT<MatrixXd> hah;  ///< of H^T A^-1 H
-  double s2 = 0;             ///< signal variance
+  Eigen::LLT<MatrixXd> llt;    ///< of A = K + g I
+  LowerTriangularPanels Linv;  ///< L^-1 (A = L L^T): the sd by a triangular product, not a solve
+  MatrixXd Zw;                 ///< Z with column d divided by ell_d: the kernel's distances
+  VectorXd alpha, beta;        ///< A^-1 (y - H beta), GLS coefficients
+  MatrixXd AiH;                ///< A^-1 H
+  Eigen::LLT<MatrixXd> hah;    ///< of H^T A^-1 H
+  MatrixXd hahInv;             ///< (H^T A^-1 H)^-1, at most 4 x 4: the variance's last term
+  double s2 = 0;               ///< signal variance
   double logml = 0;
 
   static Output at(const MatrixXd& Z, const VectorXd& y, bool linear, const VectorXd& ell,
@@ -212,10 +215,12 @@ struct Surrogate_GaussianProcess::Output {
     o.llt.compute(A);
     if (o.llt.info() != Eigen::Success)
       throw InputError("gp fit", "covariance", "not positive definite (duplicate rows?)");
-    o.Linv = o.llt.matrixL().solve(MatrixXd::Identity(n, n));
+    o.Linv = LowerTriangularPanels(o.llt.matrixL().solve(MatrixXd::Identity(n, n)));
+    o.Zw = Z * ell.cwiseInverse().asDiagonal();
     const MatrixXd H = designMatrix(Z, linear);
     o.AiH = o.llt.solve(H);
     o.hah.compute(H.transpose() * o.AiH);
+    o.hahInv = o.hah.solve(MatrixXd::Identity(H.cols(), H.cols()));
     o.beta = o.hah.solve(o.AiH.transpose() * y);
     const VectorXd res = y - H * o.beta;
     o.alpha = o.llt.solve(res);
@@ -225,31 +230,41 @@ struct Surrogate_GaussianProcess::Output {
     return o;
   }
 
-  VectorXd kernelTo(const VectorXd& z) const {
-    const VectorXd w = ell.cwiseInverse();
-    VectorXd r2 = VectorXd::Zero(Z.rows());
-    for (Eigen::Index d = 0; d < Z.cols(); ++d)
-      r2.array() += ((Z.col(d).array() - z[d]) * w[d]).square();
-    const Eigen::ArrayXd r = r2.array().sqrt();
-    return ((1 + kSqrt5 * r + (5.0 / 3.0) * r.square()) * (-kSqrt5 * r).exp()).matrix();
+  /// The kernel vector from z (the scaled varying inputs) to the rows, into k (n values).
+  void kernelTo(const double* z, VectorXd& k) const {
+    k.resize(Z.rows());
+    std::array<double, kFlowInputs> zw{};
+    for (Eigen::Index d = 0; d < Z.cols(); ++d) zw[static_cast<std::size_t>(d)] = z[d] / ell[d];
+    matern52Vector(Zw.data(), Z.rows(), static_cast<int>(Z.cols()), zw.data(), k.data());
   }
 
-  VectorXd h(const VectorXd& z) const {
-    VectorXd v(linear ? z.size() + 1 : 1);
-    v[0] = 1;
-    if (linear) v.tail(z.size()) = z;
-    return v;
+  /// h(z): 1, then z for a linear mean.
+  double h(const double* z, Eigen::Index c) const { return c == 0 ? 1.0 : z[c - 1]; }
+
+  double mean(const VectorXd& z) const {
+    VectorXd k;
+    kernelTo(z.data(), k);
+    double m = k.dot(alpha);
+    for (Eigen::Index c = 0; c < beta.size(); ++c) m += h(z.data(), c) * beta[c];
+    return m;
   }
 
-  double mean(const VectorXd& z) const { return h(z).dot(beta) + kernelTo(z).dot(alpha); }
-
-  std::pair<double, double> meanAndSd(const VectorXd& z) const {
-    const VectorXd k = kernelTo(z);
-    const VectorXd hz = h(z);
-    const double m = hz.dot(beta) + k.dot(alpha);
-    const VectorXd v = Linv.triangularView<Eigen::Lower>() * k;
-    const VectorXd u = hz - AiH.transpose() * k;
-    const double var = s2 * std::max(1 + g - v.squaredNorm() + u.dot(hah.solve(u)), g);
+  /// Mean and sd of ln t at z; k is the kernel vector's storage (no allocation once sized).
+  std::pair<double, double> meanAndSd(const double* z, VectorXd& k) const {
+    kernelTo(z, k);
+    double m = k.dot(alpha);
+    const Eigen::Index p = beta.size();  // 1, or 1 + D for a linear mean
+    std::array<double, kFlowInputs + 1> u{};
+    for (Eigen::Index c = 0; c < p; ++c) {
+      m += h(z, c) * beta[c];
+      u[static_cast<std::size_t>(c)] = h(z, c) - AiH.col(c).dot(k);
+    }
+    double uHu = 0;  // u^T (H^T A^-1 H)^-1 u
+    for (Eigen::Index c = 0; c < p; ++c)
+      for (Eigen::Index e = 0; e < p; ++e)
+        uHu += u[static_cast<std::size_t>(c)] * hahInv(c, e) * u[static_cast<std::size_t>(e)];
+    const double kAk = Linv.squaredNormOfProduct(k.data());  // k^T A^-1 k = |L^-1 k|^2
+    const double var = s2 * std::max(1 + g - kAk + uHu, g);
     return {m, std::sqrt(var)};
   }
 };
@@ -265,8 +280,8 @@ Surrogate_GaussianProcess::Surrogate_GaussianProcess(const FlowTimeSamples& samp
     D.Z.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(dims_.size()));
     D.y.resize(D.Z.rows());
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      const std::vector<double> z = scaled(samples_.x[rows[i]]);
-      for (std::size_t d = 0; d < z.size(); ++d)
+      const FlowInputs z = scaled(samples_.x[rows[i]]);
+      for (std::size_t d = 0; d < dims_.size(); ++d)
         D.Z(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d)) = z[d];
       D.y[static_cast<Eigen::Index>(i)] = std::log(*samples_.y[rows[i]][k]);
     }
@@ -298,8 +313,8 @@ Surrogate_GaussianProcess::Surrogate_GaussianProcess(
     MatrixXd Z(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(dims_.size()));
     VectorXd y(Z.rows()), ell(Z.cols());
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      const std::vector<double> z = scaled(samples_.x[rows[i]]);
-      for (std::size_t d = 0; d < z.size(); ++d)
+      const FlowInputs z = scaled(samples_.x[rows[i]]);
+      for (std::size_t d = 0; d < dims_.size(); ++d)
         Z(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d)) = z[d];
       y[static_cast<Eigen::Index>(i)] = std::log(*samples_.y[rows[i]][k]);
     }
@@ -328,9 +343,12 @@ void Surrogate_GaussianProcess::setUp(const FlowTimeSamples& samples) {
   for (int k = 0; k < kFlowOutputs; ++k) rows_[static_cast<std::size_t>(k)] = samples.rowsOf(k);
 }
 
-std::vector<double> Surrogate_GaussianProcess::scaled(const FlowInputs& x) const {
-  std::vector<double> z;
-  for (int d : dims_) z.push_back(((d < 2 ? std::log(x[d]) : x[d]) - lo_[d]) / span_[d]);
+FlowInputs Surrogate_GaussianProcess::scaled(const FlowInputs& x) const {
+  FlowInputs z{};
+  for (std::size_t i = 0; i < dims_.size(); ++i) {
+    const int d = dims_[i];
+    z[i] = ((d < 2 ? std::log(x[d]) : x[d]) - lo_[d]) / span_[d];
+  }
   return z;
 }
 
@@ -368,8 +386,8 @@ std::optional<std::pair<double, double>> Surrogate_GaussianProcess::predictLog(
     int k, const FlowInputs& q) const {
   const auto& o = out_[static_cast<std::size_t>(k)];
   if (!o) return std::nullopt;
-  const std::vector<double> z = scaled(q);
-  return o->meanAndSd(Eigen::Map<const VectorXd>(z.data(), static_cast<Eigen::Index>(z.size())));
+  VectorXd kernel;
+  return o->meanAndSd(scaled(q).data(), kernel);
 }
 
 std::optional<Surrogate_GaussianProcess::Hyperparameters>
@@ -400,12 +418,12 @@ FlowTimePrediction Surrogate_GaussianProcess::predict(double eta, double rho, do
   const FlowInputs q = checkedQuery(eta, rho, tau);
   FlowTimePrediction p = blankPrediction(q);
   p.uncertainty_known = true;
-  const std::vector<double> z = scaled(q);
-  const Eigen::Map<const VectorXd> zv(z.data(), static_cast<Eigen::Index>(z.size()));
+  const FlowInputs z = scaled(q);
+  VectorXd kernel;  // one buffer for every output's kernel vector
   for (int k = 0; k < kFlowOutputs; ++k) {
     const auto& o = out_[static_cast<std::size_t>(k)];
     if (!o) continue;
-    const auto [m, s] = o->meanAndSd(zv);
+    const auto [m, s] = o->meanAndSd(z.data(), kernel);
     const double v = s * s;
     setPrediction(p, k, std::exp(m), std::exp(m + 0.5 * v) * std::sqrt(std::expm1(v)));
   }

@@ -65,7 +65,8 @@ class Surrogate_GaussianProcess : public FlowTimeSurrogate {
  private:
   void setUp(const FlowTimeSamples& samples);
   void finish(int k, std::shared_ptr<const Output> out);
-  std::vector<double> scaled(const FlowInputs& x) const;
+  /// The varying inputs of x scaled to the rows' [0, 1] (the first dims_.size() values).
+  FlowInputs scaled(const FlowInputs& x) const;
 
   FlowTimeSamples samples_;
   std::vector<int> dims_;  ///< the varying inputs

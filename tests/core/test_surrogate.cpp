@@ -5,12 +5,14 @@
 // flagged; the inverse gives the viscosity of a flow target.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 
 #include "core/Correlation.h"
 #include "core/Errors.h"
 #include "core/FlowTargetInversion.h"
 #include "core/FlowTimeSurrogate.h"
+#include "core/GaussianProcessKernels.h"
 #include "core/Surrogate_GaussianProcess.h"
 #include "core/Surrogate_Monotone1D.h"
 #include "core/Surrogate_Quadratic.h"
@@ -137,6 +139,206 @@ TEST(SurrogateGP, AFitIsReproducible) {
     EXPECT_EQ(*pa.t500_sd_s, *pb.t500_sd_s);
   }
   EXPECT_EQ(a.hyperparameters(0)->log_length_scales, b.hyperparameters(0)->log_length_scales);
+}
+
+/// The grid with four outputs of different shapes (each output its own hyperparameters), each
+/// with a little deterministic scatter, as an engine's table has.
+CorrelationTable fourOutputTable() {
+  CorrelationTable t = gridTable(curvedTime);
+  for (std::size_t i = 0; i < t.t500_s.size(); ++i) {
+    const double eta = t.plastic_viscosity_pa_s[i], rho = t.density_rows_kg_m3[i],
+                 tau = t.yield_stress_rows_pa[i], x = static_cast<double>(i);
+    auto scatter = [x](double phase) {  // a hash of the row in [-1, 1]: no pattern over rows
+      return 1 + 0.02 * std::fmod(43758.5453 * std::sin(12.9898 * x + 78.233 * phase), 1.0);
+    };
+    t.t500_s[i] *= scatter(0);
+    t.t200_s.push_back(0.3 * knownTime(eta, rho, tau) * scatter(1));
+    t.t400_s.push_back(0.1 * curvedTime(eta, rho, 50 - tau) * scatter(2));
+    t.level_off_s.push_back(std::pow(eta, 1.3) * std::exp(0.01 * tau) * rho / 2400 * scatter(3));
+  }
+  return t;
+}
+
+/// One output's process computed directly from the formulas of docs/tables.md: the rows'
+/// inputs scaled, A = K + g I at the fitted hyperparameters, beta by generalised least
+/// squares, s2; at a query the mean h^T beta + k^T alpha and the variance
+/// s2 [1 + g - v^T v + u^T (H^T A^-1 H)^-1 u], L v = k by forward substitution.
+struct ReferenceGP {
+  Eigen::MatrixXd Z, H;
+  Eigen::VectorXd y, ell, alpha, beta;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::MatrixXd hah;
+  double g = 0, s2 = 0;
+  std::vector<int> dims;
+  FlowInputs lo{}, span{};
+  bool linear = false;
+
+  ReferenceGP(const CorrelationTable& t, const Surrogate_GaussianProcess& gp, int output,
+              bool linearMean) {
+    const FlowTimeSamples s = samplesFromTables({t});
+    const auto hp = *gp.hyperparameters(output);
+    for (int d = 0; d < kFlowInputs; ++d) {
+      double a = s.x.front()[d], b = a;  // the input's range over the rows
+      for (const auto& x : s.x) {
+        a = std::min(a, x[d]);
+        b = std::max(b, x[d]);
+      }
+      if (b - a > 1e-6 * std::max(std::abs(b), 1.0)) dims.push_back(d);
+      if (d < 2) {  // viscosity and density on a log scale
+        a = std::log(a);
+        b = std::log(b);
+      }
+      lo[d] = a;
+      span[d] = b > a ? b - a : 1.0;
+    }
+    const auto rows = s.rowsOf(output);
+    const auto n = static_cast<Eigen::Index>(rows.size()),
+               D = static_cast<Eigen::Index>(dims.size());
+    Z.resize(n, D);
+    y.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Z.row(i) = scaled(s.x[rows[static_cast<std::size_t>(i)]]).transpose();
+      y[i] = std::log(*s.y[rows[static_cast<std::size_t>(i)]][output]);
+    }
+    ell.resize(D);
+    for (Eigen::Index d = 0; d < D; ++d)
+      ell[d] = std::exp(hp.log_length_scales[static_cast<std::size_t>(d)]);
+    g = std::exp(hp.log_noise_ratio);
+    linear = linearMean;
+    H.resize(n, linear ? D + 1 : 1);
+    H.col(0).setOnes();
+    if (linear) H.rightCols(D) = Z;
+    Eigen::MatrixXd A(n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j)
+        A(i, j) = kernel(Z.row(i).transpose(), Z.row(j).transpose());
+    A.diagonal().array() += g;
+    llt.compute(A);
+    hah = H.transpose() * llt.solve(H);
+    beta = hah.ldlt().solve(H.transpose() * llt.solve(y));
+    alpha = llt.solve(y - H * beta);
+    s2 = (y - H * beta).dot(alpha) / static_cast<double>(n);
+  }
+  Eigen::VectorXd scaled(const FlowInputs& x) const {
+    Eigen::VectorXd z(static_cast<Eigen::Index>(dims.size()));
+    for (std::size_t i = 0; i < dims.size(); ++i) {
+      const int d = dims[i];
+      z[static_cast<Eigen::Index>(i)] = ((d < 2 ? std::log(x[d]) : x[d]) - lo[d]) / span[d];
+    }
+    return z;
+  }
+  double kernel(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    const double r = std::sqrt(((a - b).array() / ell.array()).square().sum());
+    return (1 + std::sqrt(5.0) * r + 5.0 / 3.0 * r * r) * std::exp(-std::sqrt(5.0) * r);
+  }
+  /// Mean and sd of ln t at x.
+  std::pair<double, double> at(const FlowInputs& x) const {
+    const Eigen::VectorXd z = scaled(x);
+    Eigen::VectorXd k(Z.rows());
+    for (Eigen::Index i = 0; i < Z.rows(); ++i) k[i] = kernel(Z.row(i).transpose(), z);
+    Eigen::VectorXd h(H.cols());
+    h[0] = 1;
+    if (linear) h.tail(z.size()) = z;
+    const Eigen::VectorXd v = llt.matrixL().solve(k);
+    const Eigen::VectorXd u = h - H.transpose() * llt.solve(k);
+    const double var = s2 * std::max(1 + g - v.squaredNorm() + u.dot(hah.ldlt().solve(u)), g);
+    return {h.dot(beta) + k.dot(alpha), std::sqrt(var)};
+  }
+};
+
+// The times to 1e-10 (relative; ln t to 1e-10); the variance of ln t to 1e-10 of the signal
+// variance s2, the scale of the bracket 1 + g - k^T A^-1 k + ... in which terms of order 1 cancel;
+// the sds to 1e-10 (relative) where the noise ratio g is 1e-4 or more. With g at its bound of 1e-6
+// (a smooth column without scatter: the thesis's level-off) A's condition number approaches
+// 1e6 / n and two exact methods (a solve with L, a product with L^-1) differ by about 1e-9
+// in a small sd.
+TEST(SurrogateGP, PredictionEqualsTheFormulasComputedDirectly) {
+  const CorrelationTable thesis = thesisMix4Table(), grid = fourOutputTable();
+  int relativeSds = 0;
+  for (const auto& [table, linear] : std::vector<std::pair<CorrelationTable, bool>>{
+           {grid, false}, {grid, true}, {thesis, false}}) {
+    SurrogateOptions o;
+    o.gp_linear_mean = linear;
+    const Surrogate_GaussianProcess gp(samplesFromTables({table}), o);
+    std::vector<FlowInputs> queries = heldOut(25);
+    for (std::size_t i = 0; i < table.plastic_viscosity_pa_s.size(); i += 7)  // at rows
+      queries.push_back(
+          {table.plastic_viscosity_pa_s[i],
+           table.density_rows_kg_m3.empty() ? table.density_kg_m3 : table.density_rows_kg_m3[i],
+           table.yield_stress_rows_pa.empty() ? table.yield_stress_pa
+                                              : table.yield_stress_rows_pa[i]});
+    queries.push_back({20, 2700, 80});  // beyond every row
+    std::array<double, kFlowOutputs> lengths{};
+    for (int k = 0; k < kFlowOutputs; ++k) {
+      ASSERT_TRUE(gp.fits()[k].fitted) << table.name << " output " << k;
+      lengths[static_cast<std::size_t>(k)] = gp.hyperparameters(k)->log_length_scales[0];
+      const ReferenceGP ref(table, gp, k, linear && table.name == "grid");
+      const bool conditioned = ref.g >= 1e-4;
+      relativeSds += conditioned ? 1 : 0;
+      for (const FlowInputs& q : queries) {
+        const auto [m, sd] = ref.at(q);
+        const auto p = gp.predict(q[0], q[1], q[2]);
+        const auto log = *gp.predictLog(k, q);
+        const std::string where = table.name + (linear ? " linear" : "") + " output " +
+                                  std::to_string(k) + " at " + std::to_string(q[0]) + " " +
+                                  std::to_string(q[1]) + " " + std::to_string(q[2]);
+        EXPECT_NEAR(*predictionMean(p, k) / std::exp(m), 1.0, 1e-10) << where;
+        EXPECT_NEAR(log.first, m, 1e-10) << where;  // ln t: t to 1e-10 (relative)
+        EXPECT_NEAR(log.second * log.second, sd * sd, 1e-10 * ref.s2) << where;
+        if (!conditioned) continue;
+        const double v = sd * sd;
+        EXPECT_NEAR(*predictionSd(p, k) / (std::exp(m + 0.5 * v) * std::sqrt(std::expm1(v))), 1.0,
+                    1e-10)
+            << where;
+        EXPECT_NEAR(log.second / sd, 1.0, 1e-10) << where;
+      }
+    }
+    if (table.name == "grid") {  // the outputs' processes differ: nothing shared by chance
+      EXPECT_NE(lengths[0], lengths[1]);
+    }
+  }
+  EXPECT_GE(relativeSds, 6) << "too few fits with g >= 1e-4 to check the sds relatively";
+}
+
+// The prediction's loops at every vector width this processor runs, against Eigen and std::exp:
+// the sizes around the panels' and the vectors' widths, and distances from 0 to beyond exp's
+// range.
+TEST(SurrogateGP, KernelsAtEveryVectorWidthEqualTheirFormulas) {
+  int widths = 0;
+  for (GpSimd simd : {GpSimd::Width2, GpSimd::Avx2, GpSimd::Avx512}) {
+    if (!runsGpSimd(simd)) continue;
+    ++widths;
+    for (Eigen::Index n : {1, 3, 7, 8, 9, 61, 200}) {
+      Eigen::MatrixXd L = Eigen::MatrixXd::Random(n, n);
+      const Eigen::VectorXd x = Eigen::VectorXd::Random(n);
+      const LowerTriangularPanels panels(L);
+      L.triangularView<Eigen::StrictlyUpper>().setZero();
+      EXPECT_NEAR(panels.squaredNormOfProduct(x.data(), simd) / (L * x).squaredNorm(), 1.0, 1e-13)
+          << n << " rows, " << gpSimdName(simd);
+      for (int dims = 1; dims <= kFlowInputs; ++dims) {
+        // scaled inputs 0..3, the last row 400 away (exp(-sqrt5 r) below its range)
+        Eigen::MatrixXd Zw = 1.5 * (Eigen::MatrixXd::Random(n, dims).array() + 1).matrix();
+        Zw(n - 1, 0) = 400;
+        const double zw[kFlowInputs] = {0.7, 1.9, 0.1};
+        std::vector<double> k(static_cast<std::size_t>(n));
+        matern52Vector(Zw.data(), n, dims, zw, k.data(), simd);
+        for (Eigen::Index i = 0; i < n; ++i) {
+          double r2 = 0;
+          for (int d = 0; d < dims; ++d) r2 += (Zw(i, d) - zw[d]) * (Zw(i, d) - zw[d]);
+          const double r = std::sqrt(r2), a = std::sqrt(5.0) * r;
+          const double expected = (1 + a + a * a / 3) * std::exp(-a);
+          EXPECT_NEAR(k[static_cast<std::size_t>(i)], expected, 1e-15 * (1 + expected) + 1e-300)
+              << gpSimdName(simd) << " " << n << " rows, " << dims << " inputs, row " << i;
+          if (expected > 1e-300) {
+            EXPECT_NEAR(k[static_cast<std::size_t>(i)] / expected, 1.0, 1e-14)
+                << gpSimdName(simd) << " row " << i << " r " << r;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GE(widths, 1);
+  EXPECT_TRUE(runsGpSimd(widestGpSimd()));
 }
 
 TEST(SurrogateGP, InputsSampledAtOneValueAreDroppedAndFlagged) {
