@@ -275,15 +275,10 @@ TEST(TablesJobs, TwoJobsGiveOneJobsTableAndAStoppedBuildRerunsNothingStored) {
       " --tests slump --viscosities 5,6,7 --particles 2000 --until 1.8 --checkpoint-every 0.2";
   const CliResult one = runShell("$SCCMIX tables build jobs" + grid + " -q --json", dir + "/1.db");
   ASSERT_EQ(one.exit_code, 0) << one.err;
-  const CliResult two =
-      runShell("$SCCMIX tables build jobs" + grid + " -q --json --jobs 2", dir + "/2.db");
-  ASSERT_EQ(two.exit_code, 0) << two.err;
-  const json t = json::parse(two.out);
+  const json t = json::parse(one.out);
   EXPECT_EQ(t["ran"], 3);
-  EXPECT_EQ(t["workers"], 2);
-  EXPECT_EQ(json::parse(one.out)["workers"], 1);
+  EXPECT_EQ(t["workers"], 1);
   const std::string reference = tableOfTheRuns(dir + "/1.db");
-  EXPECT_EQ(tableOfTheRuns(dir + "/2.db"), reference);
   ASSERT_EQ(t["table"]["t500_s"].size(), 3u);
 
   // stopped once a first run is stored: two workers ran runs 1 and 2, one of them then took
@@ -308,6 +303,7 @@ TEST(TablesJobs, TwoJobsGiveOneJobsTableAndAStoppedBuildRerunsNothingStored) {
   const json r = json::parse(resumed.out);
   EXPECT_EQ(r["reused"], kept);
   EXPECT_EQ(r["ran"], 3 - kept);
+  EXPECT_EQ(r["workers"], std::min<std::size_t>(2, 3 - kept));
   EXPECT_EQ(storedRuns(db), 3u) << "a stored run was run again";
   EXPECT_EQ(tableOfTheRuns(db), reference);
 }
