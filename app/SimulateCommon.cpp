@@ -383,6 +383,8 @@ nlohmann::ordered_json timingJson(const sim::SolverStats& st, int particles) {
   for (int i = 0; i < sim::SolverStats::kRuleCount; ++i)
     limits[sim::SolverStats::ruleName(i)] = st.dt_limits[static_cast<std::size_t>(i)];
   t["time_step_limits"] = limits;
+  t["neighbour_recounts"] = st.neighbour_recounts;
+  t["neighbour_moved_rows"] = st.neighbour_moved_rows;
   return t;
 }
 

@@ -172,11 +172,12 @@ int main(int argc, char** argv) {
   std::printf(
       "iterations/step: pressure %.1f, viscosity %.1f; nonconverged: pressure %ld, viscosity %ld; "
       "clamps %ld, limited %ld; "
-      "neighbours %.1f; dummies %zu; surface %zu\n",
+      "neighbours %.1f (searches that counted first: %ld, rows moved: %ld); dummies %zu; surface "
+      "%zu\n",
       static_cast<double>(s.pressure_iterations) / static_cast<double>(s.steps),
       static_cast<double>(s.viscosity_iterations) / static_cast<double>(s.steps),
       s.pressure_nonconverged, s.viscosity_nonconverged, s.clamps, s.limited, s.mean_neighbours,
-      s.wall_dummies, s.surface_particles);
+      s.neighbour_recounts, s.neighbour_moved_rows, s.wall_dummies, s.surface_particles);
   const SpreadSample* worst = nullptr;
   for (const auto& h : r.history)
     if (std::isfinite(h.volume_error) &&

@@ -12,6 +12,13 @@ namespace {
 constexpr double kOriginMargin_m = 1e-9;
 /// Most cells of a grid (a guard against a runaway particle spreading the grid).
 constexpr long kMaxCells = 200'000'000L;
+/// Entries a row holds beyond the count it is laid out for (the last search's): room for the
+/// neighbours a particle gains in a step, so that the search takes one pass, not two.
+constexpr int kRowSlack = 4;
+/// Room reserved beyond the laid-out rows for the rows moved to the end: 1/kGrowthRoomDivisor
+/// of the entries plus kGrowthRoomMin (so that moving them seldom reallocates the arrays).
+constexpr std::size_t kGrowthRoomDivisor = 64;
+constexpr std::size_t kGrowthRoomMin = 4096;
 /// Cells per dynamically scheduled chunk of the search.
 constexpr int kCellChunk = 64;
 /// Relative slack of the float pre-test r^2 < support^2: no pair within the support is
@@ -38,6 +45,9 @@ struct NeighbourGrid::Candidates {
   std::vector<Vec3> cpos;         ///< positions relative to ref
   std::vector<float> r2c;         ///< squared distance of each candidate to the query point
   std::vector<int> hits;          ///< candidates within the support
+  std::vector<int> wallJ;         ///< the query point's wall neighbours (stored after the fluid)
+  std::vector<Pair> wallPair;
+  std::vector<float> wallF;
 };
 
 void NeighbourGrid::cellCoords(const Vec3& x, int c[3]) const {
@@ -103,11 +113,13 @@ void NeighbourGrid::build(const std::vector<Vec3>& x, double cell_m, const Domai
   anyPeriodic_ = domain.periodic[0] || domain.periodic[1] || domain.periodic[2];
 }
 
-bool NeighbourGrid::holdsQuery(long cell, int nQuery) const {
+bool NeighbourGrid::holdsQuery(long cell, int nQuery, const std::uint8_t* only) const {
   const int s0 = cellStart_[static_cast<std::size_t>(cell)];
   const int s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
-  for (int s = s0; s < s1; ++s)
-    if (sorted_[static_cast<std::size_t>(s)] < nQuery) return true;
+  for (int s = s0; s < s1; ++s) {
+    const int a = sorted_[static_cast<std::size_t>(s)];
+    if (a < nQuery && (!only || only[a])) return true;
+  }
   return false;
 }
 
@@ -229,32 +241,49 @@ void NeighbourGrid::countPairs(int a, const Vec3& da, int nh, const Candidates& 
   }
 }
 
-void NeighbourGrid::storePairs(int a, const Vec3& da, int nh, int nf, int* jdst, Pair* dst,
-                               float* fdst, const Candidates& c) const {
+int NeighbourGrid::storePairs(int a, const Vec3& da, int nh, int capacity, int* jdst, Pair* dst,
+                              float* fdst, Candidates& c, int& nf) const {
   const Kernel_CubicSpline& kernel = *c.kernel;
-  int kf = 0, kw = nf;
+  nf = 0;
+  int nw = 0;
   Vec3 d;
   double r2 = 0;
   for (int h = 0; h < nh; ++h) {
     if (!exactNeighbour(a, da, h, c, d, r2)) continue;
     const int b = c.cidx[static_cast<std::size_t>(c.hits[static_cast<std::size_t>(h)])];
-    const int k = b < c.nFluid ? kf++ : kw++;
+    // fluid neighbours in place, wall neighbours in the thread's buffer (stored after them)
+    const bool fluid = b < c.nFluid;
+    const int k = fluid ? nf++ : nw++;
+    if (fluid && k >= capacity) continue;  // counted only: the row is too short
+    if (!fluid && static_cast<std::size_t>(k) >= c.wallJ.size()) {
+      c.wallJ.resize(static_cast<std::size_t>(k) + 1);
+      c.wallPair.resize(static_cast<std::size_t>(k) + 1);
+      c.wallF.resize(static_cast<std::size_t>(k) + 1);
+    }
+    int& jk = fluid ? jdst[k] : c.wallJ[static_cast<std::size_t>(k)];
+    Pair& pr = fluid ? dst[k] : c.wallPair[static_cast<std::size_t>(k)];
+    float& fk = fluid ? fdst[k] : c.wallF[static_cast<std::size_t>(k)];
     const double r = std::sqrt(r2);
     const double dw = kernel.dWdr(r);
-    jdst[k] = b;
-    Pair& pr = dst[k];
+    jk = b;
     pr.W = static_cast<float>(kernel.W(r));
     // grad_a W_ab = (x_a - x_b)/r dW/dr = -d/r dW/dr
     pr.G = static_cast<float>(r > 0 ? -dw / r : 0.0);
     // r_ab . grad_a W_ab = r dW/dr
-    fdst[k] = static_cast<float>(r * dw / (r2 + c.eta2));
+    fk = static_cast<float>(r * dw / (r2 + c.eta2));
   }
   // the order is deterministic: cells and their contents are scanned in a fixed order
+  if (nf + nw <= capacity) {
+    std::copy_n(c.wallJ.begin(), nw, jdst + nf);
+    std::copy_n(c.wallPair.begin(), nw, dst + nf);
+    std::copy_n(c.wallF.begin(), nw, fdst + nf);
+  }
+  return nf + nw;
 }
 
 template <class Visit>
 void NeighbourGrid::forEachQuery(int nQuery, int nFluid, const Kernel_CubicSpline& kernel,
-                                 Visit&& visit) const {
+                                 const std::uint8_t* only, Visit&& visit) const {
   const long ncell = static_cast<long>(dims_[0]) * dims_[1] * dims_[2];
 #pragma omp parallel
   {
@@ -266,12 +295,12 @@ void NeighbourGrid::forEachQuery(int nQuery, int nFluid, const Kernel_CubicSplin
     c.nFluid = nFluid;
 #pragma omp for schedule(dynamic, kCellChunk)
     for (long cell = 0; cell < ncell; ++cell) {
-      if (!holdsQuery(cell, nQuery)) continue;
+      if (!holdsQuery(cell, nQuery, only)) continue;
       gatherCandidates(cell, c);
       const int s1 = cellStart_[static_cast<std::size_t>(cell) + 1];
       for (int s = cellStart_[static_cast<std::size_t>(cell)]; s < s1; ++s) {
         const int a = sorted_[static_cast<std::size_t>(s)];
-        if (a >= nQuery) continue;
+        if (a >= nQuery || (only && !only[a])) continue;
         Vec3 da = sortedX_[static_cast<std::size_t>(s)] - c.ref;
         if (anyPeriodic_) da = domain_.minimumImage(da);
         const int nh = supportTest(da, c);
@@ -281,34 +310,94 @@ void NeighbourGrid::forEachQuery(int nQuery, int nFluid, const Kernel_CubicSplin
   }
 }
 
+void NeighbourGrid::layRows(const std::vector<int>& length, NeighbourLists& out) {
+  const std::size_t n = length.size();
+  out.start.resize(n + 1);
+  out.start[0] = 0;
+  for (std::size_t a = 0; a < n; ++a)
+    out.start[a + 1] = out.start[a] + static_cast<std::size_t>(length[a] + kRowSlack);
+  // room for the rows that grow beyond their slack, moved to the end (fillRows)
+  const std::size_t room = out.start[n] + out.start[n] / kGrowthRoomDivisor + kGrowthRoomMin;
+  out.j.reserve(room);
+  out.pairs.reserve(room);
+  out.F.reserve(room);
+  out.j.resize(out.start[n]);
+  out.pairs.resize(out.start[n]);
+  out.F.resize(out.start[n]);
+}
+
+void NeighbourGrid::fillRows(int nQuery, int nFluid, const Kernel_CubicSpline& kernel,
+                             NeighbourLists& out) const {
+  const std::size_t n = static_cast<std::size_t>(nQuery);
+  std::vector<std::uint8_t> tooShort(n, 0);
+  int anyShort = 0;
+  auto fill = [&](int a, const Vec3& da, int nh, Candidates& c) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    const std::size_t s0 = out.start[ia];
+    const int capacity = static_cast<int>(out.start[ia + 1] - s0);
+    int nf = 0;
+    const int total = storePairs(a, da, nh, capacity, out.j.data() + s0, out.pairs.data() + s0,
+                                 out.F.data() + s0, c, nf);
+    out.count[ia] = total;
+    out.countFluid[ia] = nf;
+    if (total > capacity) {
+      tooShort[ia] = 1;
+#pragma omp atomic write
+      anyShort = 1;
+    }
+  };
+  forEachQuery(nQuery, nFluid, kernel, nullptr, fill);
+  if (!anyShort) return;
+  // A row too short moves to the end of the arrays with its counted length plus the slack,
+  // and its particle is searched again. The rows stay addressed by start[a] (start[a + 1] is
+  // then no row's end: the rows are start[a] + [0, count[a])).
+  std::size_t end = out.j.size();
+  std::vector<std::size_t> moved(n, 0);
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!tooShort[a]) continue;
+    moved[a] = end;
+    end += static_cast<std::size_t>(out.count[a] + kRowSlack);
+  }
+  out.j.resize(end);
+  out.pairs.resize(end);
+  out.F.resize(end);
+  forEachQuery(nQuery, nFluid, kernel, tooShort.data(),
+               [&](int a, const Vec3& da, int nh, Candidates& c) {
+                 const std::size_t ia = static_cast<std::size_t>(a);
+                 const std::size_t s0 = moved[ia];
+                 int nf = 0;
+                 storePairs(a, da, nh, out.count[ia] + kRowSlack, out.j.data() + s0,
+                            out.pairs.data() + s0, out.F.data() + s0, c, nf);
+               });
+  for (std::size_t a = 0; a < n; ++a)
+    if (tooShort[a]) out.start[a] = moved[a];
+  out.movedRows = static_cast<long>(std::count(tooShort.begin(), tooShort.end(), 1));
+}
+
 void NeighbourGrid::findNeighbours(const std::vector<Vec3>& x, int nQuery, int nFluid,
                                    const Kernel_CubicSpline& kernel, NeighbourLists& out) const {
   const std::size_t n = static_cast<std::size_t>(nQuery);
   out.x = x.data();
   out.domain = domain_;
   out.periodic = anyPeriodic_;
-  out.count.assign(n, 0);
-  out.countFluid.assign(n, 0);
-  // two passes: the counts (the rows' lengths), then the pairs into rows of exactly that
-  // length (no padding, no second search on an overflow)
-  forEachQuery(nQuery, nFluid, kernel, [&](int a, const Vec3& da, int nh, const Candidates& c) {
-    int nf = 0, nw = 0;
-    countPairs(a, da, nh, c, nf, nw);
-    out.count[static_cast<std::size_t>(a)] = nf + nw;
-    out.countFluid[static_cast<std::size_t>(a)] = nf;
-  });
-  out.start.resize(n + 1);
-  out.start[0] = 0;
-  for (std::size_t a = 0; a < n; ++a)
-    out.start[a + 1] = out.start[a] + static_cast<std::size_t>(out.count[a]);
-  out.j.resize(out.start[n]);
-  out.pairs.resize(out.start[n]);
-  out.F.resize(out.start[n]);
-  forEachQuery(nQuery, nFluid, kernel, [&](int a, const Vec3& da, int nh, const Candidates& c) {
-    const std::size_t ia = static_cast<std::size_t>(a);
-    storePairs(a, da, nh, out.countFluid[ia], out.j.data() + out.start[ia],
-               out.pairs.data() + out.start[ia], out.F.data() + out.start[ia], c);
-  });
+  out.movedRows = 0;
+  // One pass into rows as long as the last search's counts (of the same particles, e.g. the
+  // last step's) plus kRowSlack, the few rows that are too short then moved and filled again;
+  // with no last counts, a counting pass first.
+  out.recounted = out.count.size() != n;
+  if (out.recounted) {
+    out.count.assign(n, 0);
+    out.countFluid.assign(n, 0);
+    forEachQuery(nQuery, nFluid, kernel, nullptr,
+                 [&](int a, const Vec3& da, int nh, const Candidates& c) {
+                   int nf = 0, nw = 0;
+                   countPairs(a, da, nh, c, nf, nw);
+                   out.count[static_cast<std::size_t>(a)] = nf + nw;
+                   out.countFluid[static_cast<std::size_t>(a)] = nf;
+                 });
+  }
+  layRows(out.count, out);
+  fillRows(nQuery, nFluid, kernel, out);
 }
 
 std::vector<std::vector<int>> bruteForceNeighbours(const std::vector<Vec3>& x, int nQuery,

@@ -5,6 +5,7 @@
 //   multi-core CPUs. Computer Graphics Forum 30(1), 99-112 (cell lists, sorted particles).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "sim/Kernel_CubicSpline.h"
@@ -56,9 +57,9 @@ class NeighbourRow {
 };
 
 /// Neighbour lists of the query particles (the fluid) in compressed rows: the neighbours of a
-/// are entries [start[a], start[a + 1]), fluid neighbours first (countFluid[a] of them), then
-/// wall neighbours, count[a] in all. The positions of the search stay the lists' positions
-/// (x, by index; they must outlive the lists' use).
+/// are entries [start[a], start[a] + count[a]), fluid neighbours first (countFluid[a] of them),
+/// then wall neighbours; a row may hold a few unused entries after them. The positions of the
+/// search stay the lists' positions (x, by index; they must outlive the lists' use).
 struct NeighbourLists {
   std::vector<std::size_t> start;  ///< size n + 1
   std::vector<int> count;
@@ -69,6 +70,8 @@ struct NeighbourLists {
   const Vec3* x = nullptr;  ///< positions of the search (fluid, then wall)
   Domain domain;            ///< its periodic axes
   bool periodic = false;    ///< whether any axis is periodic
+  bool recounted = false;   ///< the last search counted first (no last counts)
+  long movedRows = 0;       ///< rows of the last search moved to the end (too short)
 
   NeighbourRow row(int a) const {
     const std::size_t ia = static_cast<std::size_t>(a);
@@ -76,7 +79,13 @@ struct NeighbourLists {
                         count[ia], countFluid[ia], x, x[ia], periodic ? &domain : nullptr);
   }
   const int* index(int a) const { return j.data() + start[static_cast<std::size_t>(a)]; }
-  std::size_t totalPairs() const { return start.empty() ? 0 : start.back(); }
+  std::size_t totalPairs() const {
+    std::size_t t = 0;
+    for (int c : count) t += static_cast<std::size_t>(c);
+    return t;
+  }
+  /// Entries of the rows (used or not): the size of arrays laid out as the rows.
+  std::size_t entries() const { return j.size(); }
 };
 
 /// Uniform cell grid (cell size >= kernel support), counting sort of the particles by
@@ -102,8 +111,8 @@ class NeighbourGrid {
   /// Per-thread state of findNeighbours (defined in NeighbourGrid.cpp).
   struct Candidates;
   void cellCoords(const Vec3& x, int c[3]) const;
-  /// Whether cell `cell` holds a query particle (index < nQuery).
-  bool holdsQuery(long cell, int nQuery) const;
+  /// Whether cell `cell` holds a query particle (index < nQuery, and only[a] if only is set).
+  bool holdsQuery(long cell, int nQuery, const std::uint8_t* only = nullptr) const;
   /// Candidate gathering: the particles of the 27 cells around `cell`, in a fixed order,
   /// their positions relative to the cell's first particle.
   void gatherCandidates(long cell, Candidates& c) const;
@@ -116,14 +125,23 @@ class NeighbourGrid {
   bool exactNeighbour(int a, const Vec3& da, int h, const Candidates& c, Vec3& d, double& r2) const;
   /// Counts the neighbours of a among its first nh hits: fluid in nf, wall in nw.
   void countPairs(int a, const Vec3& da, int nh, const Candidates& c, int& nf, int& nw) const;
-  /// Stores the pairs of a among its first nh hits: fluid neighbours to [0, nf), wall
-  /// neighbours after them.
-  void storePairs(int a, const Vec3& da, int nh, int nf, int* jdst, Pair* dst, float* fdst,
-                  const Candidates& c) const;
-  /// Calls visit(a, da, nh, c) for every query particle a < nQuery after its support test,
+  /// Stores the pairs of a among its first nh hits into a row of `capacity` entries: fluid
+  /// neighbours to [0, nf), wall neighbours after them. Returns their number (if more than
+  /// the capacity, the row is incomplete).
+  int storePairs(int a, const Vec3& da, int nh, int capacity, int* jdst, Pair* dst, float* fdst,
+                 Candidates& c, int& nf) const;
+  /// Rows of length[a] + the slack each.
+  static void layRows(const std::vector<int>& length, NeighbourLists& out);
+  /// The pass into the laid-out rows (counts included); the rows too short are moved to the
+  /// end of the arrays and filled again.
+  void fillRows(int nQuery, int nFluid, const Kernel_CubicSpline& kernel,
+                NeighbourLists& out) const;
+  /// Calls visit(a, da, nh, c) for every query particle a < nQuery (with only[a] if only is
+  /// set) after its support test,
   /// cell by cell in parallel (each particle once, by one thread).
   template <class Visit>
-  void forEachQuery(int nQuery, int nFluid, const Kernel_CubicSpline& kernel, Visit&& visit) const;
+  void forEachQuery(int nQuery, int nFluid, const Kernel_CubicSpline& kernel,
+                    const std::uint8_t* only, Visit&& visit) const;
   Domain domain_;
   Vec3 origin_ = Vec3::Zero();
   double cell_[3] = {1, 1, 1};

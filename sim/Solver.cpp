@@ -283,6 +283,13 @@ void Solver::reorder() {
     return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
   });
   P_.permute(order);
+  // the last search's counts follow their particles: the next search lays its rows out by them
+  for (std::vector<int>* c : {&d_.nl.count, &d_.nl.countFluid}) {
+    if (c->size() != n) continue;
+    std::vector<int> b(n);
+    for (std::size_t i = 0; i < n; ++i) b[i] = (*c)[static_cast<std::size_t>(order[i])];
+    c->swap(b);
+  }
 }
 
 // One projection step (thesis Ch. 5), each phase timed (SolverStats::phase_s).
@@ -320,6 +327,8 @@ void Solver::wallsAndNeighbours() {
   d_.nAll = static_cast<int>(d_.xAll.size());
   grid_.build(d_.xAll, kernel_.support(), params_.domain);
   grid_.findNeighbours(d_.xAll, n, n, kernel_, d_.nl);
+  if (d_.nl.recounted) ++stats_.neighbour_recounts;
+  stats_.neighbour_moved_rows += d_.nl.movedRows;
 }
 
 // Bonet-Lok corrections [B.28-B.32] and the free surface (P = 0, the Dirichlet part of [5.29]).

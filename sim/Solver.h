@@ -131,10 +131,12 @@ struct SolverStats {
   long pressure_nonconverged = 0, viscosity_nonconverged = 0;
   int last_pressure_iterations = 0, last_viscosity_iterations = 0;
   double last_pressure_error = 0, last_viscosity_error = 0;
-  long clamps = 0;               ///< wall safeguard activations (particle-steps)
-  long limited = 0;              ///< pressure-correction safeguard activations (particle-steps)
-  std::size_t wall_dummies = 0;  ///< dummy particles of the last step
-  double mean_neighbours = 0;    ///< of the last step
+  long neighbour_recounts = 0;    ///< searches that counted first (NeighbourLists::recounted)
+  long neighbour_moved_rows = 0;  ///< rows that outgrew their slack (NeighbourLists::movedRows)
+  long clamps = 0;                ///< wall safeguard activations (particle-steps)
+  long limited = 0;               ///< pressure-correction safeguard activations (particle-steps)
+  std::size_t wall_dummies = 0;   ///< dummy particles of the last step
+  double mean_neighbours = 0;     ///< of the last step
   std::size_t surface_particles = 0;
   std::array<double, kPhaseCount> phase_s{};  ///< wall time of each phase, s
   std::array<long, kRuleCount> dt_limits{};   ///< steps whose time step each rule set

@@ -25,17 +25,44 @@ void compare(const Domain& dom, std::uint64_t seed) {
   grid.build(x, k.support(), dom);
   NeighbourLists nl;
   grid.findNeighbours(x, nQuery, nFluid, k, nl);
+  EXPECT_TRUE(nl.recounted);  // no last counts: a counting pass first
   ASSERT_EQ(nl.start.size(), static_cast<std::size_t>(nQuery) + 1);
-  EXPECT_EQ(nl.pairs.size(), nl.totalPairs());  // rows of exactly their length
-  EXPECT_EQ(nl.j.size(), nl.totalPairs());
+  EXPECT_EQ(nl.pairs.size(), nl.entries());
+  EXPECT_EQ(nl.j.size(), nl.entries());
+  EXPECT_EQ(nl.F.size(), nl.entries());
+  // again, into rows laid out from these counts: one pass, the same lists
+  const std::vector<int> j0 = [&] {
+    std::vector<int> all;
+    for (int a = 0; a < nQuery; ++a)
+      for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q) all.push_back(nl.index(a)[q]);
+    return all;
+  }();
+  auto sameLists = [&] {
+    std::size_t e = 0;
+    for (int a = 0; a < nQuery; ++a)
+      for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q)
+        if (e >= j0.size() || nl.index(a)[q] != j0[e++]) return false;
+    return e == j0.size();
+  };
+  grid.findNeighbours(x, nQuery, nFluid, k, nl);
+  EXPECT_FALSE(nl.recounted);
+  EXPECT_TRUE(sameLists());
+  EXPECT_EQ(nl.movedRows, 0);
+  // last counts too short for some rows (particles that gained neighbours): those rows move
+  for (std::size_t a = 0; a < nl.count.size(); a += 3) nl.count[a] = 0;
+  grid.findNeighbours(x, nQuery, nFluid, k, nl);
+  EXPECT_FALSE(nl.recounted);
+  EXPECT_GT(nl.movedRows, 0);
+  EXPECT_TRUE(sameLists());
   const auto ref = bruteForceNeighbours(x, nQuery, k.support(), dom);
   std::size_t total = 0;
   for (int a = 0; a < nQuery; ++a) {
     std::vector<int> got;
     const NeighbourRow row = nl.row(a);
     const int* jn = nl.index(a);
-    EXPECT_EQ(nl.start[static_cast<std::size_t>(a) + 1] - nl.start[static_cast<std::size_t>(a)],
-              static_cast<std::size_t>(nl.count[static_cast<std::size_t>(a)]));
+    EXPECT_LE(nl.start[static_cast<std::size_t>(a)] +
+                  static_cast<std::size_t>(nl.count[static_cast<std::size_t>(a)]),
+              nl.entries());
     for (int q = 0; q < nl.count[static_cast<std::size_t>(a)]; ++q) {
       got.push_back(jn[q]);
       if (q < nl.countFluid[static_cast<std::size_t>(a)]) {
