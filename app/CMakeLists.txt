@@ -82,9 +82,6 @@ target_link_libraries(sccmix_app_lib
   PUBLIC sccmix::core sccmix::sim nlohmann_json::nlohmann_json CLI11::CLI11 SQLite::SQLite3 Threads::Threads
          PkgConfig::CPPHTTPLIB
   PRIVATE sccmix::warnings)
-# The heavy headers that most of the app's files include, parsed once (build time).
-target_precompile_headers(sccmix_app_lib PRIVATE
-  <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core> <string> <vector> <map> <functional>)
 
 add_executable(sccmix main.cpp)
 target_link_libraries(sccmix PRIVATE sccmix_app_lib sccmix::warnings)

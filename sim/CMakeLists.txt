@@ -29,5 +29,3 @@ target_compile_features(sccmix_sim PUBLIC cxx_std_17)
 target_link_libraries(sccmix_sim
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE sccmix::warnings sccmix::optimise)
-# Eigen, which every file of the engine includes, parsed once (build time).
-target_precompile_headers(sccmix_sim PRIVATE <Eigen/Core> <Eigen/Dense> <vector>)

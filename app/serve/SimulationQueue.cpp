@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "JsonFile.h"
+#include "core/Errors.h"
 
 extern char** environ;
 
@@ -233,7 +234,8 @@ void SimulationQueue::recordEnd(std::int64_t id, int code, const std::string& st
   if (lastMessage.rfind(prefix, 0) == 0) lastMessage = lastMessage.substr(prefix.size());
   if (code == 0) {
     j->state = JobState::Done;
-  } else if (code == 130 || code == 143) {
+  } else if (code == static_cast<int>(core::ExitCode::Interrupted) ||
+             code == static_cast<int>(core::ExitCode::Terminated)) {
     j->state = JobState::Cancelled;
     j->error = lastMessage;
   } else {

@@ -25,8 +25,6 @@ add_executable(app_tests
 )
 target_link_libraries(app_tests PRIVATE sccmix_app_lib sccmix::warnings sccmix::test_code
   GTest::gtest_main)
-# gtest and nlohmann-json, which every test file includes, parsed once (build time)
-target_precompile_headers(app_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <string> <vector>)
 # the reference mixes of the core tests (TestMixes.h)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_compile_definitions(app_tests PRIVATE
@@ -46,7 +44,6 @@ gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT OMP_W
 add_executable(serve_tests test_serve_api.cpp)
 target_link_libraries(serve_tests PRIVATE sccmix_app_lib sccmix::warnings sccmix::test_code
   GTest::gtest_main)
-target_precompile_headers(serve_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 target_compile_definitions(serve_tests PRIVATE
   SCCMIX_EXE="$<TARGET_FILE:sccmix>"
   SCCMIX_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

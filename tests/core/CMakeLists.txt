@@ -14,5 +14,4 @@ add_executable(core_tests
 target_link_libraries(core_tests PRIVATE sccmix::core sccmix::warnings sccmix::test_code GTest::gtest_main
   nlohmann_json::nlohmann_json)
 target_compile_definitions(core_tests PRIVATE SCCMIX_DATA_DIR="${SCCMIX_SOURCE_DATA_DIR}")
-target_precompile_headers(core_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -22,7 +22,6 @@ add_executable(sccmix_sim_tests
 )
 target_link_libraries(sccmix_sim_tests PRIVATE sccmix::sim GTest::gtest_main sccmix::warnings
   sccmix::test_code)
-target_precompile_headers(sccmix_sim_tests PRIVATE <gtest/gtest.h> <Eigen/Core> <vector>)
 include(GoogleTest)
 # One OpenMP thread per test: ctest -j runs tests side by side, and the CG
 # barriers of an oversubscribed solver cost more than the second thread gains.
