@@ -13,7 +13,7 @@ target_compile_options(sccmix_optimise INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<CONFIG:Release>>:-O3 -march=x86-64-v2>)
 
 # The test programs' own code sets up and checks; the computation runs in the libraries, built
-# with sccmix::optimise. -O1 (after the build type's -O3) halves the tests' compile time.
+# with sccmix::optimise. -O1 (after the build type's -O3) shortens the tests' compile time.
 add_library(sccmix_test_code INTERFACE)
 add_library(sccmix::test_code ALIAS sccmix_test_code)
 target_compile_options(sccmix_test_code INTERFACE

@@ -61,7 +61,9 @@ class NeighbourRow {
 /// then wall neighbours; a row may hold a few unused entries after them. The positions of the
 /// search stay the lists' positions (x, by index; they must outlive the lists' use).
 struct NeighbourLists {
-  std::vector<std::size_t> start;  ///< size n + 1
+  /// Row a starts at start[a]; start[n] ends the rows as laid out (rows moved beyond it
+  /// by the search are addressed by their start alone).
+  std::vector<std::size_t> start;
   std::vector<int> count;
   std::vector<int> countFluid;
   std::vector<int> j;       ///< index of b in the combined (fluid, then wall) array
@@ -137,8 +139,7 @@ class NeighbourGrid {
   void fillRows(int nQuery, int nFluid, const Kernel_CubicSpline& kernel,
                 NeighbourLists& out) const;
   /// Calls visit(a, da, nh, c) for every query particle a < nQuery (with only[a] if only is
-  /// set) after its support test,
-  /// cell by cell in parallel (each particle once, by one thread).
+  /// set) after its support test, cell by cell in parallel (each particle once, by one thread).
   template <class Visit>
   void forEachQuery(int nQuery, int nFluid, const Kernel_CubicSpline& kernel,
                     const std::uint8_t* only, Visit&& visit) const;
