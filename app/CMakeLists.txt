@@ -83,10 +83,10 @@ target_compile_definitions(sccmix_app_lib PUBLIC
 target_link_libraries(sccmix_app_lib
   PUBLIC sccmix::core sccmix::sim nlohmann_json::nlohmann_json CLI11::CLI11 SQLite::SQLite3 Threads::Threads
          PkgConfig::CPPHTTPLIB
-  PRIVATE sccmix::warnings)
+  PRIVATE sccmix::warnings sccmix::io_code)
 
 add_executable(sccmix main.cpp)
-target_link_libraries(sccmix PRIVATE sccmix_app_lib sccmix::warnings)
+target_link_libraries(sccmix PRIVATE sccmix_app_lib sccmix::warnings sccmix::io_code)
 
 install(TARGETS sccmix RUNTIME DESTINATION bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION share/sccmix/data)

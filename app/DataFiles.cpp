@@ -186,6 +186,8 @@ core::CorrelationTable correlationTableFromJson(const json& j, const std::string
     t.t400_s = numbers(j, j.contains("lbox_t400_s") ? "lbox_t400_s" : "t400_s", "table");
     t.level_off_s =
         numbers(j, j.contains("lbox_level_off_s") ? "lbox_level_off_s" : "level_off_s", "table");
+    if (j.contains("provenance") && j.at("provenance").is_object())
+      t.engine_version = str(j.at("provenance"), "engine_version", "table: provenance", false);
     core::validateCorrelationTable(t);
     return t;
   });

@@ -79,6 +79,13 @@ CREATE TABLE settings (
   value TEXT NOT NULL
 );
 )sql",
+      // 3: a database seeded before data/tables/defaults.json existed had thesis_mix4 set as
+      // its default table by the seeding, not by its user; the setting is kept under another
+      // key, so that the shipped default source applies (docs/database.md)
+      R"sql(
+UPDATE settings SET key = 'default_correlation_table_when_seeded'
+  WHERE key = 'default_correlation_table' AND value = 'thesis_mix4';
+)sql",
   };
   return m;
 }

@@ -337,16 +337,16 @@ TextTable designTable(const core::DesignResult& r) {
     return v ? timeWithSd(v, sd, 2) + (extrapolated ? "*" : "") : std::string("-");
   };
   row("t500 (s)", [&](const core::DesignedMix& m) {
-    return time(m.predicted.t500_s, m.predicted.t500_sd_s, m.predicted.extrapolated);
+    return time(m.predicted.t500_s, m.predicted.t500_sd_s, m.predicted.outputExtrapolated(0));
   });
   row("L-box t200 (s)", [&](const core::DesignedMix& m) {
-    return time(m.predicted.t200_s, m.predicted.t200_sd_s, m.predicted.extrapolated);
+    return time(m.predicted.t200_s, m.predicted.t200_sd_s, m.predicted.outputExtrapolated(1));
   });
   row("L-box t400 (s)", [&](const core::DesignedMix& m) {
-    return time(m.predicted.t400_s, m.predicted.t400_sd_s, m.predicted.extrapolated);
+    return time(m.predicted.t400_s, m.predicted.t400_sd_s, m.predicted.outputExtrapolated(2));
   });
   row("L-box level-off (s)", [&](const core::DesignedMix& m) {
-    return time(m.predicted.level_off_s, m.predicted.level_off_sd_s, m.predicted.extrapolated);
+    return time(m.predicted.level_off_s, m.predicted.level_off_sd_s, m.predicted.outputExtrapolated(3));
   });
   row("EN 206 classes", [](const core::DesignedMix& m) {
     std::string s;

@@ -40,6 +40,9 @@ SceneOptions sceneOptions(const std::string& recipe, const DesignVerifyOptions& 
   so.recipe = recipe;
   so.particles = o.particles;
   so.until_s = o.until_s;
+  // the slump flow is compared by its t500 alone: without --verify-until it ends at 500 mm
+  constexpr double kT500Spread_mm = 500;  // EN 12350-8
+  if (!o.until_s) so.end_spread_mm = kT500Spread_mm;
   // the homogeneous continuum, as the tables the surrogate reads were built
   so.inclusions.aggregates = false;
   so.inclusions.no_fibres = true;

@@ -5,9 +5,11 @@
 #include <map>
 
 #include "DataFiles.h"
+#include "Checkpoint.h"
 #include "JsonFile.h"
 #include "SimDefaults.h"
 #include "TextTable.h"
+#include "Warnings.h"
 #include "core/Errors.h"
 
 namespace sccmix::app {
@@ -79,7 +81,7 @@ std::string tablesKey(const std::vector<core::CorrelationTable>& tables) {
     key += ";";
   };
   for (const auto& t : tables) {
-    key += t.name + "|" + t.source + "|";
+    key += t.name + "|" + t.source + "|" + t.engine_version + "|";
     add({t.density_kg_m3, t.yield_stress_pa});
     for (const auto* v : {&t.plastic_viscosity_pa_s, &t.t500_s, &t.t200_s, &t.t400_s,
                           &t.level_off_s, &t.density_rows_kg_m3, &t.yield_stress_rows_pa})
@@ -127,6 +129,15 @@ const FlowSource& loadFlowSource(const FlowSourceOptions& o, const AppContext& c
   s->origin = origin;
   s->yield_stress_pa = loadSimDefaults(ctx).slump.solver.yield_stress_pa;
   s->yield_stress_source = "the engine's default (data/sim/defaults.json), as simulate takes it";
+  for (const auto& t : s->tables)
+    if (!t.engine_version.empty() && t.engine_version != checkpointEngineVersion()) {
+      s->stale_tables.push_back(t.name);
+      printWarning(ctx, "correlation table " + t.name + " was built by engine " +
+                            t.engine_version + ", and this is engine " +
+                            checkpointEngineVersion() +
+                            ": its flow times may differ from what this engine computes "
+                            "(rebuild it: scripts/build-tables.sh, or sccmix tables build)");
+    }
   slot = std::move(s);
   return *slot;
 }
@@ -141,6 +152,7 @@ ordered_json flowSourceJson(const FlowSource& s) {
   j["origin"] = s.origin;
   j["yield_stress_pa"] = s.yield_stress_pa;
   j["yield_stress_source"] = s.yield_stress_source;
+  j["stale_tables"] = s.stale_tables;
   return j;
 }
 

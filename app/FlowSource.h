@@ -38,6 +38,9 @@ struct FlowSource {
   std::string origin;  ///< "--table", "database default" or the defaults file's path
   double yield_stress_pa = 0;
   std::string yield_stress_source;
+  /// The tables built by another engine version than this one's (stale: the engine's results
+  /// may have moved since); a warning names each when the source is loaded.
+  std::vector<std::string> stale_tables;
 };
 
 /// One table by name (database, then data/tables/NAME.json) or path. Throws core::FileError.
@@ -49,7 +52,7 @@ core::CorrelationTable loadNamedTable(const std::string& name, const AppContext&
 const FlowSource& loadFlowSource(const FlowSourceOptions& o, const AppContext& ctx,
                                  const Database& db);
 
-/// {name, model, tables, origin, yield_stress_pa, yield_stress_source}.
+/// {name, model, tables, origin, yield_stress_pa, yield_stress_source, stale_tables}.
 nlohmann::ordered_json flowSourceJson(const FlowSource& s);
 
 /// "2.20" or "2.20 ± 0.05" (digits after the point), "-" when absent.

@@ -37,6 +37,7 @@ ordered_json predictionJson(const core::FlowTimePrediction& p) {
   j["density_kg_m3"] = p.density_kg_m3;
   j["yield_stress_pa"] = p.yield_stress_pa;
   j["extrapolated_inputs"] = p.extrapolated_inputs;
+  j["extrapolated_outputs"] = p.extrapolated_outputs;
   j["inputs_not_modelled"] = p.inputs_not_modelled;
   return j;
 }

@@ -84,7 +84,7 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
                         "t400_sd_s",
                         "level_off_sd_s",
                         "flow_model",
-                        "extrapolated_inputs"})
+                        "extrapolated_inputs", "extrapolated_outputs"})
     header.push_back(h);
   TextTable t(header);
   for (const auto& g : runs) {
@@ -131,6 +131,9 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
       std::string ext;
       for (const auto& e : m.predicted.extrapolated_inputs) ext += (ext.empty() ? "" : " ") + e;
       row.push_back(ext);
+      std::string outs;
+      for (const auto& e : m.predicted.extrapolated_outputs) outs += (outs.empty() ? "" : " ") + e;
+      row.push_back(outs);
       t.addRow(row);
     }
   }

@@ -117,14 +117,14 @@ void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {
     r.addRow({"strength class", strength->strength_class.value_or("< C8/10")});
   }
   if (flow) {
-    auto time = [&](const std::optional<double>& v, const std::optional<double>& sd) {
-      return v ? timeWithSd(v, sd, 2) + (flow->extrapolated ? "*" : "") : std::string("-");
+    auto time = [&](const std::optional<double>& v, const std::optional<double>& sd, int k) {
+      return v ? timeWithSd(v, sd, 2) + (flow->outputExtrapolated(k) ? "*" : "") : std::string("-");
     };
     r.addRow({"eta (Pa s)", fixed(flow->plastic_viscosity_pa_s, 2)});
-    r.addRow({"t500 (s)", time(flow->t500_s, flow->t500_sd_s)});
-    r.addRow({"L-box t200 (s)", time(flow->t200_s, flow->t200_sd_s)});
-    r.addRow({"L-box t400 (s)", time(flow->t400_s, flow->t400_sd_s)});
-    r.addRow({"L-box level-off (s)", time(flow->level_off_s, flow->level_off_sd_s)});
+    r.addRow({"t500 (s)", time(flow->t500_s, flow->t500_sd_s, 0)});
+    r.addRow({"L-box t200 (s)", time(flow->t200_s, flow->t200_sd_s, 1)});
+    r.addRow({"L-box t400 (s)", time(flow->t400_s, flow->t400_sd_s, 2)});
+    r.addRow({"L-box level-off (s)", time(flow->level_off_s, flow->level_off_sd_s, 3)});
   }
   std::cout << r.str();
   if (strength)

@@ -27,6 +27,8 @@ struct SceneOptions {
   std::optional<int> particles;
   std::optional<double> spacing_mm;
   std::optional<double> until_s;
+  /// slump flow: the run ends once the spread reaches this, mm (e.g. 500 for t500 alone)
+  std::optional<double> end_spread_mm;
   std::optional<double> tau_y_pa;
   std::optional<double> spread_mm;
   bool recipe_tau_y = false;

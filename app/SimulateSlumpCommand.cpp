@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "JsonFile.h"
+#include "OptionChecks.h"
 #include "Warnings.h"
 
 namespace sccmix::app {
@@ -17,6 +18,10 @@ void addSlumpFlowOptions(CLI::App& cmd, SceneOptions& o, bool& inverted, const S
                   {help ? &help->slump : nullptr, "the flow stops", "on the plate",
                    ", calibrated on Mix 4", "plate"});
   cmd.add_flag("--inverted", inverted, "Inverted cone (100 mm opening on the plate)");
+  cmd.add_option("--end-spread-mm", o.end_spread_mm,
+                 "End the run once the spread reaches this, mm (500: t500 alone; default: "
+                 "at the stop)")
+      ->check(checks::positive("mm"));
 }
 
 void setupSimulateSlumpCommand(CLI::App& simulate, AppContext& ctx, const SimDefaults* help) {
@@ -78,6 +83,7 @@ SlumpFlowRun runSlumpFlowCommand(const SceneOptions& o, bool inverted, const std
   p = d.slump;
   run.yield_stress_source = applySceneOptions(o, run.in, sim::coneVolume_m3(p.cone), p);
   p.inverted = inverted;
+  if (o.end_spread_mm) p.end_spread_m = 1e-3 * *o.end_spread_mm;
   if (addRing) addRing(p, d);
 
   sim::SlumpFlowResult& r = run.result;
@@ -107,6 +113,9 @@ nlohmann::ordered_json slumpFlowJson(const SlumpFlowRun& run,
   j["final_spread_mm"] = optionalJson(r.final_spread_m, 1e3);
   j["stopped"] = r.stopped;
   j["stop_time_s"] = optionalJson(r.stop_time_s);
+  // --end-spread-mm: the run ended at this spread, not at the stop
+  j["end_spread_mm"] =
+      p.end_spread_m > 0 ? nlohmann::ordered_json(1e3 * p.end_spread_m) : nlohmann::ordered_json();
   putRunFigures(j, r);
   j["cone_removed_s"] = optionalJson(r.cone_removed_s);
   j["cone_residue_pct"] = r.cone_residue_pct;

@@ -55,6 +55,9 @@ TableFamily makeTableFamily(const TablesCommandOptions& o, const AppContext& ctx
     if (o.spacing_mm) p->spacing_m = 1e-3 * *o.spacing_mm;
     if (o.until_s) p->run.until_s = *o.until_s;
   }
+  // A table reads the slump flow's t500 alone: without --until its runs end at 500 mm.
+  constexpr double kT500Spread_m = 0.5;  // EN 12350-8
+  if (!o.until_s) f.slump.end_spread_m = kT500Spread_m;
   const fs::path defaults = fs::path(ctx.dataDir()) / "sim" / "defaults.json";
   if (fs::exists(defaults)) f.defaults_text = readTextFile(defaults.string(), "sim defaults");
   return f;
@@ -90,6 +93,8 @@ std::vector<TableRun> planTableRuns(const TablesCommandOptions& o, const TableFa
                           {"sim_defaults_fnv", fnvHex(f.defaults_text)}};
           // only where given: the keys of the runs built by particle count stay as they were
           if (p.spacing_m > 0) r.key_inputs["spacing_mm"] = 1e3 * p.spacing_m;
+          if (t == "slump" && f.slump.end_spread_m > 0)
+            r.key_inputs["end_spread_mm"] = 1e3 * f.slump.end_spread_m;
           r.key = fnvHex(r.key_inputs.dump());
           runs.push_back(r);
         }

@@ -42,6 +42,8 @@ struct CorrelationTable {
   std::vector<double> density_rows_kg_m3;
   /// Per row; empty: every row at yield_stress_pa.
   std::vector<double> yield_stress_rows_pa;
+  /// The engine version of a table the engine built (its provenance); empty otherwise.
+  std::string engine_version;
 };
 
 enum class Interpolation { Pchip, Linear };
@@ -62,6 +64,11 @@ struct FlowTimePrediction {
   std::optional<double> t500_sd_s, t200_sd_s, t400_sd_s, level_off_sd_s;
   bool uncertainty_known = false;  ///< false: the model states no uncertainty (monotone)
   std::vector<std::string> extrapolated_inputs;  ///< e.g. {"density_kg_m3"}
+  /// The outputs extrapolated, e.g. {"t200_s", "t400_s", "level_off_s"} when only the L-box's
+  /// rows lie at one density (regression surrogates; the monotone table: all or none).
+  std::vector<std::string> extrapolated_outputs;
+  /// Whether output k (0 t500, 1 t200, 2 t400, 3 level-off) is extrapolated.
+  bool outputExtrapolated(int k) const;
   /// Inputs the model does not take (monotone: density and yield stress, the table's family).
   std::vector<std::string> inputs_not_modelled;
 };

@@ -133,9 +133,65 @@ FlowTimePrediction FlowTimeSurrogate::blankPrediction(const FlowInputs& q) const
   p.yield_stress_pa = q[2];
   p.table_min_viscosity_pa_s = ranges_.min[0];
   p.table_max_viscosity_pa_s = ranges_.max[0];
-  p.extrapolated_inputs = ranges_.outside(q);
+  bool perOutput = false;
+  for (int k = 0; k < kFlowOutputs; ++k) {
+    const auto& r = output_ranges_[static_cast<std::size_t>(k)];
+    if (!r) continue;
+    perOutput = true;
+    const std::vector<std::string> out = r->outside(q);
+    if (out.empty()) continue;
+    p.extrapolated_outputs.push_back(flowOutputNames()[k]);
+    for (const std::string& name : out)
+      if (std::find(p.extrapolated_inputs.begin(), p.extrapolated_inputs.end(), name) ==
+          p.extrapolated_inputs.end())
+        p.extrapolated_inputs.push_back(name);
+  }
+  if (!perOutput) {
+    p.extrapolated_inputs = ranges_.outside(q);
+    if (!p.extrapolated_inputs.empty())
+      p.extrapolated_outputs.assign(flowOutputNames().begin(), flowOutputNames().end());
+  }
+  // in the inputs' order
+  std::vector<std::string> ordered;
+  for (const char* name : flowInputNames())
+    if (std::find(p.extrapolated_inputs.begin(), p.extrapolated_inputs.end(), name) !=
+        p.extrapolated_inputs.end())
+      ordered.push_back(name);
+  p.extrapolated_inputs = ordered;
   p.extrapolated = !p.extrapolated_inputs.empty();
   return p;
+}
+
+bool FlowTimePrediction::outputExtrapolated(int k) const {
+  const char* name = flowOutputNames()[static_cast<std::size_t>(k)];
+  return std::find(extrapolated_outputs.begin(), extrapolated_outputs.end(), name) !=
+         extrapolated_outputs.end();
+}
+
+OutputScaling OutputScaling::of(const FlowTimeSamples& samples,
+                                const std::vector<std::size_t>& rows) {
+  OutputScaling s;
+  std::vector<FlowInputs> x;
+  for (std::size_t i : rows) x.push_back(samples.x[i]);
+  s.ranges = inputRanges(x);
+  s.dims = s.ranges.varying();
+  for (int d = 0; d < kFlowInputs; ++d) {
+    const bool logScale = d < 2;
+    const double a = logScale ? std::log(s.ranges.min[d]) : s.ranges.min[d];
+    const double b = logScale ? std::log(s.ranges.max[d]) : s.ranges.max[d];
+    s.lo[d] = a;
+    s.span[d] = b > a ? b - a : 1.0;
+  }
+  return s;
+}
+
+FlowInputs OutputScaling::scaled(const FlowInputs& x) const {
+  FlowInputs z{};
+  for (std::size_t i = 0; i < dims.size(); ++i) {
+    const int d = dims[i];
+    z[i] = ((d < 2 ? std::log(x[d]) : x[d]) - lo[d]) / span[d];
+  }
+  return z;
 }
 
 namespace {

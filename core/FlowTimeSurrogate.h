@@ -64,6 +64,20 @@ FlowInputRanges inputRanges(const std::vector<FlowInputs>& x);
 /// density is > 0 (it is read on a log scale). Throws InputError naming the tables.
 FlowInputRanges regressionInputRanges(const FlowTimeSamples& samples);
 
+/// One output's inputs as a regression surrogate reads them: those that vary over the output's
+/// own rows, each mapped to the rows' [0, 1], viscosity and density on a log scale (times follow
+/// powers of them), yield stress linearly (it may be 0). An output whose rows lie at one density
+/// (the L-box of a one-family table beside a grid of slump runs) thus takes no density, and a
+/// query at another is flagged as extrapolated for that output.
+struct OutputScaling {
+  FlowInputRanges ranges;  ///< over the output's rows
+  std::vector<int> dims;   ///< the inputs that vary over them
+  FlowInputs lo{}, span{};
+  static OutputScaling of(const FlowTimeSamples& samples, const std::vector<std::size_t>& rows);
+  /// The varying inputs of x scaled (the first dims.size() values).
+  FlowInputs scaled(const FlowInputs& x) const;
+};
+
 /// Leave-one-out errors of one output over its rows: predicted (without the row) minus the
 /// row's time.
 struct LeaveOneOutErrors {
@@ -105,11 +119,15 @@ class FlowTimeSurrogate {
   const FlowInputRanges& ranges() const { return ranges_; }
 
  protected:
-  /// A prediction with the source, model, query and extrapolation flags filled in.
+  /// A prediction with the source, model, query and extrapolation flags filled in: by
+  /// output_ranges_ where a subclass set them (each output by its own rows; the inputs the
+  /// union over the outputs), else by ranges_.
   FlowTimePrediction blankPrediction(const FlowInputs& q) const;
   static FlowInputs checkedQuery(double eta, double rho, double tau);
   std::string source_, description_;
   FlowInputRanges ranges_;
+  /// Per output, the ranges of its own rows; nullopt: the output has no fit.
+  std::array<std::optional<FlowInputRanges>, kFlowOutputs> output_ranges_;
 };
 
 /// Settings of the fits that a caller may change (docs/tables.md gives each default's reason).

@@ -275,17 +275,18 @@ Surrogate_GaussianProcess::Surrogate_GaussianProcess(const FlowTimeSamples& samp
   setUp(samples);
   for (int k = 0; k < kFlowOutputs; ++k) {
     const auto& rows = rows_[static_cast<std::size_t>(k)];
-    if (rows.size() < 3) continue;
+    const OutputScaling& sc = scaling_[static_cast<std::size_t>(k)];
+    if (rows.size() < 3 || sc.dims.empty()) continue;
     Data D;
-    D.Z.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(dims_.size()));
+    D.Z.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(sc.dims.size()));
     D.y.resize(D.Z.rows());
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      const FlowInputs z = scaled(samples_.x[rows[i]]);
-      for (std::size_t d = 0; d < dims_.size(); ++d)
+      const FlowInputs z = sc.scaled(samples_.x[rows[i]]);
+      for (std::size_t d = 0; d < sc.dims.size(); ++d)
         D.Z(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d)) = z[d];
       D.y[static_cast<Eigen::Index>(i)] = std::log(*samples_.y[rows[i]][k]);
     }
-    const bool linear = options_.gp_linear_mean && rows.size() >= dims_.size() + 3;
+    const bool linear = options_.gp_linear_mean && rows.size() >= sc.dims.size() + 3;
     D.H = designMatrix(D.Z, linear);
     D.d2 = squaredDifferences(D.Z);
     const std::vector<double> theta = maximiseLikelihood(D, options_, k);
@@ -306,21 +307,23 @@ Surrogate_GaussianProcess::Surrogate_GaussianProcess(
   for (int k = 0; k < kFlowOutputs; ++k) {
     const auto& hp = fixed[static_cast<std::size_t>(k)];
     const auto& rows = rows_[static_cast<std::size_t>(k)];
-    if (!hp || rows.size() < 2) continue;
-    if (hp->log_length_scales.size() != dims_.size())
+    const OutputScaling& sc = scaling_[static_cast<std::size_t>(k)];
+    if (!hp || rows.size() < 2 || sc.dims.empty()) continue;
+    if (hp->log_length_scales.size() != sc.dims.size())
       throw InputError("gp hyperparameters", std::to_string(hp->log_length_scales.size()),
-                       "one length scale per varying input (" + std::to_string(dims_.size()) + ")");
-    MatrixXd Z(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(dims_.size()));
+                       "one length scale per varying input (" + std::to_string(sc.dims.size()) +
+                           ")");
+    MatrixXd Z(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(sc.dims.size()));
     VectorXd y(Z.rows()), ell(Z.cols());
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      const FlowInputs z = scaled(samples_.x[rows[i]]);
-      for (std::size_t d = 0; d < dims_.size(); ++d)
+      const FlowInputs z = sc.scaled(samples_.x[rows[i]]);
+      for (std::size_t d = 0; d < sc.dims.size(); ++d)
         Z(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d)) = z[d];
       y[static_cast<Eigen::Index>(i)] = std::log(*samples_.y[rows[i]][k]);
     }
     for (Eigen::Index d = 0; d < ell.size(); ++d)
       ell[d] = std::exp(hp->log_length_scales[static_cast<std::size_t>(d)]);
-    const bool linear = options_.gp_linear_mean && rows.size() >= dims_.size() + 3;
+    const bool linear = options_.gp_linear_mean && rows.size() >= sc.dims.size() + 3;
     finish(k, std::make_shared<const Output>(
                   Output::at(Z, y, linear, ell, std::exp(hp->log_noise_ratio))));
   }
@@ -331,25 +334,11 @@ void Surrogate_GaussianProcess::setUp(const FlowTimeSamples& samples) {
   source_ = samples.source;
   description_ = samples.description;
   ranges_ = regressionInputRanges(samples);
-  dims_ = ranges_.varying();
-  for (int d = 0; d < kFlowInputs; ++d) {
-    // viscosity and density on a log scale (times follow powers of them), yield stress linear
-    const bool logScale = d < 2;
-    const double a = logScale ? std::log(ranges_.min[d]) : ranges_.min[d];
-    const double b = logScale ? std::log(ranges_.max[d]) : ranges_.max[d];
-    lo_[d] = a;
-    span_[d] = b > a ? b - a : 1.0;
+  for (int k = 0; k < kFlowOutputs; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    rows_[i] = samples.rowsOf(k);
+    scaling_[i] = OutputScaling::of(samples, rows_[i]);
   }
-  for (int k = 0; k < kFlowOutputs; ++k) rows_[static_cast<std::size_t>(k)] = samples.rowsOf(k);
-}
-
-FlowInputs Surrogate_GaussianProcess::scaled(const FlowInputs& x) const {
-  FlowInputs z{};
-  for (std::size_t i = 0; i < dims_.size(); ++i) {
-    const int d = dims_[i];
-    z[i] = ((d < 2 ? std::log(x[d]) : x[d]) - lo_[d]) / span_[d];
-  }
-  return z;
 }
 
 void Surrogate_GaussianProcess::finish(int k, std::shared_ptr<const Output> out) {
@@ -357,15 +346,17 @@ void Surrogate_GaussianProcess::finish(int k, std::shared_ptr<const Output> out)
   OutputFit& f = fits_[static_cast<std::size_t>(k)];
   f.fitted = true;
   f.rows = static_cast<int>(o.y.size());
-  for (std::size_t d = 0; d < dims_.size(); ++d)
-    f.parameters.push_back({std::string("length_scale_") + flowInputNames()[dims_[d]] + "_scaled",
+  const OutputScaling& sc = scaling_[static_cast<std::size_t>(k)];
+  output_ranges_[static_cast<std::size_t>(k)] = sc.ranges;
+  for (std::size_t d = 0; d < sc.dims.size(); ++d)
+    f.parameters.push_back({std::string("length_scale_") + flowInputNames()[sc.dims[d]] + "_scaled",
                             o.ell[static_cast<Eigen::Index>(d)]});
   f.parameters.push_back({"signal_sd_ln_t", std::sqrt(o.s2)});
   f.parameters.push_back({"noise_sd_ln_t", std::sqrt(o.s2 * o.g)});
   f.parameters.push_back({"mean_constant_ln_s", o.beta[0]});
   if (o.linear)
-    for (std::size_t d = 0; d < dims_.size(); ++d)
-      f.parameters.push_back({std::string("mean_slope_") + flowInputNames()[dims_[d]] + "_scaled",
+    for (std::size_t d = 0; d < sc.dims.size(); ++d)
+      f.parameters.push_back({std::string("mean_slope_") + flowInputNames()[sc.dims[d]] + "_scaled",
                               o.beta[static_cast<Eigen::Index>(d + 1)]});
   f.log_marginal_likelihood = o.logml;
   // Closed-form leave-one-out (Dubrule 1983): residual_i = alpha_i / Q_ii.
@@ -387,7 +378,7 @@ std::optional<std::pair<double, double>> Surrogate_GaussianProcess::predictLog(
   const auto& o = out_[static_cast<std::size_t>(k)];
   if (!o) return std::nullopt;
   VectorXd kernel;
-  return o->meanAndSd(scaled(q).data(), kernel);
+  return o->meanAndSd(scaling_[static_cast<std::size_t>(k)].scaled(q).data(), kernel);
 }
 
 std::optional<Surrogate_GaussianProcess::Hyperparameters>
@@ -418,11 +409,11 @@ FlowTimePrediction Surrogate_GaussianProcess::predict(double eta, double rho, do
   const FlowInputs q = checkedQuery(eta, rho, tau);
   FlowTimePrediction p = blankPrediction(q);
   p.uncertainty_known = true;
-  const FlowInputs z = scaled(q);
   VectorXd kernel;  // one buffer for every output's kernel vector
   for (int k = 0; k < kFlowOutputs; ++k) {
     const auto& o = out_[static_cast<std::size_t>(k)];
     if (!o) continue;
+    const FlowInputs z = scaling_[static_cast<std::size_t>(k)].scaled(q);
     const auto [m, s] = o->meanAndSd(z.data(), kernel);
     const double v = s * s;
     setPrediction(p, k, std::exp(m), std::exp(m + 0.5 * v) * std::sqrt(std::expm1(v)));

@@ -65,12 +65,9 @@ class Surrogate_GaussianProcess : public FlowTimeSurrogate {
  private:
   void setUp(const FlowTimeSamples& samples);
   void finish(int k, std::shared_ptr<const Output> out);
-  /// The varying inputs of x scaled to the rows' [0, 1] (the first dims_.size() values).
-  FlowInputs scaled(const FlowInputs& x) const;
-
   FlowTimeSamples samples_;
-  std::vector<int> dims_;  ///< the varying inputs
-  FlowInputs lo_{}, span_{};
+  /// Per output: the inputs that vary over its rows, scaled to their [0, 1]
+  std::array<OutputScaling, kFlowOutputs> scaling_;
   std::array<std::shared_ptr<const Output>, kFlowOutputs> out_;
   std::array<std::vector<std::size_t>, kFlowOutputs> rows_;
   std::array<OutputFit, kFlowOutputs> fits_;

@@ -47,7 +47,10 @@ FlowTimePrediction Surrogate_Monotone1D::predict(double eta, double rho, double 
   p.density_kg_m3 = q[1];
   p.yield_stress_pa = q[2];
   p.uncertainty_known = false;
-  if (p.extrapolated) p.extrapolated_inputs = {flowInputNames()[0]};
+  if (p.extrapolated) {
+    p.extrapolated_inputs = {flowInputNames()[0]};
+    p.extrapolated_outputs.assign(flowOutputNames().begin(), flowOutputNames().end());
+  }
   p.inputs_not_modelled = {flowInputNames()[1], flowInputNames()[2]};
   return p;
 }

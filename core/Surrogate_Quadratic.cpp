@@ -64,23 +64,19 @@ Surrogate_Quadratic::Surrogate_Quadratic(const FlowTimeSamples& samples) : sampl
   source_ = samples.source;
   description_ = samples.description;
   ranges_ = regressionInputRanges(samples);
-  dims_ = ranges_.varying();
-  for (int d = 0; d < kFlowInputs; ++d) {
-    const bool logScale = d < 2;  // as the Gaussian process scales them
-    const double a = logScale ? std::log(ranges_.min[d]) : ranges_.min[d];
-    const double b = logScale ? std::log(ranges_.max[d]) : ranges_.max[d];
-    lo_[d] = a;
-    span_[d] = b > a ? b - a : 1.0;
-  }
   for (int k = 0; k < kFlowOutputs; ++k) {
     const auto& rows = rows_[static_cast<std::size_t>(k)] = samples.rowsOf(k);
-    const Eigen::Index p = termCount(dims_.size(), rows.size());
+    const OutputScaling& sc = scaling_[static_cast<std::size_t>(k)] =
+        OutputScaling::of(samples, rows);
+    if (sc.dims.empty()) continue;
+    const Eigen::Index p = termCount(sc.dims.size(), rows.size());
     if (p == 0) continue;
+    output_ranges_[static_cast<std::size_t>(k)] = sc.ranges;
     const auto n = static_cast<Eigen::Index>(rows.size());
     MatrixXd H(n, p);
     VectorXd y(n);
     for (Eigen::Index i = 0; i < n; ++i) {
-      H.row(i) = terms(scaled(samples_.x[rows[static_cast<std::size_t>(i)]]), p).transpose();
+      H.row(i) = terms(scaled(k, samples_.x[rows[static_cast<std::size_t>(i)]]), p).transpose();
       y[i] = std::log(*samples_.y[rows[static_cast<std::size_t>(i)]][k]);
     }
     auto out = std::make_shared<const Output>(Output::at(H, y));
@@ -104,17 +100,17 @@ Surrogate_Quadratic::Surrogate_Quadratic(const FlowTimeSamples& samples) : sampl
   }
 }
 
-std::vector<double> Surrogate_Quadratic::scaled(const FlowInputs& x) const {
-  std::vector<double> z;
-  for (int d : dims_) z.push_back(((d < 2 ? std::log(x[d]) : x[d]) - lo_[d]) / span_[d]);
-  return z;
+std::vector<double> Surrogate_Quadratic::scaled(int k, const FlowInputs& x) const {
+  const OutputScaling& sc = scaling_[static_cast<std::size_t>(k)];
+  const FlowInputs z = sc.scaled(x);
+  return {z.begin(), z.begin() + static_cast<std::ptrdiff_t>(sc.dims.size())};
 }
 
 std::optional<std::pair<double, std::optional<double>>> Surrogate_Quadratic::predictLog(
     int k, const FlowInputs& q) const {
   const auto& o = out_[static_cast<std::size_t>(k)];
   if (!o) return std::nullopt;
-  const VectorXd h = terms(scaled(q), o->b.size());
+  const VectorXd h = terms(scaled(k, q), o->b.size());
   const double m = h.dot(o->b);
   std::optional<double> sd;
   if (o->sdKnown) sd = std::sqrt(o->s2 * (1 + h.dot(o->hth.solve(h))));

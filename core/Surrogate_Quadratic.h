@@ -35,11 +35,11 @@ class Surrogate_Quadratic : public FlowTimeSurrogate {
   struct Output;
 
  private:
-  std::vector<double> scaled(const FlowInputs& x) const;
+  /// Output k's varying inputs of x, scaled.
+  std::vector<double> scaled(int k, const FlowInputs& x) const;
 
   FlowTimeSamples samples_;
-  std::vector<int> dims_;
-  FlowInputs lo_{}, span_{};
+  std::array<OutputScaling, kFlowOutputs> scaling_;  ///< per output, as the GP's
   std::array<std::shared_ptr<const Output>, kFlowOutputs> out_;
   std::array<std::vector<std::size_t>, kFlowOutputs> rows_;
   std::array<OutputFit, kFlowOutputs> fits_;

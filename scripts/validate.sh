@@ -9,6 +9,9 @@
 #                                         15-20 min
 #   scripts/validate.sh --heterogeneous   the tables of aggregates and fibres as particles:
 #                                         about 17 min
+#   scripts/validate.sh --tables          the engine's shipped tables against the thesis's, the
+#                                         surrogate's leave-one-out errors and design --verify
+#                                         on one mix per grade 35-100 MPa: about 10 min
 #   scripts/validate.sh --quick --check   regenerate into a temporary copy and fail (exit 1,
 #                                         with the diff) if the committed file differs
 #
@@ -32,7 +35,7 @@ DOC="$ROOT/docs/validation.md"
 SCCMIX=${SCCMIX:-build/app/sccmix}
 SIM_TESTS=${SIM_TESTS:-build/tests/sim/sccmix_sim_tests}
 
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
 
 level=""
 check=0
@@ -43,6 +46,7 @@ while [ $# -gt 0 ]; do
     --quick) level=quick ;;
     --full) level=full ;;
     --heterogeneous) level=heterogeneous ;;
+    --tables) level=tables ;;
     --check) check=1 ;;
     --keep) keep=${2:?--keep needs a directory}; shift ;;
     --reuse) reuse=${2:?--reuse needs a directory}; shift ;;
@@ -51,7 +55,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-[ -n "$level" ] || { echo "validate.sh: give --quick, --full or --heterogeneous" >&2; usage >&2; exit 2; }
+[ -n "$level" ] || { echo "validate.sh: give --quick, --full, --heterogeneous or --tables" >&2; usage >&2; exit 2; }
 command -v python3 >/dev/null || { echo "validate.sh: python3 is needed" >&2; exit 3; }
 [ -n "$reuse" ] || [ -x "$SCCMIX" ] || { echo "validate.sh: no executable '$SCCMIX' (build first, or set SCCMIX)" >&2; exit 3; }
 [ -f "$DOC" ] || { echo "validate.sh: no $DOC" >&2; exit 3; }
@@ -76,9 +80,9 @@ fi
 
 start_all=$SECONDS
 
-# run NAME DB ARGS...: sccmix simulate ARGS --json into $WORK/NAME.json (database $WORK/DB.db);
-# wall, user and system seconds into $WORK/NAME.time
-run() {
+# cli NAME DB ARGS...: sccmix ARGS --json into $WORK/NAME.json (database $WORK/DB.db); wall,
+# user and system seconds into $WORK/NAME.time
+cli() {
   local name=$1 db=$2
   shift 2
   if [ -n "$reuse" ]; then
@@ -87,14 +91,21 @@ run() {
   fi
   local t0=$SECONDS
   local TIMEFORMAT='%R %U %S'  # wall, user and system seconds, into $WORK/$name.time
-  echo "validate: sccmix simulate $* --json" >&2
-  if ! { time "$SCCMIX" --data-dir "$ROOT/data" --db "$WORK/$db.db" -q simulate "$@" --json \
+  echo "validate: sccmix $* --json" >&2
+  if ! { time "$SCCMIX" --data-dir "$ROOT/data" --db "$WORK/$db.db" -q "$@" --json \
       >"$WORK/$name.json" 2>"$WORK/$name.err"; } 2>"$WORK/$name.time"; then
     echo "validate: '$name' failed:" >&2
     tail -n 20 "$WORK/$name.err" >&2
     exit 1
   fi
   echo "validate:   $((SECONDS - t0)) s" >&2
+}
+
+# run NAME DB ARGS...: cli NAME DB simulate ARGS
+run() {
+  local name=$1 db=$2
+  shift 2
+  cli "$name" "$db" simulate "$@"
 }
 
 # --- the coarse CI runs (both levels) -----------------------------------------------------
@@ -147,6 +158,20 @@ if [ "$level" = heterogeneous ]; then
     "$SCCMIX" --data-dir "$ROOT/data" --db "$WORK/het.db" -q fibres section "$id" --plane y=0 --time 0 \
       --json >"$WORK/het_section0.json"
   fi
+fi
+
+if [ "$level" = tables ]; then
+  # --- the shipped engine tables (scripts/build-tables.sh), read as they are -------------
+  [ -n "$reuse" ] || cp "$ROOT/data/tables/engine_mix4.json" "$ROOT/data/tables/thesis_mix4.json" "$WORK/"
+  cli fit_mix4 tab tables fit engine_mix4 --model all
+  cli fit_grid tab tables fit engine_grid
+  cli fit_both tab tables fit engine_mix4 engine_grid
+  cli fit_thesis tab tables fit thesis_mix4 --model all
+  # --- design --verify: one mix per grade, at the grade's viscosity; a flow target -------
+  for g in 35 45 60 80 100; do
+    cli "verify_$g" tab design --grade "$g" --count 1 --verify
+  done
+  cli verify_t500 tab design --grade 80 --t500 2.5 --verify
 fi
 
 total=$((SECONDS - start_all))
@@ -499,6 +524,68 @@ if level == "heterogeneous":
                           % (count(s0["cut"]), count(s0["fibres"]), s0["circles"], s0["ellipses"],
                              s0["rectangles"], sig(s0["orientation_factor"]), sig(buffon),
                              sig(math.sqrt(buffon))))
+
+if level == "tables":
+    def scmd(args):
+        return "`sccmix %s --json`" % args
+
+    e, th = load("engine_mix4"), load("thesis_mix4")
+    cols = (("t500_s", "t500_s"), ("lbox_t200_s", "lbox_t200_s"), ("lbox_t400_s", "lbox_t400_s"),
+            ("lbox_level_off_s", "lbox_level_off_s"))
+    rows = []
+    for i, eta in enumerate(e["plastic_viscosity_pa_s"]):
+        row = [sig(eta, "Pa s")]
+        j = th["plastic_viscosity_pa_s"].index(eta) if eta in th["plastic_viscosity_pa_s"] else None
+        for ce, ct in cols:
+            x = e[ce][i]
+            ref = th[ct][j] if j is not None else None
+            row.append("%s / %s (%s)" % (sig(x), sig(ref), dev(x, ref) if ref else "-"))
+        rows.append(row)
+    walls = [r["wall_time_s"] for r in e["provenance"]["runs"]]
+    scenes = [r["scene"] for r in e["provenance"]["runs"]]
+    wall = lambda sc: sum(w for w, s_ in zip(walls, scenes) if s_ == sc)
+    blocks["tables-thesis"] = (
+        "engine_mix4 (%s kg/m3, %s Pa; engine %s) against thesis_mix4 (the thesis's Tables 7.1/7.2, "
+        "%s kg/m3, %s Pa; its L-box in 2D), engine / thesis (engine - thesis). The runs' wall times: "
+        "slump %.0f s, L-box %.0f s (%d runs).\n\n" % (
+            sig(e["density_kg_m3"]), sig(e["yield_stress_pa"]), e["provenance"]["engine_version"],
+            sig(th["density_kg_m3"]), sig(th["yield_stress_pa"]), wall("slump"), wall("lbox"), len(walls))
+        + table(["plastic viscosity", "t500 (s)", "L-box t200 (s)", "L-box t400 (s)", "level-off (s)"], rows))
+
+    rows = []
+    for args, name in (("tables fit thesis_mix4 --model all", "fit_thesis"),
+                       ("tables fit engine_mix4 --model all", "fit_mix4"),
+                       ("tables fit engine_grid", "fit_grid"),
+                       ("tables fit engine_mix4 engine_grid", "fit_both")):
+        f = load(name)
+        for m in f["models"]:
+            cells = []
+            for out in ("t500_s", "t200_s", "t400_s", "level_off_s"):
+                o = m["outputs"].get(out)
+                cells.append("%s / %s (%d)" % (sig(o["loo"]["rms_pct"]), sig(o["loo"]["max_abs_pct"]), o["loo"]["rows"])
+                             if o and o.get("fitted") else "-")
+            rows.append([scmd(args), m["model"]] + cells)
+    blocks["tables-loo"] = table(["command", "model", "t500", "t200", "t400", "level-off"], rows)
+
+    rows = []
+    runs = [("design --grade %s --count 1 --verify" % g, "verify_%s" % g) for g in (35, 45, 60, 80, 100)]
+    runs.append(("design --grade 80 --t500 2.5 --verify", "verify_t500"))
+    inside = total_rows = 0
+    for args, name in runs:
+        d = load(name)
+        for m, v in zip(d["mixes"], d["verification"]):
+            t = v["t500_s"]
+            p = m["predicted"]
+            total_rows += 1
+            inside += 1 if t["within_one_sd"] else 0
+            rows.append([scmd(args), v["mix"], sig(p["plastic_viscosity_pa_s"], "Pa s"), sig(p["density_kg_m3"], "kg/m3"),
+                         "%s +- %s" % (sig(t["predicted_s"]), sig(t["predicted_sd_s"])), sig(t["simulated_s"]),
+                         sig(t["difference_s"]), sig(t["within_one_sd"]),
+                         ", ".join(p.get("extrapolated_inputs") or []) or "-"])
+    blocks["tables-verify"] = (table(["command", "mix", "plastic viscosity", "density", "predicted t500 (s)",
+                                      "simulated t500 (s)", "difference (s)", "within one sd",
+                                      "extrapolated inputs"], rows)
+                               + "\n\n%d of %d simulated t500 lie within one sd of the prediction." % (inside, total_rows))
 
 # --- write ------------------------------------------------------------------------------------
 doc = open(target).read()

@@ -166,6 +166,9 @@ void SlumpFlowScene::schedule(Solver& solver, double t) {
 }
 
 bool SlumpFlowScene::done(const Solver& /*solver*/, double t) {
+  if (p_.end_spread_m > 0 && !spreadSeries_.empty() &&
+      spreadSeries_.back().value >= p_.end_spread_m)
+    return true;
   if (coneClear_ < 0 || res_.stopped) return false;
   if (!stoppedAt(spreadSeries_, spreadSeries_.size() - 1, p_.stop_front_speed_m_s, p_.stop_window_s,
                  coneClear_))

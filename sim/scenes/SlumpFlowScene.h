@@ -62,6 +62,10 @@ struct SlumpFlowParams : SceneParams {
   /// fit over stop_window_s (FlowFront.h), once the cone has cleared the fluid.
   double stop_front_speed_m_s = 1e-3;
   double stop_window_s = 2.0;
+  /// > 0: the run ends at the first sample whose spread reaches this, e.g. 0.5 m for a
+  /// correlation table that reads only t500 (the t500 is the same as the whole run's: the same
+  /// samples up to it); 0: off.
+  double end_spread_m = 0.0;
   /// Slow spreading: once the cone is away and the front radius moves slower than
   /// late_front_speed_m_s (least-squares slope over late_window_s), the time step may grow
   /// to late_dt_max_s with the body-force coefficient late_a3 (docs/validation.md). <= 0: never.

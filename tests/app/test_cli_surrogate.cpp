@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "Checkpoint.h"
 #include "CliRunner.h"
 #include "Database.h"
 #include "FlowSource.h"
@@ -275,4 +276,29 @@ TEST(SurrogatePredictions, ARebuiltTableIsReadAgainInTheSameProcess) {
   const double b =
       *sccmix::app::loadFlowSource(o, ctx, *db).surrogate->predict(10, 2400, 12).t500_s;
   EXPECT_NEAR(b / a, 2.0, 0.02);
+}
+
+TEST(SurrogatePredictions, ATableOfAnotherEngineVersionIsNamedStale) {
+  const std::string db = freshDb("stale");
+  json t = json::parse(std::ifstream(gridFile("grid_stale")));
+  t["provenance"] = {{"engine_version", "0.0.1+engine.0"}, {"runs", json::array()}};
+  const std::string old = tempDir() + "/grid_stale_old.json";
+  std::ofstream(old) << t.dump();
+  const CliResult r = runSccmixWith({"mix-table", "--grades", "80", "--count", "1", "--format",
+                                     "json", "--table", old, "--model", "gp"},
+                                    db);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("correlation table grid_stale was built by engine 0.0.1+engine.0"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(json::parse(r.out)["flow_source"]["stale_tables"], json({"grid_stale"}));
+  // the same table built by this engine: no warning
+  t["provenance"]["engine_version"] = sccmix::app::checkpointEngineVersion();
+  std::ofstream(old) << t.dump();
+  const CliResult now = runSccmixWith({"mix-table", "--grades", "80", "--count", "1", "--format",
+                                       "json", "--table", old, "--model", "gp"},
+                                      db);
+  ASSERT_EQ(now.exit_code, 0) << now.err;
+  EXPECT_EQ(now.err.find("was built by engine"), std::string::npos) << now.err;
+  EXPECT_TRUE(json::parse(now.out)["flow_source"]["stale_tables"].empty());
 }

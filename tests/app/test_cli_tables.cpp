@@ -86,7 +86,7 @@ TEST(TablesBuild, AKilledBuildGoesOnInsideItsRunAndEndsWithTheSameTable) {
 // engine are refused (exit 3).
 TEST(TablesPlan, TasksRunOneByOneAndMergedGiveTheSerialBuildsTable) {
   const std::string dir = fresh("tables-plan");
-  const std::string grid = " --tests slump --viscosities 6,8 --particles 2000 --until 2.8 -q";
+  const std::string grid = " --tests slump --viscosities 6,8 --particles 2000 -q";
   const CliResult serial =
       runShell("$SCCMIX tables build tiny" + grid + " --json", dir + "/serial.db");
   ASSERT_EQ(serial.exit_code, 0) << serial.err;

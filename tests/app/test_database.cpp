@@ -82,6 +82,31 @@ TEST(Database, MigratesAnOlderSchemaInOrder) {
   EXPECT_EQ(db.listRecipes().size(), 1u);  // data kept
 }
 
+TEST(Database, AVersionTwoDatabasesSeededDefaultTableGivesWayToTheShippedSource) {
+  const std::string path = freshDbPath("seeded-default");
+  {
+    // a version-2 database as the seeding of older sccmix left it
+    Database db(path);
+    db.exec(
+        "INSERT INTO settings(key, value) VALUES ('default_correlation_table', 'thesis_mix4'); "
+        "PRAGMA user_version = 2");
+  }
+  Database db(path);
+  EXPECT_EQ(db.schemaVersion(), Database::latestSchemaVersion());
+  EXPECT_FALSE(db.setting("default_correlation_table").has_value());
+  EXPECT_EQ(db.setting("default_correlation_table_when_seeded").value_or(""), "thesis_mix4");
+  // a default the user chose is kept
+  const std::string other = freshDbPath("user-default");
+  {
+    Database d(other);
+    d.exec(
+        "INSERT INTO settings(key, value) VALUES ('default_correlation_table', 'mine'); "
+        "PRAGMA user_version = 2");
+  }
+  Database d(other);
+  EXPECT_EQ(d.setting("default_correlation_table").value_or(""), "mine");
+}
+
 TEST(Database, RefusesANewerSchema) {
   const std::string path = freshDbPath("newer");
   {

@@ -355,6 +355,36 @@ TEST(SurrogateGP, InputsSampledAtOneValueAreDroppedAndFlagged) {
   EXPECT_EQ(other.table, "thesis_mix4");
 }
 
+// A grid of slump runs (t500 over viscosity, density and yield stress) beside a one-family
+// table with the L-box: each output takes the inputs that vary over its own rows, so the L-box's
+// times do not depend on the density they were never sampled at, and a query at another
+// density is extrapolated for the L-box's outputs alone.
+TEST(SurrogateGP, EachOutputTakesTheInputsOfItsOwnRows) {
+  CorrelationTable lbox = thesisMix4Table();
+  lbox.t500_s.clear();
+  lbox.yield_stress_pa = 20;
+  const auto samples = samplesFromTables({gridTable(knownTime), lbox});
+  const Surrogate_GaussianProcess gp(samples);
+  const Surrogate_Quadratic quad(samples);
+  EXPECT_EQ(gp.hyperparameters(0)->log_length_scales.size(), 3u);  // t500: the grid's three
+  EXPECT_EQ(gp.hyperparameters(3)->log_length_scales.size(), 1u);  // level-off: viscosity
+  for (const FlowTimeSurrogate* s : {static_cast<const FlowTimeSurrogate*>(&gp),
+                                     static_cast<const FlowTimeSurrogate*>(&quad)}) {
+    const auto at = s->predict(9, 2454, 20), off = s->predict(9, 2380, 20);
+    EXPECT_TRUE(at.extrapolated_outputs.empty()) << s->model();
+    EXPECT_FALSE(at.extrapolated) << s->model();
+    EXPECT_EQ(off.extrapolated_inputs, std::vector<std::string>({"density_kg_m3"})) << s->model();
+    EXPECT_EQ(off.extrapolated_outputs,
+              std::vector<std::string>({"t200_s", "t400_s", "level_off_s"}))
+        << s->model();
+    EXPECT_FALSE(off.outputExtrapolated(0));
+    EXPECT_TRUE(off.outputExtrapolated(3));
+    EXPECT_EQ(*at.level_off_s, *off.level_off_s) << s->model();
+    EXPECT_EQ(*at.level_off_sd_s, *off.level_off_sd_s) << s->model();
+    EXPECT_NE(*at.t500_s, *off.t500_s) << s->model();
+  }
+}
+
 TEST(SurrogateQuadratic, ExactOnQuadraticData) {
   // ln t quadratic in (ln eta, ln rho, tau), with cross terms
   auto f = [](double eta, double rho, double tau) {

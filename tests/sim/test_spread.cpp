@@ -107,3 +107,22 @@ TEST(Spread, StopCriterionIgnoresFrontJumpsAndFindsTheStop) {
   EXPECT_NEAR(*trailingSlope(line, line.size() - 1, 1.0), 0.05, 1e-9);
   EXPECT_FALSE(trailingSlope(line, 50, 1.0).has_value());  // less than a window of history
 }
+
+TEST(Spread, EndAtASpreadGivesTheWholeRunsT500) {
+  SlumpFlowParams p;
+  p.particles = 1500;
+  p.generation = "lattice";
+  p.end_spread_m = 0.5;
+  const SlumpFlowResult ended = runSlumpFlow(p);
+  ASSERT_TRUE(ended.t500_s.has_value());
+  ASSERT_GE(ended.history.size(), 2u);
+  // it ends at the first sample at or past 500 mm
+  EXPECT_GE(ended.history.back().spread_m, 0.5);
+  EXPECT_LT(ended.history[ended.history.size() - 2].spread_m, 0.5);
+  p.end_spread_m = 0.0;
+  p.run.until_s = ended.history.back().time_s + 0.2;
+  const SlumpFlowResult whole = runSlumpFlow(p);
+  ASSERT_TRUE(whole.t500_s.has_value());
+  EXPECT_EQ(*ended.t500_s, *whole.t500_s);
+  EXPECT_GT(whole.steps, ended.steps);
+}

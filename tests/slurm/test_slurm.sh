@@ -76,7 +76,7 @@ for _ in $(seq 1 60); do
 done
 sinfo -h -o %T | grep -q idle || { echo "the node did not come up"; cat "$tmp"/*.log; exit 1; }
 
-grid=(--tests slump --viscosities 6,8,10 --particles 2000 --until 2.8 -q)
+grid=(--tests slump --viscosities 6,8,10 --particles 2000 -q)
 export SCCMIX_DATA_DIR="$src/data"
 "$sccmix" tables plan slurm "${grid[@]}" --out "$tmp/plan.json" --db "$tmp/project.db"
 # the serial build runs while the cluster works on the tasks
