@@ -346,7 +346,8 @@ TextTable designTable(const core::DesignResult& r) {
     return time(m.predicted.t400_s, m.predicted.t400_sd_s, m.predicted.outputExtrapolated(2));
   });
   row("L-box level-off (s)", [&](const core::DesignedMix& m) {
-    return time(m.predicted.level_off_s, m.predicted.level_off_sd_s, m.predicted.outputExtrapolated(3));
+    return time(m.predicted.level_off_s, m.predicted.level_off_sd_s,
+                m.predicted.outputExtrapolated(3));
   });
   row("EN 206 classes", [](const core::DesignedMix& m) {
     std::string s;

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <map>
 
-#include "DataFiles.h"
 #include "Checkpoint.h"
+#include "DataFiles.h"
 #include "JsonFile.h"
 #include "SimDefaults.h"
 #include "TextTable.h"
@@ -132,9 +132,8 @@ const FlowSource& loadFlowSource(const FlowSourceOptions& o, const AppContext& c
   for (const auto& t : s->tables)
     if (!t.engine_version.empty() && t.engine_version != checkpointEngineVersion()) {
       s->stale_tables.push_back(t.name);
-      printWarning(ctx, "correlation table " + t.name + " was built by engine " +
-                            t.engine_version + ", and this is engine " +
-                            checkpointEngineVersion() +
+      printWarning(ctx, "correlation table " + t.name + " was built by engine " + t.engine_version +
+                            ", and this is engine " + checkpointEngineVersion() +
                             ": its flow times may differ from what this engine computes "
                             "(rebuild it: scripts/build-tables.sh, or sccmix tables build)");
     }

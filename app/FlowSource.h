@@ -8,9 +8,10 @@
 //                           family, gp otherwise).
 // Without --table: the database's default table when one was set with
 // `db import FILE --kind table --default`, else data/tables/defaults.json
-// ({"tables": [...], "model": ...}; thesis_mix4 with the monotone model until the engine's
-// tables are shipped). Every mix is predicted at its own plastic viscosity, fresh density and
-// the engine's yield stress (data/sim/defaults.json: the one `simulate` takes without --tau-y).
+// ({"tables": [...], "model": ...}: the engine's shipped tables with gp; without the file,
+// thesis_mix4 with the monotone model). Every mix is predicted at its own plastic viscosity, fresh
+// density and the engine's yield stress (data/sim/defaults.json: the one `simulate` takes without
+// --tau-y).
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <nlohmann/json.hpp>

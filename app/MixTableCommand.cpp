@@ -34,14 +34,36 @@ std::string flowFootnote(const FlowSource& flow) {
     return "Predicted flow times from correlation table " + s.source() +
            " (* = extrapolated beyond its " + fixed(r.min[0], 0) + "-" + fixed(r.max[0], 0) +
            " Pa s)" + (s.description().empty() ? "" : ": " + s.description());
-  auto range = [&](int d, int digits, const char* unit) {
-    return r.varies[d] ? fixed(r.min[d], digits) + "-" + fixed(r.max[d], digits) + unit
-                       : fixed(r.min[d], digits) + unit + " only";
+  auto ranges = [](const core::FlowInputRanges& q) {
+    auto range = [&](int d, int digits, const char* unit) {
+      return q.varies[d] ? fixed(q.min[d], digits) + "-" + fixed(q.max[d], digits) + unit
+                         : fixed(q.min[d], digits) + unit + " only";
+    };
+    return range(0, 1, " Pa s") + ", " + range(1, 0, " kg/m3") + ", " + range(2, 1, " Pa");
   };
+  // the sampled ranges, one entry per set of outputs that share them
+  static const char* const kTimes[] = {"t500", "t200", "t400", "level-off"};
+  std::vector<std::pair<std::string, std::string>> groups;  // {outputs, ranges}
+  for (int k = 0; k < core::kFlowOutputs; ++k) {
+    const auto& o = s.outputRanges()[static_cast<std::size_t>(k)];
+    if (!o) continue;
+    const std::string text = ranges(*o);
+    auto g =
+        std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.second == text; });
+    if (g == groups.end())
+      groups.push_back({kTimes[k], text});
+    else
+      g->first += std::string(", ") + kTimes[k];
+  }
+  std::string sampled;
+  if (groups.size() <= 1)
+    sampled = "its " + (groups.empty() ? ranges(r) : groups[0].second);
+  else
+    for (const auto& [outs, text] : groups)
+      sampled += (sampled.empty() ? "" : "; ") + outs + ": " + text;
   return "Predicted flow times (± one sd of a new run) by " + flow.model + " fitted to " +
          s.source() + " at each mix's viscosity and density and " + fixed(flow.yield_stress_pa, 1) +
-         " Pa yield stress (* = extrapolated beyond its " + range(0, 1, " Pa s") + ", " +
-         range(1, 0, " kg/m3") + ", " + range(2, 1, " Pa") + ")" +
+         " Pa yield stress (* = extrapolated beyond the sampled " + sampled + ")" +
          (s.description().empty() ? "" : ": " + s.description());
 }
 
@@ -84,7 +106,8 @@ std::string mixTableCsv(const std::vector<GradeRun>& runs) {
                         "t400_sd_s",
                         "level_off_sd_s",
                         "flow_model",
-                        "extrapolated_inputs", "extrapolated_outputs"})
+                        "extrapolated_inputs",
+                        "extrapolated_outputs"})
     header.push_back(h);
   TextTable t(header);
   for (const auto& g : runs) {

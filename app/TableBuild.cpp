@@ -187,7 +187,7 @@ json assembleTable(const std::string& name, const TableFamily& f, const std::vec
   }
   json t;
   t["name"] = name;
-  t["source"] = "sccmix tables build, engine " + checkpointEngineVersion();
+  t["source"] = "sccmix tables build " + name + ", engine " + checkpointEngineVersion();
   const bool oneFamily = f.densities_kg_m3.size() == 1 && f.yield_stresses_pa.size() == 1;
   for (int c = 0; c < 3; ++c) {
     static const char* const kColumns[] = {"density_kg_m3", "yield_stress_pa",

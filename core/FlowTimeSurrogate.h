@@ -117,6 +117,11 @@ class FlowTimeSurrogate {
   const std::string& source() const { return source_; }
   const std::string& description() const { return description_; }
   const FlowInputRanges& ranges() const { return ranges_; }
+  /// Per output, the ranges of its own rows (regression surrogates); nullopt: not fitted, or a
+  /// surrogate that reads every output over the same rows (monotone).
+  const std::array<std::optional<FlowInputRanges>, kFlowOutputs>& outputRanges() const {
+    return output_ranges_;
+  }
 
  protected:
   /// A prediction with the source, model, query and extrapolation flags filled in: by

@@ -310,9 +310,9 @@ Surrogate_GaussianProcess::Surrogate_GaussianProcess(
     const OutputScaling& sc = scaling_[static_cast<std::size_t>(k)];
     if (!hp || rows.size() < 2 || sc.dims.empty()) continue;
     if (hp->log_length_scales.size() != sc.dims.size())
-      throw InputError("gp hyperparameters", std::to_string(hp->log_length_scales.size()),
-                       "one length scale per varying input (" + std::to_string(sc.dims.size()) +
-                           ")");
+      throw InputError(
+          "gp hyperparameters", std::to_string(hp->log_length_scales.size()),
+          "one length scale per varying input (" + std::to_string(sc.dims.size()) + ")");
     MatrixXd Z(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(sc.dims.size()));
     VectorXd y(Z.rows()), ell(Z.cols());
     for (std::size_t i = 0; i < rows.size(); ++i) {

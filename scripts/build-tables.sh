@@ -5,7 +5,7 @@
 #   engine_mix4    Mix 4's family (its density, the engine's yield stress): 5 plastic
 #                  viscosities 6-14 Pa s, the slump flow to t500 and the L-box (3 bars) to
 #                  the level-off, at the scenes' default resolution
-#   engine_grid    the slump flow's t500 over plastic viscosity 3, 6, 10, 14 Pa s x density
+#   engine_grid    the slump flow's t500 over plastic viscosity 3, 6, 10, 14, 20 Pa s x density
 #                  2250, 2400, 2550 kg/m3 x yield stress 5, 20, 50 Pa, default resolution
 #   engine_coarse  a small coarse table (3000 particles, slump and L-box) that CI rebuilds from scratch and
 #                  compares with the stored one (--check-coarse)
@@ -40,20 +40,21 @@ done
 # name, then the tables build options: the one list both the build and the check read
 declare -A table_options=(
   [engine_mix4]="--family mix4 --tests slump,lbox --bars 3 --viscosities 6:14:2"
-  [engine_grid]="--tests slump --viscosities 3,6,10,14 --densities 2250,2400,2550 --yield-stress-pa 5,20,50"
+  [engine_grid]="--tests slump --viscosities 3,6,10,14,20 --densities 2250,2400,2550 --yield-stress-pa 5,20,50"
   [engine_coarse]="--family mix4 --tests slump,lbox --bars 3 --viscosities 6,10 --particles 3000"
 )
 
-build_one() {  # name db
+build_one() {  # name db [options]
   local name=$1 d=$2
+  shift 2
   # shellcheck disable=SC2086  # the options are words
-  "$sccmix" --db "$d" tables build "$name" ${table_options[$name]} --jobs "$jobs"
+  "$sccmix" --db "$d" tables build "$name" ${table_options[$name]} --jobs "$jobs" "$@"
 }
 
 if ((check)); then
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
-  build_one engine_coarse "$tmp/check.db" >/dev/null
+  build_one engine_coarse "$tmp/check.db" -q >/dev/null
   "$sccmix" --db "$tmp/check.db" tables export engine_coarse --out "$tmp/engine_coarse.json"
   python3 - data/tables/engine_coarse.json "$tmp/engine_coarse.json" <<'EOF'
 import json, sys

@@ -318,8 +318,9 @@ void flowTimes(HtmlDocument& doc, const std::vector<MixFigures>& mixes, const st
     std::string band = "-";
     if (m.band && m.band->low.t500_s && m.band->high.t500_s)
       band = fixed(*m.band->low.t500_s, 2) + " - " + fixed(*m.band->high.t500_s, 2);
-    rows.push_back({m.label, fixed(p.plastic_viscosity_pa_s, 2), t(p.t500_s, p.outputExtrapolated(0)),
-                    band, t(p.t200_s, p.outputExtrapolated(1)), t(p.t400_s, p.outputExtrapolated(2)),
+    rows.push_back({m.label, fixed(p.plastic_viscosity_pa_s, 2),
+                    t(p.t500_s, p.outputExtrapolated(0)), band,
+                    t(p.t200_s, p.outputExtrapolated(1)), t(p.t400_s, p.outputExtrapolated(2)),
                     t(p.level_off_s, p.outputExtrapolated(3))});
   }
   doc.table({"mix", "eta (Pa s)", "t500 (s)", "t500 band (s)", "L-box t200 (s)", "t400 (s)",

@@ -143,6 +143,21 @@ inline CliResult runShell(const std::string& script, const std::string& db) {
 }
 
 /// Runs `sccmix args...` on the source data with the per-process test database.
+/// The name a prediction from the default flow-time source carries: the tables that
+/// data/tables/defaults.json names, joined by "+" (e.g. "engine_mix4+engine_grid").
+inline std::string defaultFlowTables() {
+  const std::string text = readWholeFile(std::string(SCCMIX_DATA_DIR) + "/tables/defaults.json");
+  const auto open = text.find('[', text.find("\"tables\""));
+  const auto close = text.find(']', open);
+  std::string names, list = text.substr(open + 1, close - open - 1);
+  for (std::size_t q = list.find('"'); q != std::string::npos; q = list.find('"', q)) {
+    const std::size_t end = list.find('"', q + 1);
+    names += (names.empty() ? "" : "+") + list.substr(q + 1, end - q - 1);
+    q = end + 1;
+  }
+  return names;
+}
+
 inline CliResult runSccmix(const std::vector<std::string>& args) {
   return runSccmixWith(args, defaultTestDb());
 }

@@ -48,7 +48,7 @@ TEST(CliDesign, Grade60FourDistinctMixesOfOneCubicMetre) {
       EXPECT_TRUE(m.contains(key)) << key;
     for (const char* key : {"t500_s", "t200_s", "t400_s", "level_off_s", "table"})
       EXPECT_TRUE(m["predicted"].contains(key)) << key;
-    EXPECT_EQ(m["predicted"]["table"], "thesis_mix4");
+    EXPECT_EQ(m["predicted"]["table"], sccmix_test::defaultFlowTables());
     EXPECT_NEAR(m["volume_m3"].get<double>(), 1.000, 1e-4);
     EXPECT_NEAR(m["water_to_binder"].get<double>(), 0.50, 1e-6);
     EXPECT_LE(std::abs(m["plastic_viscosity_without_fibres_pa_s"].get<double>() - target),

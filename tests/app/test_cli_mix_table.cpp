@@ -14,7 +14,7 @@ TEST(CliMixTable, FiveGradesJson) {
   const CliResult r = runSccmix({"mix-table", "--grades", "35,45,60,80,100", "--format", "json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
-  EXPECT_EQ(j["correlation_table"]["name"], "thesis_mix4");
+  EXPECT_EQ(j["correlation_table"]["name"], sccmix_test::defaultFlowTables());
   ASSERT_EQ(j["grades"].size(), 5u);
   const std::vector<std::string> ids = {"35", "45", "60", "80", "100"};
   for (size_t g = 0; g < 5; ++g) {
@@ -22,7 +22,7 @@ TEST(CliMixTable, FiveGradesJson) {
     EXPECT_EQ(grade["grade"], ids[g]);
     ASSERT_EQ(grade["mixes"].size(), 4u) << ids[g];
     for (const auto& m : grade["mixes"]) {
-      EXPECT_EQ(m["predicted"]["table"], "thesis_mix4");
+      EXPECT_EQ(m["predicted"]["table"], sccmix_test::defaultFlowTables());
       EXPECT_NEAR(m["volume_m3"].get<double>(), 1.0, 1e-4);
       EXPECT_LE(std::abs(m["error_pct"].get<double>()), 5.0);
     }
@@ -32,11 +32,11 @@ TEST(CliMixTable, FiveGradesJson) {
 TEST(CliMixTable, TextHasEveryRowOfTheThesisTables) {
   const CliResult r = runSccmix({"mix-table", "--grades", "60", "--count", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* row :
-       {"cement (kg/m3)", "SP/w", "w/b", "w/c", "eta without fibres", "eta with fibres",
-        "error (%)", "t500 (s)", "L-box t200 (s)", "L-box t400 (s)", "L-box level-off (s)",
-        "EN 206 classes", "correlation table thesis_mix4"})
+  for (const char* row : {"cement (kg/m3)", "SP/w", "w/b", "w/c", "eta without fibres",
+                          "eta with fibres", "error (%)", "t500 (s)", "L-box t200 (s)",
+                          "L-box t400 (s)", "L-box level-off (s)", "EN 206 classes"})
     EXPECT_NE(r.out.find(row), std::string::npos) << row;
+  EXPECT_NE(r.out.find(sccmix_test::defaultFlowTables()), std::string::npos) << r.out;
 }
 
 TEST(CliMixTable, CsvOneRowPerMix) {
@@ -53,7 +53,7 @@ TEST(CliMixTable, CsvOneRowPerMix) {
   while (std::getline(in, line))
     if (!line.empty()) {
       ++rows;
-      EXPECT_NE(line.find("thesis_mix4"), std::string::npos) << line;
+      EXPECT_NE(line.find(sccmix_test::defaultFlowTables()), std::string::npos) << line;
     }
   EXPECT_EQ(rows, 6);
 }

@@ -81,7 +81,7 @@ TEST(CliProportion, WorkedExampleUXPhiAndFirstTrial) {
   EXPECT_LE(std::abs(j["trials"].back()["error_pct"].get<double>()), 5.0);
   EXPECT_EQ(j["recipe"]["schema"], "sccmix.recipe/1");
   EXPECT_EQ(j["recipe"]["provenance"]["method"], "deeb-karihaloo-2013");
-  EXPECT_EQ(j["predicted"]["table"], "thesis_mix4");
+  EXPECT_EQ(j["predicted"]["table"], sccmix_test::defaultFlowTables());
 }
 
 TEST(CliProportion, PlainTValuesFollowTheOrder) {

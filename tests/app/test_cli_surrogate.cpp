@@ -148,22 +148,38 @@ TEST(SurrogatePredictions, TheDefaultSourceIsNamedByDataTablesDefaults) {
   const json& p = j["grades"][0]["mixes"][0]["predicted"];
   EXPECT_EQ(p["table"], "grid_default");
   EXPECT_EQ(p["model"], "quadratic");
-  // shipped: thesis_mix4, monotone, no sd, the family's inputs named
+  // shipped: the engine's tables with the Gaussian process, an sd for every time; the grade's
+  // mix lies inside the slump grid, so its t500 is not extrapolated
   const json d = runJson({"mix-table", "--grades", "80", "--count", "1", "--format", "json"},
                          freshDb("defaults_shipped"));
   const json& q = d["grades"][0]["mixes"][0]["predicted"];
-  EXPECT_EQ(q["table"], "thesis_mix4");
-  EXPECT_EQ(q["model"], "monotone");
-  EXPECT_TRUE(q["t500_sd_s"].is_null());
-  EXPECT_FALSE(q["uncertainty_known"].get<bool>());
-  EXPECT_EQ(q["inputs_not_modelled"], json({"density_kg_m3", "yield_stress_pa"}));
+  EXPECT_EQ(q["table"], sccmix_test::defaultFlowTables());
+  EXPECT_EQ(q["model"], "gp");
+  EXPECT_TRUE(q["uncertainty_known"].get<bool>());
+  for (const char* sd : {"t500_sd_s", "t200_sd_s", "t400_sd_s", "level_off_sd_s"})
+    EXPECT_GT(q[sd].get<double>(), 0.0) << sd;
+  for (const auto& out : q["extrapolated_outputs"]) EXPECT_NE(out, "t500_s");
+  EXPECT_TRUE(d["flow_source"]["stale_tables"].empty()) << "shipped tables of another engine";
+  // the thesis's table by name: monotone, no sd, the family's inputs named
+  const json th = runJson(
+      {"mix-table", "--grades", "80", "--count", "1", "--format", "json", "--table", "thesis_mix4"},
+      freshDb("defaults_thesis"));
+  const json& r = th["grades"][0]["mixes"][0]["predicted"];
+  EXPECT_EQ(r["table"], "thesis_mix4");
+  EXPECT_EQ(r["model"], "monotone");
+  EXPECT_TRUE(r["t500_sd_s"].is_null());
+  EXPECT_FALSE(r["uncertainty_known"].get<bool>());
+  EXPECT_EQ(r["inputs_not_modelled"], json({"density_kg_m3", "yield_stress_pa"}));
 }
 
 TEST(DesignByFlowTarget, T500IsTheOldTargetT500) {
   const std::string db = freshDb("flow_target");
-  json a = runJson({"design", "--grade", "80", "--count", "1", "--t500", "2.5", "--json"}, db);
-  json b =
-      runJson({"design", "--grade", "80", "--count", "1", "--target-t500", "2.5", "--json"}, db);
+  json a = runJson({"design", "--grade", "80", "--count", "1", "--t500", "2.5", "--table",
+                    "thesis_mix4", "--json"},
+                   db);
+  json b = runJson({"design", "--grade", "80", "--count", "1", "--target-t500", "2.5", "--table",
+                    "thesis_mix4", "--json"},
+                   db);
   const double eta = sccmix::core::viscosityForT500(sccmix::core::thesisMix4Table(), 2.5);
   EXPECT_DOUBLE_EQ(a["flow_target"]["plastic_viscosity_pa_s"].get<double>(), eta);
   EXPECT_DOUBLE_EQ(a["target_viscosity_pa_s"].get<double>(), eta);
@@ -172,11 +188,12 @@ TEST(DesignByFlowTarget, T500IsTheOldTargetT500) {
   b.erase("design_id");
   EXPECT_EQ(a, b);
   // t500 and level-off of one thesis row: its viscosity
-  const json two = runJson(
-      {"design", "--grade", "80", "--count", "1", "--t500", "2.2", "--level-off", "6.9", "--json"},
-      db);
+  const json two = runJson({"design", "--grade", "80", "--count", "1", "--t500", "2.2",
+                            "--level-off", "6.9", "--table", "thesis_mix4", "--json"},
+                           db);
   EXPECT_NEAR(two["flow_target"]["plastic_viscosity_pa_s"].get<double>(), 10.0, 0.05);
-  const CliResult out = runSccmixWith({"design", "--grade", "80", "--t500", "9"}, db);
+  const CliResult out =
+      runSccmixWith({"design", "--grade", "80", "--t500", "9", "--table", "thesis_mix4"}, db);
   EXPECT_EQ(out.exit_code, 1);
   EXPECT_NE(out.err.find("--target-t500"), std::string::npos) << out.err;
   EXPECT_EQ(
@@ -206,7 +223,7 @@ TEST(DesignByFlowTarget, TheGpGivesTheViscosityAndItsRange) {
 
 TEST(SurrogatePredictions, RecipeShowAndProportionPredictFromTheSource) {
   const std::string db = freshDb("recipe_show");
-  const json r = runJson({"recipe", "show", "mix4", "--json"}, db);
+  const json r = runJson({"recipe", "show", "mix4", "--table", "thesis_mix4", "--json"}, db);
   const json& p = r["predicted"];
   EXPECT_EQ(p["table"], "thesis_mix4");
   EXPECT_DOUBLE_EQ(p["t500_s"].get<double>(),
@@ -214,11 +231,13 @@ TEST(SurrogatePredictions, RecipeShowAndProportionPredictFromTheSource) {
                                                    p["plastic_viscosity_pa_s"].get<double>())
                         .t500_s);
   EXPECT_NEAR(p["density_kg_m3"].get<double>(), r["fresh_density_kg_m3"].get<double>(), 1e-9);
-  const json g = runJson({"recipe", "show", "mix4", "--json", "--model", "gp"}, db);
+  const json g =
+      runJson({"recipe", "show", "mix4", "--table", "thesis_mix4", "--json", "--model", "gp"}, db);
   EXPECT_EQ(g["predicted"]["model"], "gp");
   EXPECT_TRUE(g["predicted"]["extrapolated"].get<bool>());  // mix4's density is not the table's
   EXPECT_GT(g["predicted"]["t500_sd_s"].get<double>(), 0.0);
-  const json q = runJson({"proportion", "--json", "--model", "quadratic"}, db);
+  const json q =
+      runJson({"proportion", "--table", "thesis_mix4", "--json", "--model", "quadratic"}, db);
   EXPECT_EQ(q["predicted"]["model"], "quadratic");
   EXPECT_TRUE(q["predicted"]["t500_sd_s"].is_number());
 }
@@ -226,7 +245,7 @@ TEST(SurrogatePredictions, RecipeShowAndProportionPredictFromTheSource) {
 TEST(DesignByFlowTarget, VerifyRunsTheEngineOnEachMix) {
   const std::string db = freshDb("verify");
   fs::remove_all(db + ".verify");
-  const json j = runJson({"design", "--grade", "80", "--count", "1", "--t500", "2.5", "--verify",
+  const json j = runJson({"design", "--grade", "80", "--count", "1", "--t500", "2.2", "--verify",
                           "--verify-particles", "2000", "--verify-until", "4", "-q", "--json"},
                          db);
   ASSERT_EQ(j["verification"].size(), 1u);
@@ -239,7 +258,10 @@ TEST(DesignByFlowTarget, VerifyRunsTheEngineOnEachMix) {
   ASSERT_TRUE(t["simulated_s"].is_number()) << v.dump();
   EXPECT_DOUBLE_EQ(t["difference_s"].get<double>(),
                    t["simulated_s"].get<double>() - t["predicted_s"].get<double>());
-  EXPECT_TRUE(t["within_one_sd"].is_null());  // the monotone table states no sd
+  // the default source (the engine's tables, gp) states an sd
+  ASSERT_TRUE(t["predicted_sd_s"].is_number()) << v.dump();
+  EXPECT_EQ(t["within_one_sd"].get<bool>(),
+            std::abs(t["difference_s"].get<double>()) <= t["predicted_sd_s"].get<double>());
   // the run is stored
   const CliResult show = runSccmixWith({"db", "show", v["slump_run_id"].get<std::string>()}, db);
   EXPECT_EQ(show.exit_code, 0) << show.err;

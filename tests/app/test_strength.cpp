@@ -164,8 +164,8 @@ TEST(CliDesignStrength, BadInputNamesTheFieldValueAndLimit) {
 }
 
 TEST(CliDesignStrength, TargetT500SetsTheViscosity) {
-  const CliResult r = runSccmix(
-      {"design", "--strength-mpa", "50", "--count", "1", "--target-t500", "2.5", "--json"});
+  const CliResult r = runSccmix({"design", "--strength-mpa", "50", "--count", "1", "--target-t500",
+                                 "2.5", "--table", "thesis_mix4", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_NEAR(j["mixes"][0]["predicted"]["t500_s"].get<double>(), 2.5, 0.01);

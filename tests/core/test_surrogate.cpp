@@ -368,8 +368,8 @@ TEST(SurrogateGP, EachOutputTakesTheInputsOfItsOwnRows) {
   const Surrogate_Quadratic quad(samples);
   EXPECT_EQ(gp.hyperparameters(0)->log_length_scales.size(), 3u);  // t500: the grid's three
   EXPECT_EQ(gp.hyperparameters(3)->log_length_scales.size(), 1u);  // level-off: viscosity
-  for (const FlowTimeSurrogate* s : {static_cast<const FlowTimeSurrogate*>(&gp),
-                                     static_cast<const FlowTimeSurrogate*>(&quad)}) {
+  for (const FlowTimeSurrogate* s :
+       {static_cast<const FlowTimeSurrogate*>(&gp), static_cast<const FlowTimeSurrogate*>(&quad)}) {
     const auto at = s->predict(9, 2454, 20), off = s->predict(9, 2380, 20);
     EXPECT_TRUE(at.extrapolated_outputs.empty()) << s->model();
     EXPECT_FALSE(at.extrapolated) << s->model();
