@@ -571,6 +571,7 @@ if level == "tables":
     runs = [("design --grade %s --count 1 --verify" % g, "verify_%s" % g) for g in (35, 45, 60, 80, 100)]
     runs.append(("design --grade 80 --t500 2.5 --verify", "verify_t500"))
     inside = total_rows = 0
+    worst = 0.0
     for args, name in runs:
         d = load(name)
         for m, v in zip(d["mixes"], d["verification"]):
@@ -578,14 +579,16 @@ if level == "tables":
             p = m["predicted"]
             total_rows += 1
             inside += 1 if t["within_one_sd"] else 0
+            worst = max(worst, abs(t["difference_s"]) / t["predicted_sd_s"])
             rows.append([scmd(args), v["mix"], sig(p["plastic_viscosity_pa_s"], "Pa s"), sig(p["density_kg_m3"], "kg/m3"),
                          "%s +- %s" % (sig(t["predicted_s"]), sig(t["predicted_sd_s"])), sig(t["simulated_s"]),
-                         sig(t["difference_s"]), sig(t["within_one_sd"]),
-                         ", ".join(p.get("extrapolated_inputs") or []) or "-"])
+                         sig(t["difference_s"]), "%.2f" % (abs(t["difference_s"]) / t["predicted_sd_s"]),
+                         sig(t["within_one_sd"]), sig("t500_s" in (p.get("extrapolated_outputs") or []))])
     blocks["tables-verify"] = (table(["command", "mix", "plastic viscosity", "density", "predicted t500 (s)",
-                                      "simulated t500 (s)", "difference (s)", "within one sd",
-                                      "extrapolated inputs"], rows)
-                               + "\n\n%d of %d simulated t500 lie within one sd of the prediction." % (inside, total_rows))
+                                      "simulated t500 (s)", "difference (s)", "|difference| / sd", "within one sd",
+                                      "t500 extrapolated"], rows)
+                               + "\n\n%d of %d simulated t500 lie within one sd of the prediction, all within %.2f sd."
+                               % (inside, total_rows, worst))
 
 # --- write ------------------------------------------------------------------------------------
 doc = open(target).read()
