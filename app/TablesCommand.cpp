@@ -1,5 +1,6 @@
 #include "TablesCommand.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -127,6 +128,12 @@ void runTablesBuild(const TablesCommandOptions& o, const AppContext& ctx) {
       pending.push_back(k);
     }
   }
+  // With several workers the L-box's runs go first: each costs several slump runs, and taken
+  // last one of them would leave the other workers idle at the end. The table keeps the plan's
+  // order whatever the order of the runs.
+  if (o.jobs > 1)
+    std::stable_partition(pending.begin(), pending.end(),
+                          [&](std::size_t k) { return runs[k].scene == "lbox"; });
   const std::size_t reused = runs.size() - pending.size();
   StopSignals signals;
   const TableBuildOutcome done = runPendingTableRuns(o, ctx, f, runs, pending, reused, *db, built);
