@@ -41,8 +41,7 @@ SceneOptions sceneOptions(const std::string& recipe, const DesignVerifyOptions& 
   so.particles = o.particles;
   so.until_s = o.until_s;
   // the slump flow is compared by its t500 alone: without --verify-until it ends at 500 mm
-  constexpr double kT500Spread_mm = 500;  // EN 12350-8
-  if (!o.until_s) so.end_spread_mm = kT500Spread_mm;
+  if (!o.until_s) so.end_spread_mm = 1e3 * sim::kT500Spread_m;
   // the homogeneous continuum, as the tables the surrogate reads were built
   so.inclusions.aggregates = false;
   so.inclusions.no_fibres = true;

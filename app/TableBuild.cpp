@@ -56,8 +56,7 @@ TableFamily makeTableFamily(const TablesCommandOptions& o, const AppContext& ctx
     if (o.until_s) p->run.until_s = *o.until_s;
   }
   // A table reads the slump flow's t500 alone: without --until its runs end at 500 mm.
-  constexpr double kT500Spread_m = 0.5;  // EN 12350-8
-  if (!o.until_s) f.slump.end_spread_m = kT500Spread_m;
+  if (!o.until_s) f.slump.end_spread_m = sim::kT500Spread_m;
   const fs::path defaults = fs::path(ctx.dataDir()) / "sim" / "defaults.json";
   if (fs::exists(defaults)) f.defaults_text = readTextFile(defaults.string(), "sim defaults");
   return f;

@@ -77,12 +77,15 @@ FlowInputRanges regressionInputRanges(const FlowTimeSamples& samples) {
   return ranges;
 }
 
+bool FlowInputRanges::isOutside(const FlowInputs& q, int d) const {
+  const double tol = kFixedInputRelTol * std::max(std::abs(max[d]), 1.0);
+  return q[d] < min[d] - tol || q[d] > max[d] + tol;
+}
+
 std::vector<std::string> FlowInputRanges::outside(const FlowInputs& q) const {
   std::vector<std::string> out;
-  for (int d = 0; d < kFlowInputs; ++d) {
-    const double tol = kFixedInputRelTol * std::max(std::abs(max[d]), 1.0);
-    if (q[d] < min[d] - tol || q[d] > max[d] + tol) out.push_back(flowInputNames()[d]);
-  }
+  for (int d = 0; d < kFlowInputs; ++d)
+    if (isOutside(q, d)) out.push_back(flowInputNames()[d]);
   return out;
 }
 
@@ -133,31 +136,21 @@ FlowTimePrediction FlowTimeSurrogate::blankPrediction(const FlowInputs& q) const
   p.yield_stress_pa = q[2];
   p.table_min_viscosity_pa_s = ranges_.min[0];
   p.table_max_viscosity_pa_s = ranges_.max[0];
-  bool perOutput = false;
+  // each output by its own rows where a subclass set them, else every output by all rows
+  const bool perOutput = std::any_of(output_ranges_.begin(), output_ranges_.end(),
+                                     [](const auto& r) { return r.has_value(); });
+  std::array<bool, kFlowInputs> off{};  // the inputs outside for some output
   for (int k = 0; k < kFlowOutputs; ++k) {
-    const auto& r = output_ranges_[static_cast<std::size_t>(k)];
-    if (!r) continue;
-    perOutput = true;
-    const std::vector<std::string> out = r->outside(q);
-    if (out.empty()) continue;
-    p.extrapolated_outputs.push_back(flowOutputNames()[k]);
-    for (const std::string& name : out)
-      if (std::find(p.extrapolated_inputs.begin(), p.extrapolated_inputs.end(), name) ==
-          p.extrapolated_inputs.end())
-        p.extrapolated_inputs.push_back(name);
+    const auto& own = output_ranges_[static_cast<std::size_t>(k)];
+    if (perOutput && !own) continue;
+    const FlowInputRanges& r = perOutput ? *own : ranges_;
+    bool outside = false;
+    for (int d = 0; d < kFlowInputs; ++d)
+      if (r.isOutside(q, d)) outside = off[static_cast<std::size_t>(d)] = true;
+    if (outside) p.extrapolated_outputs.push_back(flowOutputNames()[k]);
   }
-  if (!perOutput) {
-    p.extrapolated_inputs = ranges_.outside(q);
-    if (!p.extrapolated_inputs.empty())
-      p.extrapolated_outputs.assign(flowOutputNames().begin(), flowOutputNames().end());
-  }
-  // in the inputs' order
-  std::vector<std::string> ordered;
-  for (const char* name : flowInputNames())
-    if (std::find(p.extrapolated_inputs.begin(), p.extrapolated_inputs.end(), name) !=
-        p.extrapolated_inputs.end())
-      ordered.push_back(name);
-  p.extrapolated_inputs = ordered;
+  for (int d = 0; d < kFlowInputs; ++d)
+    if (off[static_cast<std::size_t>(d)]) p.extrapolated_inputs.push_back(flowInputNames()[d]);
   p.extrapolated = !p.extrapolated_inputs.empty();
   return p;
 }

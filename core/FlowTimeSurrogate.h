@@ -55,6 +55,8 @@ struct FlowInputRanges {
   /// Inputs of the query outside the range (names); a fixed input counts when it differs from
   /// its one value by more than kFixedInputRelTol of that value.
   std::vector<std::string> outside(const FlowInputs& q) const;
+  /// Whether input d of the query lies outside (as outside() counts it).
+  bool isOutside(const FlowInputs& q, int d) const;
   std::vector<int> varying() const;
 };
 /// An input varies when its range exceeds this share of its magnitude.

@@ -180,7 +180,7 @@ bool SlumpFlowScene::done(const Solver& /*solver*/, double t) {
 }
 
 void SlumpFlowScene::finish(const Solver& solver) {
-  res_.t500_s = firstCrossing(spreadSeries_, 0.5);
+  res_.t500_s = firstCrossing(spreadSeries_, kT500Spread_m);
   res_.spread_m = measureSpread(solver.particles(), front_).spread_m;
   res_.max_speed_m_s = solver.maxSpeed_m_s();
   res_.height_profile = heightProfile(solver.particles(), 2.0 * r0_, 0.5 * r0_);

@@ -14,6 +14,9 @@
 
 namespace sccmix::sim {
 
+/// The spread whose first crossing is t500 (EN 12350-8), m.
+inline constexpr double kT500Spread_m = 0.5;
+
 /// The Abrams cone (EN 12350-8), in m.
 struct AbramsCone {
   double bottom_diameter_m = 0.200;  ///< upright: on the plate

@@ -83,7 +83,9 @@ void expectSameSlump(const SlumpFlowResult& a, const SlumpFlowResult& b, double 
   EXPECT_EQ(a.stats.pressure_iterations, b.stats.pressure_iterations) << from_s;
   EXPECT_EQ(a.stats.viscosity_iterations, b.stats.viscosity_iterations) << from_s;
   EXPECT_EQ(a.jring.has_value(), b.jring.has_value());
-  if (a.jring && b.jring) EXPECT_EQ(a.jring->blocking_step_m, b.jring->blocking_step_m);
+  if (a.jring && b.jring) {
+    EXPECT_EQ(a.jring->blocking_step_m, b.jring->blocking_step_m);
+  }
 }
 
 SlumpFlowParams coarseSlump() {
