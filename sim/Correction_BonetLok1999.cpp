@@ -18,7 +18,7 @@ constexpr int kPairChunk = 512;
 struct Sums {
   double S;
   Vec3 gS, w1;
-  Mat3 G;
+  OuterSum G;
 };
 /// L = M^-1 [B.29] with the singular values of M floored at Correction_BonetLok1999::
 /// kMinSingularValue: a deficient neighbourhood (a thin sheet, a strand) makes M nearly
@@ -43,7 +43,7 @@ Mat3 regularisedInverse(const Mat3& M, int m) {
 
 void finish(const Sums& u, int m, std::size_t a, CorrectionSet& out) {
   const Vec3 gamma = u.gS / u.S;
-  const Mat3 M = (u.G - gamma * u.w1.transpose()) / u.S;
+  const Mat3 M = (u.G.matrix() - gamma * u.w1.transpose()) / u.S;
   out.S[a] = u.S;
   out.gamma[a] = gamma;
   if (!out.gradSum.empty()) out.gradSum[a] = u.gS;  // kept only where it is read
@@ -67,19 +67,19 @@ void Correction_BonetLok1999::computeBoth(const NeighbourLists& nl, int n, doubl
     const std::size_t ia = static_cast<std::size_t>(a);
     const NeighbourRow row = nl.row(a);
     const int nf = row.fluid(), m = row.size();
-    Sums u{V * w0, Vec3::Zero(), Vec3::Zero(), Mat3::Zero()};
-    Sums f = u;
-    for (int k = 0; k < m; ++k) {
-      if (k == nf) f = u;
+    Sums u{V * w0, Vec3::Zero(), Vec3::Zero(), OuterSum{}};
+    auto add = [&](int k) {
       const Vec3 r = row.r(k);
       const Vec3 g = row.grad(r, k);
       const double W = row.W(k);
       u.S += V * W;
       u.gS += V * g;
-      u.G.noalias() += (V * g) * r.transpose();
+      u.G.add(V * g, r);
       u.w1 += (V * W) * r;
-    }
-    if (m == nf) f = u;
+    };
+    for (int k = 0; k < nf; ++k) add(k);
+    const Sums f = u;  // the fluid neighbours' sums, then the walls' are added
+    for (int k = nf; k < m; ++k) add(k);
     finish(u, m, ia, all);
     finish(f, nf, ia, fluid);
   }
@@ -98,18 +98,18 @@ void Correction_BonetLok1999::compute(const NeighbourLists& nl, int n, double vo
     const int m = fluidOnly ? row.fluid() : row.size();
     double S = V * w0;
     Vec3 gS = Vec3::Zero();
-    Mat3 G = Mat3::Zero();
+    OuterSum G;
     Vec3 w1 = Vec3::Zero();
     for (int k = 0; k < m; ++k) {
       const Vec3 r = row.r(k);
       const Vec3 g = row.grad(r, k);
       S += V * row.W(k);
       gS += V * g;
-      G += V * g * r.transpose();
+      G.add(V * g, r);
       w1 += V * row.W(k) * r;
     }
     const Vec3 gamma = gS / S;
-    const Mat3 M = (G - gamma * w1.transpose()) / S;
+    const Mat3 M = (G.matrix() - gamma * w1.transpose()) / S;
     const Mat3 L = regularisedInverse(M, m);
     out.S[static_cast<std::size_t>(a)] = S;
     out.gamma[static_cast<std::size_t>(a)] = gamma;

@@ -106,16 +106,16 @@ void PressureSolver_ShaoLo2003::assembleRows(const StepData& d, const std::vecto
     const int nf = row.fluid();
     const int nall = row.size();
     // divergence of v*: fluid neighbours, Bonet-Lok corrected (one-sided at walls)
-    Mat3 B = Mat3::Zero();
+    OuterSum B;
     Vec3 c0 = Vec3::Zero();
     const Vec3 va = vStar[ia];
     for (int k = 0; k < nf; ++k) {
       const Vec3 dv = vStar[static_cast<std::size_t>(row.j(k))] - va;
       const Vec3 g = row.grad(k);
-      B += V * dv * g.transpose();
+      B.add(V * dv, g);
       c0 += V * row.W(k) * dv;
     }
-    const Mat3 grad = Correction_BonetLok1999::gradient(d.corrFluid, a, B, c0);
+    const Mat3 grad = Correction_BonetLok1999::gradient(d.corrFluid, a, B.matrix(), c0);
     div_[ia] = grad.trace();
     double sum = 0;
     for (int k = 0; k < nf; ++k) sum += -2.0 * V * row.F(k) * d.pairCoefficient(a, row.j(k));

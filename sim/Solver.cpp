@@ -71,17 +71,19 @@ FluidPairSums fluidPairSums(const StepData& d, const Particles& P, int a) {
   FluidPairSums s;
   s.near = d.surface[ia];
   const double pa = P.p[ia];
+  OuterSum B;
   for (int k = 0; k < row.fluid(); ++k) {
     const std::size_t jb = static_cast<std::size_t>(row.j(k));
     const Vec3 g = row.grad(k);
     const Vec3 dv = P.v[jb] - P.v[ia];
-    s.B += V * dv * g.transpose();
+    B.add(V * dv, g);
     s.c0 += V * row.W(k) * dv;
     const double dp = P.p[jb] - pa;
     s.A1 += V * dp * g;
     s.A0 += V * dp * row.W(k);
     s.near |= d.surface[jb];
   }
+  s.B = B.matrix();
   return s;
 }
 }  // namespace
@@ -512,20 +514,28 @@ Vec3 Solver::pressureCorrection(int a, bool& limited) const {
   const double dt = dt_;
   const double r0 = params_.spacing_m;
   const NeighbourRow row = d_.nl.row(a);
-  Vec3 A1 = Vec3::Zero();
-  double A0 = 0;
+  // the sums in scalars, fluid then wall neighbours (the entries' order): a Vec3 carried
+  // across the two kinds of entry is kept on the stack, each addition a store and a load
+  double A1x = 0, A1y = 0, A1z = 0, A0 = 0;
+  auto add = [&](double dp, const Vec3& r, int k) {
+    const Vec3 g = row.grad(r, k);
+    const double Vdp = V * dp;
+    A1x += Vdp * g[0];
+    A1y += Vdp * g[1];
+    A1z += Vdp * g[2];
+    A0 += Vdp * row.W(k);
+  };
   const double pa = dP_[ia];
   const int nf = row.fluid();
   // free-surface particles: fluid neighbours only (walls act on them kinematically)
   const bool surf = d_.surface[ia] != 0;
   const int nk = surf ? nf : row.size();
-  for (int k = 0; k < nk; ++k) {
+  for (int k = 0; k < nf; ++k) add(dP_[static_cast<std::size_t>(row.j(k))] - pa, row.r(k), k);
+  for (int k = nf; k < nk; ++k) {
     const Vec3 r = row.r(k);
-    const double dp = k < nf ? dP_[static_cast<std::size_t>(row.j(k))] - pa
-                             : wallPressureJump(d_, a, vStar_[ia], row.j(k), r);
-    A1 += V * dp * row.grad(r, k);
-    A0 += V * dp * row.W(k);
+    add(wallPressureJump(d_, a, vStar_[ia], row.j(k), r), r, k);
   }
+  const Vec3 A1(A1x, A1y, A1z);
   const Vec3 gradP = Correction_BonetLok1999::gradient(surf ? d_.corrFluid : d_.corrAll, a, A1, A0);
   Vec3 dv = -dt / rho * gradP;
   // safeguard: the pressure correction may not move a particle by more than
