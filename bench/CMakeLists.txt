@@ -32,3 +32,8 @@ target_link_libraries(bench_checkpoint PRIVATE sccmix::sim sccmix::warnings sccm
 add_executable(bench_surrogate bench_surrogate.cpp)
 target_link_libraries(bench_surrogate PRIVATE sccmix::core benchmark::benchmark sccmix::optimise)
 target_include_directories(bench_surrogate PRIVATE ${PROJECT_SOURCE_DIR})
+
+# the step's throughput per core (slump, L-box, periodic box; 1 and 2 threads) and the pressure
+# and viscous operators' bandwidth against a STREAM triad over the same bytes
+add_executable(bench_throughput bench_throughput.cpp)
+target_link_libraries(bench_throughput PRIVATE sccmix::sim sccmix::warnings sccmix::optimise)

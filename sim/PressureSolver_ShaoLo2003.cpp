@@ -46,32 +46,8 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
           ? std::min(settings.density_relaxation_max, settings.density_relaxation_rate_per_s * dt)
           : settings.density_relaxation;
   assembleRows(d, vStar, p, alpha);
-  // The off-diagonal entries of row a: -w_ab with w_ab = -2 V F_ab, in the columns of a's
-  // fluid neighbours (NeighbourLists::F). A Dirichlet column's unknown is 0 in every vector
-  // the operator is applied to (the start and the search directions), so its entry adds
-  // nothing; Dirichlet rows are not read.
-  const NeighbourLists& nl = d.nl;
-  const double wScale = -2.0 * d.volume_m3;
-  const bool variable = !d.rhoRel.empty();
   auto apply = [&](const std::vector<double>& x, std::vector<double>& y, int r0, int r1) {
-    for (int a = r0; a < r1; ++a) {
-      const std::size_t ia = static_cast<std::size_t>(a);
-      double s = 0;
-      if (!dirichlet_[ia]) {
-        const float* F = nl.F.data() + nl.start[ia];
-        const int* col = nl.index(a);
-        const int nf = nl.countFluid[ia];
-        if (variable) {
-          for (int k = 0; k < nf; ++k)
-            s += static_cast<double>(F[k]) * d.pairCoefficient(a, col[k]) *
-                 x[static_cast<std::size_t>(col[k])];
-        } else {
-          for (int k = 0; k < nf; ++k)
-            s += static_cast<double>(F[k]) * x[static_cast<std::size_t>(col[k])];
-        }
-      }
-      y[ia] = diag_[ia] * x[ia] - wScale * s;
-    }
+    applyRows(d, x, y, r0, r1);
   };
   auto precond = [&](const std::vector<double>& r, std::vector<double>& z, int r0, int r1) {
     for (int a = r0; a < r1; ++a) {
@@ -82,6 +58,7 @@ void PressureSolver_ShaoLo2003::solve(const StepData& d, const std::vector<Vec3>
   if (pureNeumann) removeMean(rhs_, dirichlet_);  // compatible right-hand side
   cg_.setTolerance(settings.tolerance);
   cg_.setMaxIterations(settings.max_iterations);
+  const double wScale = -2.0 * d.volume_m3;  // the off-diagonal entries' scale (applyRows)
   const bool twoLevel = settings.coarse_cell_spacings > 0 && !pureNeumann &&
                         coarse_.setup(d.xAll, n, dirichlet_, diag_, d.nl, wScale,
                                       settings.coarse_cell_spacings * d.spacing_m, d.rhoRel);
@@ -142,6 +119,44 @@ void PressureSolver_ShaoLo2003::assembleRows(const StepData& d, const std::vecto
       x_[ia] = p[ia];
     }
   }
+}
+
+void PressureSolver_ShaoLo2003::applyRows(const StepData& d, const std::vector<double>& x,
+                                          std::vector<double>& y, int r0, int r1) const {
+  // The off-diagonal entries of row a: -w_ab with w_ab = -2 V F_ab, in the columns of a's
+  // fluid neighbours (NeighbourLists::F). A Dirichlet column's unknown is 0 in every vector
+  // the operator is applied to (the start and the search directions), so its entry adds
+  // nothing; Dirichlet rows are not read.
+  const NeighbourLists& nl = d.nl;
+  const double wScale = -2.0 * d.volume_m3;
+  const bool variable = !d.rhoRel.empty();
+  for (int a = r0; a < r1; ++a) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    double s = 0;
+    if (!dirichlet_[ia]) {
+      const float* F = nl.F.data() + nl.start[ia];
+      const int* col = nl.index(a);
+      const int nf = nl.countFluid[ia];
+      if (variable) {
+        for (int k = 0; k < nf; ++k)
+          s += static_cast<double>(F[k]) * d.pairCoefficient(a, col[k]) *
+               x[static_cast<std::size_t>(col[k])];
+      } else {
+        for (int k = 0; k < nf; ++k) s += static_cast<double>(F[k]) * x[static_cast<std::size_t>(col[k])];
+      }
+    }
+    y[ia] = diag_[ia] * x[ia] - wScale * s;
+  }
+}
+
+void PressureSolver_ShaoLo2003::applyOperator(const StepData& d, const std::vector<double>& x,
+                                              std::vector<double>& y) const {
+  const int n = static_cast<int>(diag_.size());
+  y.resize(static_cast<std::size_t>(n));
+  constexpr int kBlock = ConjugateGradient::kBlock;
+  const int nb = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(dynamic, ConjugateGradient::kBlocksPerChunk)
+  for (int blk = 0; blk < nb; ++blk) applyRows(d, x, y, blk * kBlock, std::min(n, (blk + 1) * kBlock));
 }
 
 }  // namespace sccmix::sim

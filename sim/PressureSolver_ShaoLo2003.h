@@ -84,6 +84,12 @@ class PressureSolver_ShaoLo2003 {
   Eigen::ComputationInfo info() const { return cg_.info(); }
   int iterations() const { return cg_.iterations(); }
   double error() const { return cg_.error(); }
+  /// y = A x with the last solve's operator (its rows, diagonal and Dirichlet rows), the
+  /// rows in the blocks the CG applies them in; for measuring the operator (bench/).
+  void applyOperator(const StepData& d, const std::vector<double>& x,
+                     std::vector<double>& y) const;
+  /// The last solve's Dirichlet rows (free surface, or no fluid neighbour): 1, else 0.
+  const std::vector<std::uint8_t>& dirichlet() const { return dirichlet_; }
   /// Velocity divergence of the last solve, 1/s.
   const std::vector<double>& divergence() const { return div_; }
   PressureSettings settings;
@@ -93,6 +99,9 @@ class PressureSolver_ShaoLo2003 {
   /// start x_ (from p).
   void assembleRows(const StepData& d, const std::vector<Vec3>& vStar, const std::vector<double>& p,
                     double alpha);
+  /// y = A x on the rows [r0, r1): the diagonal, and -w_ab in the fluid neighbours' columns.
+  void applyRows(const StepData& d, const std::vector<double>& x, std::vector<double>& y, int r0,
+                 int r1) const;
 
   ConjugateGradient cg_;
   CoarseCorrection_Aggregation coarse_;

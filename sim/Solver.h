@@ -167,6 +167,9 @@ class Solver {
   const SolverStats& stats() const { return stats_; }
   const SolverParams& params() const { return params_; }
   const StepData& stepData() const { return d_; }
+  /// The last step's pressure and viscous solvers (their operators, e.g. for bench/).
+  const PressureSolver_ShaoLo2003& pressureSolver() const { return pressure_; }
+  const ViscositySolver& viscositySolver() const { return *viscosity_; }
   const Kernel_CubicSpline& kernel() const { return kernel_; }
   Wall& wall(std::size_t i) { return *walls_[i]; }
   std::size_t wallCount() const { return walls_.size(); }

@@ -30,6 +30,12 @@ class ViscositySolver {
   /// eta: effective viscosity per fluid particle. vIn = v_n, vOut = v*.
   virtual void predict(const StepData& d, const std::vector<double>& eta,
                        const std::vector<Vec3>& vIn, std::vector<Vec3>& vOut) = 0;
+  /// y = A x (3 unknowns per particle) with the last predict's operator, the rows in the
+  /// blocks its CG applies them in; false for a method without one (explicit). For measuring
+  /// the operator (bench/).
+  virtual bool applyOperator(const std::vector<double>& /*x*/, std::vector<double>& /*y*/) const {
+    return false;
+  }
   Eigen::ComputationInfo info() const { return info_; }
   int iterations() const { return iterations_; }
   double error() const { return error_; }

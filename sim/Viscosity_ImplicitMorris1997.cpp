@@ -132,6 +132,18 @@ void Viscosity_ImplicitMorris1997::applyRows(const std::vector<double>& x, std::
   }
 }
 
+bool Viscosity_ImplicitMorris1997::applyOperator(const std::vector<double>& x,
+                                                 std::vector<double>& y) const {
+  if (!nl_) return false;
+  const int n = static_cast<int>(D_.size());
+  y.resize(3 * static_cast<std::size_t>(n));
+  constexpr int kRows = ConjugateGradient::kBlock;
+  const int nb = (n + kRows - 1) / kRows;
+#pragma omp parallel for schedule(dynamic, ConjugateGradient::kBlocksPerChunk)
+  for (int blk = 0; blk < nb; ++blk) applyRows(x, y, blk * kRows, std::min(n, (blk + 1) * kRows));
+  return true;
+}
+
 void Viscosity_ImplicitMorris1997::precondRows(const std::vector<double>& r, std::vector<double>& z,
                                                int r0, int r1) const {
   for (int a = r0; a < r1; ++a) {

@@ -41,6 +41,7 @@ class Viscosity_ImplicitMorris1997 : public ViscositySolver {
   std::string name() const override { return "implicit"; }
   void predict(const StepData& d, const std::vector<double>& eta, const std::vector<Vec3>& vIn,
                std::vector<Vec3>& vOut) override;
+  bool applyOperator(const std::vector<double>& x, std::vector<double>& y) const override;
 
  private:
   /// The system: off-diagonal k_ab = -2 V F_ab sqrt(eta_a) sqrt(eta_b) (from the neighbour

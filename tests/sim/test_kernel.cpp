@@ -172,3 +172,26 @@ TEST(BonetLok, ThinSheetGradientStaysBounded) {
   EXPECT_LT(maxZ, 1.0);  // noise of 5 % of s is not amplified into an out-of-plane kick
   EXPECT_LT(maxInPlane, 1.0 / Correction_BonetLok1999::kMinSingularValue);
 }
+
+// OuterSum holds sum u g^T as Mat3's `B += u * g.transpose()` does, entry by entry the same
+// products added in the same order: the same matrix to the bit, in Mat3's layout.
+TEST(OuterSum, EqualsEigensOuterProductSumToTheBit) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  constexpr int kTerms = 80;  // about one neighbour row
+  OuterSum s;
+  Mat3 B = Mat3::Zero();
+  for (int t = 0; t < kTerms; ++t) {
+    const Vec3 u(U(rng), U(rng), U(rng)), g(U(rng), U(rng), U(rng));
+    s.add(u, g);
+    B += u * g.transpose();
+  }
+  const Mat3 M = s.matrix();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(M(i, j), B(i, j)) << "entry (" << i << ", " << j << ")";
+  // the layout: one term e_0 e_2^T lands in row 0, column 2
+  OuterSum one;
+  one.add(Vec3::UnitX(), Vec3::UnitZ());
+  EXPECT_EQ(one.matrix()(0, 2), 1.0);
+  EXPECT_EQ(one.matrix().sum(), 1.0);
+}
