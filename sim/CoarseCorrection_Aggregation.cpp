@@ -20,6 +20,8 @@ constexpr std::size_t kBandCentre = 13;
 /// Smallest pivot of the LDL^T factorisation relative to the largest: below it the coarse
 /// matrix counts as singular.
 constexpr double kMinRelativePivot = 1e-12;
+/// Aggregates per dynamically scheduled chunk of the coarse matrix's assembly.
+constexpr int kAggregateChunk = 16;
 }  // namespace
 
 bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n,
@@ -64,29 +66,50 @@ bool CoarseCorrection_Aggregation::setup(const std::vector<Vec3>& x, int n,
     agg_[a] = cellId[key];
   }
   const std::size_t nc = coords.size();
-  // A_c(I, J) in a dense band of the 27 cells around I: couplings reach the adjacent cells only
+  // A_c(I, J) in a dense band of the 27 cells around I: couplings reach the adjacent cells only.
+  // Each aggregate's rows are summed by one thread in row order (the same sums as a serial
+  // pass over the rows): the aggregates' rows in a counting sort by aggregate.
+  std::vector<int> rowStart(nc + 1, 0), rows(N);
+  for (std::size_t a = 0; a < N; ++a)
+    if (agg_[a] >= 0) ++rowStart[static_cast<std::size_t>(agg_[a]) + 1];
+  for (std::size_t I = 0; I < nc; ++I) rowStart[I + 1] += rowStart[I];
+  {
+    std::vector<int> fill(rowStart.begin(), rowStart.end() - 1);
+    for (std::size_t a = 0; a < N; ++a)
+      if (agg_[a] >= 0)
+        rows[static_cast<std::size_t>(fill[static_cast<std::size_t>(agg_[a])]++)] =
+            static_cast<int>(a);
+  }
   std::vector<double> band(nc * kBand, 0.0);
-  for (std::size_t a = 0; a < N; ++a) {
-    const int I = agg_[a];
-    if (I < 0) continue;
+  int beyond = 0;  // a coupling beyond the adjacent cells
+#pragma omp parallel for schedule(dynamic, kAggregateChunk) reduction(| : beyond)
+  for (long I = 0; I < static_cast<long>(nc); ++I) {
     const auto& qi = coords[static_cast<std::size_t>(I)];
-    band[static_cast<std::size_t>(I) * kBand + kBandCentre] += diag[a];
-    const std::size_t e0 = nl.start[a];
-    const std::size_t e1 = e0 + static_cast<std::size_t>(nl.countFluid[a]);
-    for (std::size_t e = e0; e < e1; ++e) {
-      const int J = agg_[static_cast<std::size_t>(nl.j[e])];
-      if (J < 0 || nl.F[e] == 0.0f) continue;
-      const auto& qj = coords[static_cast<std::size_t>(J)];
-      const int dx = qj[0] - qi[0], dy = qj[1] - qi[1], dz = qj[2] - qi[2];
-      if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1)
-        return false;  // beyond the adjacent cells
-      band[static_cast<std::size_t>(I) * kBand +
-           static_cast<std::size_t>((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1))] -=
-          wScale * static_cast<double>(nl.F[e]) *
-          (rhoRel.empty() ? 1.0 : 2.0 / (rhoRel[a] + rhoRel[static_cast<std::size_t>(nl.j[e])])) *
-          (rowScale.empty() ? 1.0 : rowScale[a] * rowScale[static_cast<std::size_t>(nl.j[e])]);
+    double* bandI = band.data() + static_cast<std::size_t>(I) * kBand;
+    for (int q = rowStart[static_cast<std::size_t>(I)];
+         q < rowStart[static_cast<std::size_t>(I) + 1]; ++q) {
+      const std::size_t a = static_cast<std::size_t>(rows[static_cast<std::size_t>(q)]);
+      bandI[kBandCentre] += diag[a];
+      const std::size_t e0 = nl.start[a];
+      const std::size_t e1 = e0 + static_cast<std::size_t>(nl.countFluid[a]);
+      for (std::size_t e = e0; e < e1; ++e) {
+        const std::size_t b = static_cast<std::size_t>(nl.j[e]);
+        const int J = agg_[b];
+        if (J < 0 || nl.F[e] == 0.0f) continue;
+        const auto& qj = coords[static_cast<std::size_t>(J)];
+        const int dx = qj[0] - qi[0], dy = qj[1] - qi[1], dz = qj[2] - qi[2];
+        if (std::abs(dx) > 1 || std::abs(dy) > 1 || std::abs(dz) > 1) {
+          beyond = 1;
+          continue;
+        }
+        bandI[static_cast<std::size_t>((dz + 1) * 9 + (dy + 1) * 3 + (dx + 1))] -=
+            wScale * static_cast<double>(nl.F[e]) *
+            (rhoRel.empty() ? 1.0 : 2.0 / (rhoRel[a] + rhoRel[b])) *
+            (rowScale.empty() ? 1.0 : rowScale[a] * rowScale[b]);
+      }
     }
   }
+  if (beyond) return false;
   // the band to a sparse matrix: the neighbour cell of each offset through the cell index
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(nc * kBand);
