@@ -20,7 +20,8 @@ using nlohmann::ordered_json;
 
 namespace {
 
-/// predicted {mean, sd} against simulated: the difference and whether within one sd.
+/// predicted {mean, sd} against simulated: the difference, in s and in sd, and whether it is
+/// within one and two sd.
 ordered_json comparison(const std::optional<double>& mean, const std::optional<double>& sd,
                         const std::optional<double>& simulated) {
   auto opt = [](const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(); };
@@ -30,10 +31,32 @@ ordered_json comparison(const std::optional<double>& mean, const std::optional<d
   j["simulated_s"] = opt(simulated);
   const bool both = mean && simulated;
   j["difference_s"] = both ? ordered_json(*simulated - *mean) : ordered_json();
+  const bool scaled = both && sd && *sd > 0;
+  const double z = scaled ? (*simulated - *mean) / *sd : 0.0;
   j["within_one_sd"] =
       both && sd ? ordered_json(std::abs(*simulated - *mean) <= *sd) : ordered_json();
+  j["difference_in_sd"] = scaled ? ordered_json(z) : ordered_json();
+  j["within_two_sd"] = scaled ? ordered_json(std::abs(z) <= 2.0) : ordered_json();
   return j;
 }
+
+/// How many of the compared times lie within one and within two sd of their prediction.
+struct Coverage {
+  int compared = 0, withinOne = 0, withinTwo = 0;
+  void add(const ordered_json& c) {
+    if (c["difference_in_sd"].is_null()) return;
+    ++compared;
+    withinOne += c["within_one_sd"].get<bool>() ? 1 : 0;
+    withinTwo += c["within_two_sd"].get<bool>() ? 1 : 0;
+  }
+  /// "Within 1 sd: a of n times; within 2 sd: b of n (of a calibrated sd about 68 % and 95 %)."
+  std::string text() const {
+    if (compared == 0) return "";
+    return "\nWithin 1 sd: " + std::to_string(withinOne) + " of " + std::to_string(compared) +
+           " times; within 2 sd: " + std::to_string(withinTwo) + " of " + std::to_string(compared) +
+           " (a calibrated sd has about 68 % and 95 % of the engine's times within them).\n";
+  }
+};
 
 SceneOptions sceneOptions(const std::string& recipe, const DesignVerifyOptions& o) {
   SceneOptions so;
@@ -98,10 +121,12 @@ std::string cell(const ordered_json& c, const char* key) {
   return c[key].is_null() ? std::string("-") : fixed(c[key].get<double>(), 2);
 }
 
-void addRow(TextTable& t, int k, const std::string& test, const ordered_json& c) {
+void addRow(TextTable& t, Coverage& coverage, int k, const std::string& test,
+            const ordered_json& c) {
   t.addRow({std::to_string(k), test, cell(c, "predicted_s"), cell(c, "predicted_sd_s"),
-            cell(c, "simulated_s"), cell(c, "difference_s"),
+            cell(c, "simulated_s"), cell(c, "difference_s"), cell(c, "difference_in_sd"),
             c["within_one_sd"].is_null() ? "-" : (c["within_one_sd"].get<bool>() ? "yes" : "no")});
+  coverage.add(c);
 }
 
 }  // namespace
@@ -110,8 +135,9 @@ DesignVerification verifyDesign(const core::DesignResult& r, std::int64_t design
                                 const DesignVerifyOptions& o, const AppContext& ctx) {
   DesignVerification v;
   v.json = ordered_json::array();
-  TextTable t(
-      {"mix", "time", "predicted (s)", "sd (s)", "simulated (s)", "difference (s)", "within 1 sd"});
+  TextTable t({"mix", "time", "predicted (s)", "sd (s)", "simulated (s)", "difference (s)",
+               "difference / sd", "within 1 sd"});
+  Coverage coverage;
   const auto db = openProjectDatabase(ctx, DbUse::Read);
   const std::string dir = ctx.dbPath() + ".verify";
   std::filesystem::create_directories(dir);
@@ -133,15 +159,15 @@ DesignVerification verifyDesign(const core::DesignResult& r, std::int64_t design
     const auto [t500, slumpId] = slump(recipe, o, ctx);
     j["slump_run_id"] = slumpId;
     j["t500_s"] = comparison(m.predicted.t500_s, m.predicted.t500_sd_s, t500);
-    addRow(t, k, "t500", j["t500_s"]);
+    addRow(t, coverage, k, "t500", j["t500_s"]);
     if (lbox) {
       const auto [res, lboxId] = lboxRun(recipe, o, ctx);
       j["lbox_run_id"] = lboxId;
       j["t400_s"] = comparison(m.predicted.t400_s, m.predicted.t400_sd_s, res.t400_s);
       j["level_off_s"] =
           comparison(m.predicted.level_off_s, m.predicted.level_off_sd_s, res.level_off_s);
-      addRow(t, k, "L-box t400", j["t400_s"]);
-      addRow(t, k, "L-box level-off", j["level_off_s"]);
+      addRow(t, coverage, k, "L-box t400", j["t400_s"]);
+      addRow(t, coverage, k, "L-box level-off", j["level_off_s"]);
     }
     v.json.push_back(j);
     ++k;
@@ -149,7 +175,7 @@ DesignVerification verifyDesign(const core::DesignResult& r, std::int64_t design
   v.text =
       "Verification by the engine (simulated - predicted; runs stored in the project "
       "database):\n\n" +
-      t.str();
+      t.str() + coverage.text();
   return v;
 }
 

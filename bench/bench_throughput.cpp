@@ -135,25 +135,31 @@ SnapshotCallback measureAt(double t_s, OperatorFigures& out) {
   };
 }
 
-RunFigures runSlump(double window_s) {
-  SlumpFlowParams p;
+/// window_s of a scene's flow, run by run(params, snapshot) -> its result, the operators
+/// measured halfway.
+template <class Params, class Run>
+RunFigures runWindow(const char* scene, Params p, double window_s, const Run& run) {
   p.run.until_s = window_s;
-  RunFigures f{"slump (Mix 4)", omp_get_max_threads(), 0, {}, {}};
-  const SlumpFlowResult r = runSlumpFlow(p, {}, measureAt(0.5 * window_s, f.ops));
+  RunFigures f{scene, omp_get_max_threads(), 0, {}, {}};
+  const auto r = run(p, measureAt(0.5 * window_s, f.ops));
   f.particles = r.particles;
   f.stats = r.stats;
   return f;
 }
 
+RunFigures runSlump(double window_s) {
+  return runWindow("slump (Mix 4)", SlumpFlowParams{}, window_s,
+                   [](const SlumpFlowParams& p, const SnapshotCallback& snap) {
+                     return runSlumpFlow(p, {}, snap);
+                   });
+}
+
 RunFigures runLBoxWindow(double window_s) {
   LBoxParams p;
   p.bars = 3;
-  p.run.until_s = window_s;
-  RunFigures f{"L-box (3 bars)", omp_get_max_threads(), 0, {}, {}};
-  const LBoxResult r = runLBox(p, {}, measureAt(0.5 * window_s, f.ops));
-  f.particles = r.particles;
-  f.stats = r.stats;
-  return f;
+  return runWindow(
+      "L-box (3 bars)", p, window_s,
+      [](const LBoxParams& q, const SnapshotCallback& snap) { return runLBox(q, {}, snap); });
 }
 
 /// A fully periodic box with a Taylor-Green vortex (as tests/sim/test_taylor_green.cpp).

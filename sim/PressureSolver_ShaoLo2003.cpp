@@ -142,7 +142,8 @@ void PressureSolver_ShaoLo2003::applyRows(const StepData& d, const std::vector<d
           s += static_cast<double>(F[k]) * d.pairCoefficient(a, col[k]) *
                x[static_cast<std::size_t>(col[k])];
       } else {
-        for (int k = 0; k < nf; ++k) s += static_cast<double>(F[k]) * x[static_cast<std::size_t>(col[k])];
+        for (int k = 0; k < nf; ++k)
+          s += static_cast<double>(F[k]) * x[static_cast<std::size_t>(col[k])];
       }
     }
     y[ia] = diag_[ia] * x[ia] - wScale * s;
@@ -156,7 +157,8 @@ void PressureSolver_ShaoLo2003::applyOperator(const StepData& d, const std::vect
   constexpr int kBlock = ConjugateGradient::kBlock;
   const int nb = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(dynamic, ConjugateGradient::kBlocksPerChunk)
-  for (int blk = 0; blk < nb; ++blk) applyRows(d, x, y, blk * kBlock, std::min(n, (blk + 1) * kBlock));
+  for (int blk = 0; blk < nb; ++blk)
+    applyRows(d, x, y, blk * kBlock, std::min(n, (blk + 1) * kBlock));
 }
 
 }  // namespace sccmix::sim

@@ -86,8 +86,7 @@ class PressureSolver_ShaoLo2003 {
   double error() const { return cg_.error(); }
   /// y = A x with the last solve's operator (its rows, diagonal and Dirichlet rows), the
   /// rows in the blocks the CG applies them in; for measuring the operator (bench/).
-  void applyOperator(const StepData& d, const std::vector<double>& x,
-                     std::vector<double>& y) const;
+  void applyOperator(const StepData& d, const std::vector<double>& x, std::vector<double>& y) const;
   /// The last solve's Dirichlet rows (free surface, or no fluid neighbour): 1, else 0.
   const std::vector<std::uint8_t>& dirichlet() const { return dirichlet_; }
   /// Velocity divergence of the last solve, 1/s.

@@ -262,6 +262,11 @@ TEST(DesignByFlowTarget, VerifyRunsTheEngineOnEachMix) {
   ASSERT_TRUE(t["predicted_sd_s"].is_number()) << v.dump();
   EXPECT_EQ(t["within_one_sd"].get<bool>(),
             std::abs(t["difference_s"].get<double>()) <= t["predicted_sd_s"].get<double>());
+  // the difference in sd, and the two-sd test of it
+  ASSERT_TRUE(t["difference_in_sd"].is_number()) << v.dump();
+  EXPECT_DOUBLE_EQ(t["difference_in_sd"].get<double>(),
+                   t["difference_s"].get<double>() / t["predicted_sd_s"].get<double>());
+  EXPECT_EQ(t["within_two_sd"].get<bool>(), std::abs(t["difference_in_sd"].get<double>()) <= 2.0);
   // the run is stored
   const CliResult show = runSccmixWith({"db", "show", v["slump_run_id"].get<std::string>()}, db);
   EXPECT_EQ(show.exit_code, 0) << show.err;
