@@ -570,7 +570,7 @@ if level == "tables":
     rows = []
     runs = [("design --grade %s --count 1 --verify" % g, "verify_%s" % g) for g in (35, 45, 60, 80, 100)]
     runs.append(("design --grade 80 --t500 2.5 --verify", "verify_t500"))
-    inside = total_rows = 0
+    inside = inside2 = total_rows = 0
     worst = 0.0
     for args, name in runs:
         d = load(name)
@@ -580,6 +580,7 @@ if level == "tables":
             total_rows += 1
             inside += 1 if t["within_one_sd"] else 0
             worst = max(worst, abs(t["difference_s"]) / t["predicted_sd_s"])
+            inside2 += 1 if abs(t["difference_s"]) <= 2 * t["predicted_sd_s"] else 0
             rows.append([scmd(args), v["mix"], sig(p["plastic_viscosity_pa_s"], "Pa s"), sig(p["density_kg_m3"], "kg/m3"),
                          "%s +- %s" % (sig(t["predicted_s"]), sig(t["predicted_sd_s"])), sig(t["simulated_s"]),
                          sig(t["difference_s"]), "%.2f" % (abs(t["difference_s"]) / t["predicted_sd_s"]),
@@ -587,8 +588,9 @@ if level == "tables":
     blocks["tables-verify"] = (table(["command", "mix", "plastic viscosity", "density", "predicted t500 (s)",
                                       "simulated t500 (s)", "difference (s)", "|difference| / sd", "within one sd",
                                       "t500 extrapolated"], rows)
-                               + "\n\n%d of %d simulated t500 lie within one sd of the prediction, all within %.2f sd."
-                               % (inside, total_rows, worst))
+                               + "\n\n%d of %d simulated t500 lie within one sd of the prediction and %d within two"
+                               " sd (of a calibrated sd about 68 %% and 95 %%), all within %.2f sd."
+                               % (inside, total_rows, inside2, worst))
 
 # --- write ------------------------------------------------------------------------------------
 doc = open(target).read()
