@@ -1,6 +1,6 @@
 #pragma once
-// Where the predicted flow times of mix-table, design, recipe show and proportion come from:
-// a flow-time surrogate (core/FlowTimeSurrogate.h) fitted to one or more correlation tables.
+// Where the predicted flow times of mix-table, design, recipe show, proportion and report come
+// from: a flow-time surrogate (core/FlowTimeSurrogate.h) fitted to one or more correlation tables.
 //
 //   --table NAME[,NAME...]  the tables: each a table of the project database (`tables build`,
 //                           `db import`), else data/tables/NAME.json, else a file path;

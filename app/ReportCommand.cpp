@@ -163,7 +163,7 @@ std::string reportHtml(const ReportCommandOptions& o, const AppContext& ctx) {
   auto db = openProjectDatabase(ctx);
   ReportContext rc;
   rc.app = &ctx;
-  rc.table = correlationTableFromDb(*db);
+  rc.flow = &loadFlowSource(o.flow, ctx, *db);
   rc.strength = findStrengthModels(ctx);
   rc.rules = loadClassRules(ctx);
   rc.paste_model_rms = pasteModelRms(ctx);
@@ -199,6 +199,7 @@ void setupReportCommand(CLI::App& parent, AppContext& ctx) {
       ->required();
   cmd->add_option("--html", o->html, "The HTML file to write")->required();
   cmd->add_option("--title", o->title, "The report's title (default: the items)");
+  addFlowSourceOptions(*cmd, o->flow);
   cmd->callback([o, &ctx] { runReport(*o, ctx); });
 }
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "AppContext.h"
+#include "FlowSource.h"
 
 namespace sccmix::app {
 
@@ -29,6 +30,7 @@ struct ReportCommandOptions {
   std::vector<std::string> items;
   std::string html;
   std::string title;
+  FlowSourceOptions flow;  ///< --table, --model: the flow times' source, as the design's
 };
 
 /// The report's HTML text (for tests; runReport writes it).

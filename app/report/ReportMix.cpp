@@ -225,12 +225,15 @@ MixFigures mixFigures(const core::Recipe& recipe, const std::string& label, bool
         m.strengths.push_back(core::predictStrength(*rc.strength, recipe, cm.model->id()));
   }
   const double eta = m.viscosity.plastic_viscosity_pa_s;
-  m.predicted = core::predictFlowTimes(rc.table, eta);
+  // at the mix's own viscosity and fresh density and the source's yield stress, as the design
+  auto predict = [&](double e) {
+    return rc.flow->surrogate->predict(e, m.summary.fresh_density_kg_m3, rc.flow->yield_stress_pa);
+  };
+  m.predicted = predict(eta);
   const bool modelled = estimated || m.viscosity.paste_viscosity_source.rfind("model:", 0) == 0;
   if (modelled && rc.paste_model_rms > 0)
-    m.band = FlowBand{rc.paste_model_rms,
-                      core::predictFlowTimes(rc.table, eta * (1 - rc.paste_model_rms)),
-                      core::predictFlowTimes(rc.table, eta * (1 + rc.paste_model_rms))};
+    m.band = FlowBand{rc.paste_model_rms, predict(eta * (1 - rc.paste_model_rms)),
+                      predict(eta * (1 + rc.paste_model_rms))};
   core::FreshProperties fp;
   fp.t500_s = m.predicted.t500_s;
   m.classes = core::classifyFresh(rc.rules, fp);
@@ -242,35 +245,79 @@ namespace {
 struct FlowColumn {
   const char* id;
   const char* name;
-  const std::vector<double>* values;
+  int output;  ///< 0 t500, 1 t200, 2 t400, 3 level-off (core/FlowTimeSurrogate.h)
   std::optional<double> core::FlowTimePrediction::*time;
+  std::optional<double> core::FlowTimePrediction::*sd;
 };
+
+/// The viscosities the source sampled for output k: its own rows' range, else all rows'.
+std::pair<double, double> sampledViscosities(const core::FlowTimeSurrogate& s, int k) {
+  const auto& own = s.outputRanges()[static_cast<std::size_t>(k)];
+  const core::FlowInputRanges& r = own ? *own : s.ranges();
+  return {r.min[0], r.max[0]};
+}
+
+/// The source's curve along the viscosity over [eta0, eta1] (the sampled viscosities: no
+/// extrapolated curve) at the first mix's density and the source's yield stress, with the
+/// curves of +- one sd.
+std::vector<Series> sourceCurves(double eta0, double eta1, const MixFigures& first,
+                                 const ReportContext& rc, const FlowColumn& col) {
+  Series mean{"source at " + fixed(first.summary.fresh_density_kg_m3, 0) + " kg/m3",
+              "#555555",
+              {},
+              {},
+              true,
+              false,
+              3,
+              "",
+              {},
+              {},
+              {},
+              {}};
+  Series lo{"- one sd", "#999999", {}, {}, true, false, 3, "4 3", {}, {}, {}, {}};
+  Series hi{"+ one sd", "#999999", {}, {}, true, false, 3, "4 3", {}, {}, {}, {}};
+  for (int i = 0; i <= kCurveSamples; ++i) {
+    const double e = eta0 + (eta1 - eta0) * i / kCurveSamples;
+    const core::FlowTimePrediction p =
+        rc.flow->surrogate->predict(e, first.summary.fresh_density_kg_m3, rc.flow->yield_stress_pa);
+    if (!(p.*col.time)) continue;
+    mean.x.push_back(e);
+    mean.y.push_back(std::max(0.0, *(p.*col.time)));
+    if (!(p.*col.sd)) continue;
+    lo.x.push_back(e);
+    lo.y.push_back(std::max(0.0, *(p.*col.time) - *(p.*col.sd)));
+    hi.x.push_back(e);
+    hi.y.push_back(*(p.*col.time) + *(p.*col.sd));
+  }
+  std::vector<Series> out{mean};
+  if (!lo.x.empty()) {
+    out.push_back(lo);
+    out.push_back(hi);
+  }
+  return out;
+}
 
 void flowChart(HtmlDocument& doc, const std::vector<MixFigures>& mixes, const std::string& id,
                const ReportContext& rc, const FlowColumn& col) {
-  const auto& x = rc.table.plastic_viscosity_pa_s;
-  std::vector<double> xs(x.begin(), x.end()), ys(col.values->begin(), col.values->end());
+  const auto [etaLo, etaHi] = sampledViscosities(*rc.flow->surrogate, col.output);
+  std::vector<double> xs{etaLo, etaHi}, ys;
   for (const auto& m : mixes) {
     xs.push_back(m.predicted.plastic_viscosity_pa_s * (m.band ? 1 + m.band->sigma : 1));
     xs.push_back(m.predicted.plastic_viscosity_pa_s * (m.band ? 1 - m.band->sigma : 1));
+    if (m.predicted.*col.time)
+      ys.push_back(*(m.predicted.*col.time) + (m.predicted.*col.sd).value_or(0.0));
     if (m.band && (m.band->high.*col.time)) ys.push_back(*(m.band->high.*col.time));
   }
+  ys.push_back(0.0);
+  const std::vector<Series> curves = sourceCurves(etaLo, etaHi, mixes.front(), rc, col);
+  for (const Series& cv : curves) ys.insert(ys.end(), cv.y.begin(), cv.y.end());
   XYChart c;
   c.id = id + "-" + col.id;
   c.title = std::string(col.name) + " against plastic viscosity";
   c.x = axisFor("plastic viscosity (Pa s)", xs, true);
   c.y = axisFor(std::string(col.name) + " (s)", ys, true);
   c.height = 250;
-  Series curve{
-      "table " + rc.table.name + " (pchip)", "#555555", {}, {}, true, false, 3, "", {}, {}, {}, {}};
-  for (int i = 0; i <= kCurveSamples; ++i) {
-    const double e = c.x.min + (c.x.max - c.x.min) * i / kCurveSamples;
-    if (!(e > 0)) continue;
-    curve.x.push_back(e);
-    curve.y.push_back(std::max(0.0, core::interpolateMonotone(x, *col.values, e)));
-  }
-  c.series.push_back(curve);
-  c.series.push_back({"table rows", "#000000", x, *col.values, false, true, 3, "", {}, {}, {}, {}});
+  c.series.insert(c.series.end(), curves.begin(), curves.end());
   for (size_t i = 0; i < mixes.size(); ++i) {
     const MixFigures& m = mixes[i];
     if (!(m.predicted.*col.time)) continue;
@@ -294,24 +341,27 @@ void flowChart(HtmlDocument& doc, const std::vector<MixFigures>& mixes, const st
     }
     c.series.push_back(s);
   }
-  c.markers.push_back({x.front(), "table range", "#999999"});
-  c.markers.push_back({x.back(), "", "#999999"});
+  c.markers.push_back({etaLo, "sampled range", "#999999"});
+  c.markers.push_back({etaHi, "", "#999999"});
   doc.figure(renderXY(c),
-             std::string(col.name) + " read from correlation table " + rc.table.name +
-                 " at each mix's plastic viscosity (with fibres)" +
+             std::string(col.name) + " predicted by " + rc.flow->surrogate->source() + " (" +
+                 rc.flow->model + ") at each mix's plastic viscosity and fresh density, " +
+                 fixed(rc.flow->yield_stress_pa, 0) + " Pa (" + rc.flow->yield_stress_source +
+                 "); the curves, over the viscosities the tables sampled (dotted), are at the "
+                 "first mix's density, +- one sd dashed" +
                  (mixes.front().band ? "; the bars span the viscosity and time at the paste "
                                        "model's rms error (+-" +
                                            fixed(100 * mixes.front().band->sigma, 0) + " %)"
                                      : "") +
-                 "; outside the dotted table range the curve is extrapolated linearly.");
+                 ".");
 }
 
 void flowTimes(HtmlDocument& doc, const std::vector<MixFigures>& mixes, const std::string& id,
                const ReportContext& rc) {
   doc.heading(3, "Predicted flow times");
   std::vector<std::vector<std::string>> rows;
-  auto t = [](const std::optional<double>& v, bool ex) {
-    return v ? fixed(*v, 2) + (ex ? "*" : "") : std::string("-");
+  auto t = [](const std::optional<double>& v, const std::optional<double>& sd, bool ex) {
+    return v ? timeWithSd(v, sd, 2) + (ex ? "*" : "") : std::string("-");
   };
   for (const auto& m : mixes) {
     const auto& p = m.predicted;
@@ -319,23 +369,33 @@ void flowTimes(HtmlDocument& doc, const std::vector<MixFigures>& mixes, const st
     if (m.band && m.band->low.t500_s && m.band->high.t500_s)
       band = fixed(*m.band->low.t500_s, 2) + " - " + fixed(*m.band->high.t500_s, 2);
     rows.push_back({m.label, fixed(p.plastic_viscosity_pa_s, 2),
-                    t(p.t500_s, p.outputExtrapolated(0)), band,
-                    t(p.t200_s, p.outputExtrapolated(1)), t(p.t400_s, p.outputExtrapolated(2)),
-                    t(p.level_off_s, p.outputExtrapolated(3))});
+                    fixed(m.summary.fresh_density_kg_m3, 0),
+                    t(p.t500_s, p.t500_sd_s, p.outputExtrapolated(0)), band,
+                    t(p.t200_s, p.t200_sd_s, p.outputExtrapolated(1)),
+                    t(p.t400_s, p.t400_sd_s, p.outputExtrapolated(2)),
+                    t(p.level_off_s, p.level_off_sd_s, p.outputExtrapolated(3))});
   }
-  doc.table({"mix", "eta (Pa s)", "t500 (s)", "t500 band (s)", "L-box t200 (s)", "t400 (s)",
-             "level-off (s)"},
+  doc.table({"mix", "eta (Pa s)", "density (kg/m3)", "t500 (s)", "t500 band (s)", "L-box t200 (s)",
+             "t400 (s)", "level-off (s)"},
             rows,
-            "From correlation table " + rc.table.name + " (" + rc.table.source +
-                "); * extrapolated beyond its viscosities.");
+            "From " + rc.flow->surrogate->source() + " (" + rc.flow->model + ", " +
+                rc.flow->origin + "), at each mix's viscosity and density and " +
+                fixed(rc.flow->yield_stress_pa, 0) +
+                " Pa; +- one sd of a new run; * extrapolated beyond the sampled ranges.");
   const FlowColumn cols[] = {
-      {"t500", "slump-flow t500", &rc.table.t500_s, &core::FlowTimePrediction::t500_s},
-      {"t200", "L-box t200", &rc.table.t200_s, &core::FlowTimePrediction::t200_s},
-      {"t400", "L-box t400", &rc.table.t400_s, &core::FlowTimePrediction::t400_s},
-      {"level-off", "L-box level-off time", &rc.table.level_off_s,
-       &core::FlowTimePrediction::level_off_s}};
-  for (const auto& col : cols)
-    if (!col.values->empty()) flowChart(doc, mixes, id, rc, col);
+      {"t500", "slump-flow t500", 0, &core::FlowTimePrediction::t500_s,
+       &core::FlowTimePrediction::t500_sd_s},
+      {"t200", "L-box t200", 1, &core::FlowTimePrediction::t200_s,
+       &core::FlowTimePrediction::t200_sd_s},
+      {"t400", "L-box t400", 2, &core::FlowTimePrediction::t400_s,
+       &core::FlowTimePrediction::t400_sd_s},
+      {"level-off", "L-box level-off time", 3, &core::FlowTimePrediction::level_off_s,
+       &core::FlowTimePrediction::level_off_sd_s}};
+  for (const auto& col : cols) {
+    bool any = false;
+    for (const auto& m : mixes) any = any || (m.predicted.*col.time).has_value();
+    if (any) flowChart(doc, mixes, id, rc, col);
+  }
 }
 
 }  // namespace

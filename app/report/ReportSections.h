@@ -1,8 +1,8 @@
 #pragma once
 // The sections of an HTML report (ReportCommand.h): what is computed for a
 // recipe or a designed mix (core's models: volumes, the stepwise viscosity,
-// strength, classes, flow times from the correlation table with the paste
-// model's uncertainty), and the charts and tables drawn of it; a design's
+// strength, classes, flow times from the design's flow-time source with its sd
+// and the paste model's uncertainty), and the charts and tables drawn of it; a design's
 // header; a simulation run's histories, profiles and particle views.
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -11,6 +11,7 @@
 
 #include "AppContext.h"
 #include "Database.h"
+#include "FlowSource.h"
 #include "core/Classes_EN206.h"
 #include "core/Correlation.h"
 #include "core/Recipe.h"
@@ -23,7 +24,8 @@ namespace sccmix::app::report {
 /// What every section reads: the models and tables of the context.
 struct ReportContext {
   const AppContext* app = nullptr;
-  core::CorrelationTable table;
+  /// Where the flow times come from: the design's source (FlowSource.h, --table / --model).
+  const FlowSource* flow = nullptr;
   const core::StrengthModels* strength = nullptr;  ///< none: no strength section
   core::ClassRules rules;
   /// Relative (1 sigma) error of the paste model, for the flow-time band; 0: none.

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 
@@ -145,6 +146,29 @@ TEST(Report, DesignAndRunsAreWellFormedSelfContainedAndReproducible) {
         sccmix_test::shellQuote(f) + "; fi");
     EXPECT_EQ(x.exit_code, 0) << f << ": " << x.err;
   }
+}
+
+// The report's flow times are the design's: the same source (the engine's shipped tables by
+// default, --table to choose), the same prediction and sd as `recipe show`.
+TEST(Report, FlowTimesComeFromTheDesignsSource) {
+  const CliResult shown = runSccmixWith({"recipe", "show", "mix4", "--json"}, designDb());
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  const auto p = nlohmann::json::parse(shown.out)["predicted"];
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "%.2f \u00b1 %.2f", p["t500_s"].get<double>(),
+                p["t500_sd_s"].get<double>());
+  const std::string html =
+      sccmix_test::readWholeFile(writeReport({"mix4"}, "flow_source.html", designDb()));
+  EXPECT_NE(html.find(expected), std::string::npos) << expected;
+  EXPECT_NE(html.find("From " + p["table"].get<std::string>() + " (gp"), std::string::npos);
+  // a named table instead
+  const std::string out = sccmix_test::tempDir() + "/flow_source_thesis.html";
+  const CliResult r =
+      runSccmixWith({"report", "mix4", "--table", "thesis_mix4", "--html", out}, designDb());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string thesis = sccmix_test::readWholeFile(out);
+  EXPECT_NE(thesis.find("From thesis_mix4 (monotone"), std::string::npos);
+  EXPECT_EQ(thesis.find("engine_grid"), std::string::npos);
 }
 
 TEST(Report, AMixTableListsEveryGrade) {
