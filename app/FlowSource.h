@@ -42,6 +42,11 @@ struct FlowSource {
   /// The tables built by another engine version than this one's (stale: the engine's results
   /// may have moved since); a warning names each when the source is loaded.
   std::vector<std::string> stale_tables;
+  /// The flow times of a mix of this plastic viscosity and fresh density at the source's yield
+  /// stress (as every command predicts them).
+  core::FlowTimePrediction predict(double plastic_viscosity_pa_s, double density_kg_m3) const {
+    return surrogate->predict(plastic_viscosity_pa_s, density_kg_m3, yield_stress_pa);
+  }
 };
 
 /// One table by name (database, then data/tables/NAME.json) or path. Throws core::FileError.

@@ -76,7 +76,7 @@ std::optional<core::FlowTimePrediction> recipeFlowTimes(const FlowSourceOptions&
                                            ? openProjectDatabase(ctx, DbUse::Read)
                                            : std::make_unique<Database>(":memory:");
   const FlowSource& flow = loadFlowSource(flowOptions, ctx, *db);
-  return flow.surrogate->predict(eta, s.fresh_density_kg_m3, flow.yield_stress_pa);
+  return flow.predict(eta, s.fresh_density_kg_m3);
 }
 
 void runRecipeShow(const RecipeShowOptions& o, const AppContext& ctx) {

@@ -44,6 +44,11 @@ constexpr int kBoxPerSide = 32;      // periodic box: particles per side
 constexpr double kBoxSide_m = 0.1;   // its side
 constexpr double kBoxSpeed_m_s = 1;  // the vortex's speed amplitude
 constexpr double kBytesPerGB = 1e9;
+// The least bytes of one operator application (see the header): per fluid entry, per row.
+constexpr double kEntryBytes = 4 + 4;                  // column index, weight F
+constexpr double kRowIndexBytes = 8 + 4;               // the row's start and fluid count
+constexpr double kPressureRowBytes = 1 + 8 + 8 + 8;    // Dirichlet flag, diagonal, x, y
+constexpr double kViscousRowBytes = 72 + 8 + 24 + 24;  // 3x3 diagonal block, sqrt(eta), x, y
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -100,9 +105,9 @@ OperatorFigures measureOperators(const Solver& sv) {
   const std::size_t n = static_cast<std::size_t>(d.nF);
   double pBytes = 0, vBytes = 0;
   for (std::size_t a = 0; a < n; ++a) {
-    const double entries = 8.0 * nl.countFluid[a];
-    pBytes += 25.0 + (dir[a] ? 0.0 : 12.0 + entries);
-    vBytes += 12.0 + 72.0 + 8.0 + 48.0 + entries;
+    const double entries = kEntryBytes * nl.countFluid[a];
+    pBytes += kPressureRowBytes + (dir[a] ? 0.0 : kRowIndexBytes + entries);
+    vBytes += kRowIndexBytes + kViscousRowBytes + entries;
   }
   f.pressure.bytes = pBytes;
   f.pressure.op_gb_s =
@@ -110,13 +115,17 @@ OperatorFigures measureOperators(const Solver& sv) {
                       std::vector<double>& y) { sv.pressureSolver().applyOperator(d, x, y); },
                   n, pBytes);
   f.pressure.triad_gb_s = triadGbPerS(pBytes);
+  f.measured = true;
+  {  // whether the method has an operator (explicit: none); freed before the timed arrays
+    std::vector<double> probe(3 * n, 0.0), out;
+    if (!sv.viscositySolver().applyOperator(probe, out)) return f;
+  }
   f.viscous.bytes = vBytes;
   f.viscous.op_gb_s =
       applyGbPerS([&](const std::vector<double>& x,
                       std::vector<double>& y) { sv.viscositySolver().applyOperator(x, y); },
                   3 * n, vBytes);
   f.viscous.triad_gb_s = triadGbPerS(vBytes);
-  f.measured = true;
   return f;
 }
 
@@ -229,9 +238,11 @@ void printBandwidth(const std::vector<RunFigures>& runs) {
   for (const RunFigures& r : runs) {
     if (!r.ops.measured) continue;
     for (const auto& [name, b] : {std::pair<const char*, Bandwidth>{"pressure", r.ops.pressure},
-                                  {"viscous", r.ops.viscous}})
+                                  {"viscous", r.ops.viscous}}) {
+      if (b.bytes == 0) continue;  // not measured (a method without an operator)
       std::printf("| %s | %d | %s | %.1f | %.2f | %.2f | %.2f |\n", r.scene.c_str(), r.threads,
                   name, b.bytes / 1e6, b.op_gb_s, b.triad_gb_s, b.op_gb_s / b.triad_gb_s);
+    }
   }
 }
 }  // namespace

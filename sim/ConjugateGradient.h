@@ -67,6 +67,15 @@ class ConjugateGradient {
   /// lengths differ).
   static constexpr int kBlocksPerChunk = 4;
 
+  /// applyRows(r0, r1) over rows [0, rows) in the blocks and chunks the solve applies the
+  /// operator in (a whole y = A x outside a solve, e.g. to measure it).
+  template <class ApplyRows>
+  static void applyInBlocks(const ApplyRows& applyRows, int rows) {
+    const int nb = (rows + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(dynamic, kBlocksPerChunk)
+    for (int blk = 0; blk < nb; ++blk) applyRows(blk * kBlock, std::min(rows, (blk + 1) * kBlock));
+  }
+
   template <class ApplyRows, class PrecondRows, class Coarse>
   void solve(const ApplyRows& applyRows, const PrecondRows& precondRows, int rows, int dim,
              const std::vector<double>& b, std::vector<double>& x, Coarse& coarse) {

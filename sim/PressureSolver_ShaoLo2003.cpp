@@ -152,13 +152,9 @@ void PressureSolver_ShaoLo2003::applyRows(const StepData& d, const std::vector<d
 
 void PressureSolver_ShaoLo2003::applyOperator(const StepData& d, const std::vector<double>& x,
                                               std::vector<double>& y) const {
-  const int n = static_cast<int>(diag_.size());
-  y.resize(static_cast<std::size_t>(n));
-  constexpr int kBlock = ConjugateGradient::kBlock;
-  const int nb = (n + kBlock - 1) / kBlock;
-#pragma omp parallel for schedule(dynamic, ConjugateGradient::kBlocksPerChunk)
-  for (int blk = 0; blk < nb; ++blk)
-    applyRows(d, x, y, blk * kBlock, std::min(n, (blk + 1) * kBlock));
+  y.resize(diag_.size());
+  ConjugateGradient::applyInBlocks([&](int r0, int r1) { applyRows(d, x, y, r0, r1); },
+                                   static_cast<int>(diag_.size()));
 }
 
 }  // namespace sccmix::sim

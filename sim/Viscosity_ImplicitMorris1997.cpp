@@ -135,12 +135,9 @@ void Viscosity_ImplicitMorris1997::applyRows(const std::vector<double>& x, std::
 bool Viscosity_ImplicitMorris1997::applyOperator(const std::vector<double>& x,
                                                  std::vector<double>& y) const {
   if (!nl_) return false;
-  const int n = static_cast<int>(D_.size());
-  y.resize(3 * static_cast<std::size_t>(n));
-  constexpr int kRows = ConjugateGradient::kBlock;
-  const int nb = (n + kRows - 1) / kRows;
-#pragma omp parallel for schedule(dynamic, ConjugateGradient::kBlocksPerChunk)
-  for (int blk = 0; blk < nb; ++blk) applyRows(x, y, blk * kRows, std::min(n, (blk + 1) * kRows));
+  y.resize(3 * D_.size());
+  ConjugateGradient::applyInBlocks([&](int r0, int r1) { applyRows(x, y, r0, r1); },
+                                   static_cast<int>(D_.size()));
   return true;
 }
 

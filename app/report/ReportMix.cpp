@@ -226,9 +226,7 @@ MixFigures mixFigures(const core::Recipe& recipe, const std::string& label, bool
   }
   const double eta = m.viscosity.plastic_viscosity_pa_s;
   // at the mix's own viscosity and fresh density and the source's yield stress, as the design
-  auto predict = [&](double e) {
-    return rc.flow->surrogate->predict(e, m.summary.fresh_density_kg_m3, rc.flow->yield_stress_pa);
-  };
+  auto predict = [&](double e) { return rc.flow->predict(e, m.summary.fresh_density_kg_m3); };
   m.predicted = predict(eta);
   const bool modelled = estimated || m.viscosity.paste_viscosity_source.rfind("model:", 0) == 0;
   if (modelled && rc.paste_model_rms > 0)
@@ -278,8 +276,7 @@ std::vector<Series> sourceCurves(double eta0, double eta1, const MixFigures& fir
   Series hi{"+ one sd", "#999999", {}, {}, true, false, 3, "4 3", {}, {}, {}, {}};
   for (int i = 0; i <= kCurveSamples; ++i) {
     const double e = eta0 + (eta1 - eta0) * i / kCurveSamples;
-    const core::FlowTimePrediction p =
-        rc.flow->surrogate->predict(e, first.summary.fresh_density_kg_m3, rc.flow->yield_stress_pa);
+    const core::FlowTimePrediction p = rc.flow->predict(e, first.summary.fresh_density_kg_m3);
     if (!(p.*col.time)) continue;
     mean.x.push_back(e);
     mean.y.push_back(std::max(0.0, *(p.*col.time)));
@@ -345,7 +342,8 @@ void flowChart(HtmlDocument& doc, const std::vector<MixFigures>& mixes, const st
   c.markers.push_back({etaHi, "", "#999999"});
   doc.figure(renderXY(c),
              std::string(col.name) + " predicted by " + rc.flow->surrogate->source() + " (" +
-                 rc.flow->model + ") at each mix's plastic viscosity and fresh density, " +
+                 rc.flow->model +
+                 ") at each mix's plastic viscosity (with fibres) and fresh density, " +
                  fixed(rc.flow->yield_stress_pa, 0) + " Pa (" + rc.flow->yield_stress_source +
                  "); the curves, over the viscosities the tables sampled (dotted), are at the "
                  "first mix's density, +- one sd dashed" +
